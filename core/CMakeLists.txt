@@ -3,6 +3,7 @@
 add_library(hydra_core SHARED
   src/error.cpp
   src/suggest.cpp
+  src/log.cpp
   src/descriptor.cpp
   src/params.cpp
   src/plugin.cpp

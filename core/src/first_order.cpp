@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "hydra/error.hpp"
 
@@ -146,6 +147,13 @@ FlowValues FirstOrderSolution::waterline_flow(const FlowValues& on_panels) const
 }
 
 Eigen::VectorXcd FirstOrderSolution::total_weights(const Eigen::MatrixXcd& rao, int heading) const {
+  if (heading < 0 || heading >= static_cast<int>(headings_.size()))
+    throw Error("total_weights: heading index " + std::to_string(heading) + " outside the solution's " +
+                std::to_string(headings_.size()) + " headings");
+  if (rao.rows() != radiation_count() || rao.cols() != static_cast<Eigen::Index>(headings_.size()))
+    throw Error("total_weights: the RAO matrix is " + std::to_string(rao.rows()) + " x " + std::to_string(rao.cols()) +
+                ", the solution needs " + std::to_string(radiation_count()) + " x " + std::to_string(headings_.size()) +
+                " (zero rows for fixed bodies, not none)");
   Eigen::VectorXcd w = Eigen::VectorXcd::Zero(problem_count());
   const std::complex<double> i_omega(0.0, omega_);
   for (int j = 0; j < radiation_count(); ++j) w[j] = i_omega * rao(j, heading);

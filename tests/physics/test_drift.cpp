@@ -117,11 +117,40 @@ TEST(Drift, FloatingHemisphereMethodsAgree) {
   EXPECT_LT(max_difference(sweep, "middle_field", "far_field", 0), 0.03);
 }
 
+// A smooth slender hull of the Wigley hull's proportions (half-ellipsoid,
+// L/B = 10, B/T = 1.6) in bow-quartering seas (150 deg), fixed and freely
+// floating (rolling, pitching and yawing): near vs far and far vs middle for
+// Fx, Fy and Mz within 5% of each dof's peak over the sweep. Measured on 2900
+// panels: near vs far <= 4.2% (Mz, floating; 2.6% Fy fixed), middle vs far
+// <= 4.6% (Mz, fixed); near vs far about halves from 720 to 2880 panels: the
+// sharp-edge trouble of the Wigley hull below is absent. ~40 s.
+TEST(Drift, SmoothSlenderHullObliqueSeas) {
+  const double L = 2.5, B = 0.25, T = 0.15625, rho = 1000.0;
+  const Mesh mesh = generate("ellipsoid", {{"length", L}, {"beam", B}, {"draft", T}, {"panels", 2900LL}});
+  const Hydrostatics h0 = compute_hydrostatics(mesh, MassProperties{}, rho, 9.81, Vec3::Zero());
+  MassProperties m;
+  m.mass = rho * h0.volume;
+  m.cog = Vec3(h0.cob.x(), 0.0, h0.cob.z() + 0.01);  // GM > 0
+  m.inertia = m.mass * Vec3(std::pow(0.35 * B, 2), std::pow(0.25 * L, 2), std::pow(0.25 * L, 2)).asDiagonal();
+  const std::vector<double> omegas = {std::sqrt(2 * std::numbers::pi * 9.81 / (0.6 * L)),
+                                      std::sqrt(2 * std::numbers::pi * 9.81 / (1.0 * L))};
+  for (bool fixed : {true, false}) {
+    const auto sweep = solve_drift(Case{mesh, fixed, m}, omegas, 150.0);
+    for (int dof : {0, 1, 5}) {
+      print(fixed ? "fixed half-ellipsoid 150 deg" : "floating half-ellipsoid 150 deg", sweep, omegas, dof);
+      EXPECT_LT(max_difference(sweep, "near_field", "far_field", dof), 0.05) << "fixed " << fixed << " dof " << dof;
+      EXPECT_LT(max_difference(sweep, "middle_field", "far_field", dof), 0.05) << "fixed " << fixed << " dof " << dof;
+    }
+  }
+}
+
 // Wigley hull (L/B = 10, B/T = 1.6), freely floating, head (180 deg) and bow-quartering
 // (150 deg) seas: Fx near vs far within 5% in head seas; Fx, Fy and Mz far vs
-// middle within 5% in both. Open (issue 4): in oblique seas near_field's Fx
-// (12%), Fy and Mz disagree with the two momentum methods, which agree with
-// each other; the same shows for a fixed barge, so it is not the motions.
+// middle within 5% in both. Not asserted: near_field in oblique seas, where
+// its Fx is 12% off and its Mz far off: the flow crossing the sharp stems
+// (entrance angle 23 deg) makes the velocity-squared integrand nearly
+// non-integrable there (near_field.cpp, "sharp edges"); the smooth hull above
+// and a fixed barge's Fx, Fy show the same split between edge and no edge.
 TEST(Drift, WigleyHullHeadAndObliqueSeas) {
   const double L = 2.5, B = 0.25, T = 0.15625, rho = 1000.0;
   const Mesh mesh = generate("wigley", {{"length", L}, {"beam", B}, {"draft", T}, {"panels", 1500LL}});

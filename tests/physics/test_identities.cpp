@@ -168,3 +168,20 @@ TEST(Identities, HeaveExcitationTendsToHydrostaticInLongWaves) {
   EXPECT_NEAR(std::abs(sol.excitation()(2, 0)), 1000.0 * 9.81 * waterplane, 0.005 * 1000.0 * 9.81 * waterplane);
   EXPECT_LT(std::abs(std::arg(sol.excitation()(2, 0))), 0.01);  // in phase with the elevation at the origin
 }
+
+// Misuse of the post-processing API is an error naming the shapes, not a crash:
+// a fixed body still has its 6 (zero) RAO rows.
+TEST(FirstOrderApi, TotalWeightsCheckTheRaoShape) {
+  const FirstOrderSolver solver({body("hemi", generate("hemisphere", {{"panels", 100LL}}))}, water(), deep_water());
+  const auto sol = solver.solve(2.0, {0.0, 0.5});
+  EXPECT_NO_THROW(sol.total_weights(Eigen::MatrixXcd::Zero(6, 2), 1));
+  for (const auto& bad : {Eigen::MatrixXcd(Eigen::MatrixXcd::Zero(0, 2)), Eigen::MatrixXcd(Eigen::MatrixXcd::Zero(6, 1))}) {
+    try {
+      sol.total_weights(bad, 0);
+      ADD_FAILURE() << "accepted a " << bad.rows() << " x " << bad.cols() << " RAO";
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("needs 6 x 2"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_THROW(sol.total_weights(Eigen::MatrixXcd::Zero(6, 2), 2), Error);
+}

@@ -56,16 +56,22 @@
 // equals the inertia force only without external (mooring) forces: with
 // external stiffness or damping terms IV and V miss alpha x F_ext, which the
 // drift input does not carry.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
+#include <map>
 #include <mutex>
+#include <numbers>
 #include <string>
 #include <vector>
+
+#include <fmt/format.h>
 
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/error.hpp"
 #include "hydra/plugin/plugin.hpp"
+#include "hydra/util/log.hpp"
 
 namespace {
 
@@ -149,6 +155,83 @@ std::vector<Vec3> midpoints(const hydra::BemGeometry& g) {
   std::vector<Vec3> m;
   for (const auto& s : g.waterline) m.push_back(0.5 * (s.start + s.end));
   return m;
+}
+
+// ----------------------------------------------------------- sharp edges
+// At a convex edge where two hull faces meet with exterior (fluid) angle
+// alpha > pi the potential behaves as a0 + a1 r^nu cos(nu theta), nu = pi /
+// alpha (Williams 1952), so the velocity across the edge grows like
+// r^(nu - 1) and the velocity-squared integrand like r^(2 nu - 2): r^(-2/3) at
+// a box edge, r^(-0.93) at the Wigley hull's stem (entrance angle 23 deg). The
+// centroid rule on the panels along such an edge then errs like h^(2 nu - 1)
+// (h^0.07 at the Wigley stem): refining the mesh barely helps, and in oblique
+// seas, where the flow crosses the edge, Fx, Fy and Mz come out wrong (a
+// smooth slender hull of the same proportions shows nothing of it; test
+// NearField.SmoothSlenderHullObliqueSeasMatchesFarField). Local power-law
+// corrections of the edge panels were tried: they fix a box (Fx, Fy within
+// 0.5-3% of far_field) but over-correct the thin stem (Fx 25% the other way),
+// because how a constant-strength panel represents the singular flow is not
+// known to the needed accuracy. So the plugin reports such edges rather than
+// patching them: far_field and middle_field have no such term.
+struct SharpEdges {
+  int count = 0;              // panel edges on sharp convex lines
+  double sharpest_deg = 0.0;  // largest angle between the normals of two neighbours
+};
+
+// Normals further apart than this mark a sharp edge (box 90 deg, Wigley keel 64
+// deg at midship, its stem 157 deg); a faceted smooth surface turns less from
+// panel to panel (37 deg round the keel of a 300-panel half-ellipsoid of
+// B/T = 1.6, and falling with the panel size).
+constexpr double kSharpEdgeDeg = 45.0;
+
+// The sharp convex edges of each body: panel edges shared by two panels of one
+// body (vertices matched to 1e-9 of the coordinates' size) whose normals turn
+// by more than kSharpEdgeDeg, the second panel bending away from the fluid.
+std::vector<SharpEdges> sharp_edges(const hydra::BemGeometry& g) {
+  double scale = 1.0;
+  for (const auto& p : g.panels) scale = std::max(scale, p.centroid.cwiseAbs().maxCoeff());
+  const double quantum = 1e-9 * scale;
+  using Key = std::array<long long, 3>;
+  auto key = [&](const Vec3& v) {
+    return Key{std::llround(v.x() / quantum), std::llround(v.y() / quantum), std::llround(v.z() / quantum)};
+  };
+  std::map<std::pair<Key, Key>, std::vector<int>> panels_of_edge;
+  for (std::size_t p = 0; p < g.panels.size(); ++p) {
+    const auto& panel = g.panels[p];
+    for (int v = 0; v < panel.vertex_count; ++v) {
+      Key a = key(panel.vertices[v]), b = key(panel.vertices[(v + 1) % panel.vertex_count]);
+      if (a == b) continue;
+      if (b < a) std::swap(a, b);
+      panels_of_edge[{a, b}].push_back(static_cast<int>(p));
+    }
+  }
+  std::vector<SharpEdges> out(static_cast<std::size_t>(g.body_count()));
+  for (const auto& [edge, panels] : panels_of_edge) {
+    if (panels.size() != 2) continue;  // a free (waterline) edge, or not manifold
+    const auto &pi = g.panels[panels[0]], &pj = g.panels[panels[1]];
+    const int body = g.body_of_panel[panels[0]];
+    if (body != g.body_of_panel[panels[1]]) continue;
+    const double turn = std::acos(std::clamp(pi.normal.dot(pj.normal), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    const bool convex = (pj.centroid - pi.centroid).dot(pi.normal) < 0.0;
+    if (!convex || turn <= kSharpEdgeDeg) continue;
+    auto& e = out[static_cast<std::size_t>(body)];
+    ++e.count;
+    e.sharpest_deg = std::max(e.sharpest_deg, turn);
+  }
+  return out;
+}
+
+void warn_about_sharp_edges(const hydra::BemGeometry& g) {
+  const auto edges = sharp_edges(g);
+  for (int b = 0; b < g.body_count(); ++b) {
+    const auto& e = edges[static_cast<std::size_t>(b)];
+    if (e.count == 0) continue;
+    hydra::log::warning(fmt::format(
+        "near_field: body '{}' has {} panel edges on sharp convex edges (neighbouring normals up to {:.0f} deg "
+        "apart); the velocity-squared term converges very slowly there, so its Fx, Fy, Mz may be off by 10% or "
+        "more in oblique seas: compare with far_field or middle_field (docs/drift.md)",
+        g.body_names[static_cast<std::size_t>(b)], e.count, e.sharpest_deg));
+  }
 }
 
 // Everything one body's terms need at one heading.
@@ -272,6 +355,7 @@ class NearField final : public hydra::DriftMethod {
     if (s.limiting_frequency()) return zero_drift(s.body_count());
     const auto flow = disturbance(s);
     const auto& g = s.geometry();
+    warn_once_about_sharp_edges(g);
     const hydra::FlowValues total = s.total_flow(flow->panels, centroids(g), input.rao, heading);
     const hydra::FlowValues total_wl = s.total_flow(flow->waterline, midpoints(g), input.rao, heading);
     std::vector<hydra::DriftValue> out;
@@ -323,6 +407,14 @@ class NearField final : public hydra::DriftMethod {
     return cache_;
   }
 
+  // Once per geometry, not per frequency and heading.
+  void warn_once_about_sharp_edges(const hydra::BemGeometry& g) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (warned_geometry_ == &g) return;
+    warned_geometry_ = &g;
+    warn_about_sharp_edges(g);
+  }
+
   struct Key {
     const void* solution = nullptr;
     double omega = 0.0;
@@ -332,6 +424,7 @@ class NearField final : public hydra::DriftMethod {
   };
   bool flare_;
   mutable std::mutex mutex_;
+  mutable const hydra::BemGeometry* warned_geometry_ = nullptr;
   mutable std::shared_ptr<const DisturbanceFlow> cache_;
   mutable Key key_;
 };

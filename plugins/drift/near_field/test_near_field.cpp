@@ -10,6 +10,7 @@
 #include "hydra/bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
+#include "hydra/util/log.hpp"
 
 using namespace hydra;
 using namespace hydra::test;
@@ -390,4 +391,54 @@ TEST(NearField, ReferencePointOnlyShiftsTheMeanPosition) {
   EXPECT_NEAR(t1.at({"total", 2}) - t2.at({"total", 2}), fz_shift, 1e-8 * fz);
   std::printf("  moment about O: shift My %.2f N m/m^2, predicted d x F0 %.2f\n", moment_shift.y(), predicted.y());
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(moment_shift[c], predicted[c], 1e-8 * fz) << "moment " << c;
+}
+
+// 9. Sharp convex edges (where the velocity-squared term converges very
+// slowly) are reported once per geometry, naming the body; smooth hulls and
+// the concave-free hemisphere are not. The barge's 8 edge lines (4 at the
+// bottom, 4 vertical corners) are reported, its free waterline edges are not.
+TEST(NearField, WarnsOnceAboutSharpEdges) {
+  std::vector<std::string> warnings;
+  const auto previous = log::set_sink([&](log::Level level, const std::string& m) {
+    if (level == log::Level::warning) warnings.push_back(m);
+  });
+  const Mesh barge = generate("barge", {{"length", 2.0}, {"beam", 1.0}, {"draft", 0.5}, {"panels", 200LL}});
+  const FirstOrderSolver sharp({body("pontoon", barge)}, water(), deep_water(), SolverOptions{true});
+  const auto method = near_field();
+  for (double omega : {2.0, 3.0}) {
+    const auto sol = sharp.solve(omega, {0.0});
+    const Eigen::MatrixXcd rao = Eigen::MatrixXcd::Zero(sol.radiation_count(), 1);
+    const std::vector<MassProperties> mass(1);
+    const std::vector<Hydrostatics> statics(1);
+    method->compute(DriftInput{sol, rao, mass, statics}, 0);
+  }
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("'pontoon'"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[0].find("90 deg"), std::string::npos) << warnings[0];
+  // Every panel edge on the 8 lines: count them from the generator's grid.
+  std::size_t edge_count = 0;
+  for (const auto& p : barge.panels())
+    for (int k = 0; k < p.vertex_count; ++k) {
+      const Vec3 &a = p.vertices[k], &b = p.vertices[(k + 1) % p.vertex_count];
+      const bool bottom_edge = a.z() == -0.5 && b.z() == -0.5 && (std::abs(a.x()) == 1.0 && std::abs(b.x()) == 1.0 ||
+                                                                 std::abs(a.y()) == 0.5 && std::abs(b.y()) == 0.5);
+      const bool corner = std::abs(a.x()) == 1.0 && std::abs(b.x()) == 1.0 && std::abs(a.y()) == 0.5 &&
+                          std::abs(b.y()) == 0.5 && a.x() == b.x() && a.y() == b.y();
+      if (bottom_edge || corner) ++edge_count;
+    }
+  EXPECT_NE(warnings[0].find(" " + std::to_string(edge_count / 2) + " panel edges"), std::string::npos)
+      << warnings[0] << " (expected " << edge_count / 2 << ")";
+
+  warnings.clear();
+  for (const char* smooth : {"hemisphere", "ellipsoid"}) {
+    const FirstOrderSolver solver({body(smooth, generate(smooth, {{"panels", 300LL}}))}, water(), deep_water(),
+                                  SolverOptions{true});
+    const auto sol = solver.solve(2.0, {0.0});
+    const Eigen::MatrixXcd rao = Eigen::MatrixXcd::Zero(sol.radiation_count(), 1);
+    const std::vector<MassProperties> mass(1);
+    const std::vector<Hydrostatics> statics(1);
+    near_field()->compute(DriftInput{sol, rao, mass, statics}, 0);
+  }
+  EXPECT_TRUE(warnings.empty()) << warnings.front();
+  log::set_sink(previous);
 }

@@ -465,6 +465,48 @@ Quads wigley(const ParamSet& p) {
   return out;
 }
 
+// Half-ellipsoid x^2/a^2 + y^2/b^2 + z^2/c^2 = 1, z <= 0: a smooth hull without
+// sharp edges or stems (a, b, c = length/2, beam/2, draft), parametrised as
+// (a cos u, b sin u cos t, -c sin u sin t), u in [0, pi] along the length (its
+// uniform steps crowd the panels towards the rounded ends), t in [0, pi] round
+// the half-section; fans of slender triangles at the ends u = 0, pi.
+Quads ellipsoid(const ParamSet& p) {
+  const std::string g = "ellipsoid";
+  const double length = positive_length(p, g, "length"), beam = positive_length(p, g, "beam");
+  const double draft = positive_length(p, g, "draft");
+  const double cx = coordinate(p, g, "centre_x"), cy = coordinate(p, g, "centre_y");
+  const long long target = panel_target(p, g);
+  const double a = 0.5 * length, b = 0.5 * beam, c = draft;
+  // Half the perimeter of the midship section (Ramanujan's approximation).
+  const double girth = 0.5 * kPi * (3 * (b + c) - std::sqrt((3 * b + c) * (b + 3 * c)));
+  int best_nu = 2, best_nt = 2;
+  double best_score = std::numeric_limits<double>::infinity();
+  for (long long nt = 2; 2 * nt <= target; ++nt)
+    for (long long nu : {std::max(2LL, target / nt), target / nt + 1}) {
+      const double score = layout_score(nu * nt, target, (kPi * a / double(nu)) / (girth / double(nt)));
+      if (score < best_score) best_score = score, best_nu = int(nu), best_nt = int(nt);
+    }
+  auto vertex = [&](int i, int k) {
+    if (i == 0 || i == best_nu) return Vec3(cx + (i == 0 ? a : -a), cy, 0.0);  // the ends, exactly
+    const double u = kPi * i / best_nu, t = kPi * k / best_nt;
+    const double y = k == 0 ? b * std::sin(u) : k == best_nt ? -b * std::sin(u) : b * std::sin(u) * std::cos(t);
+    const double z = (k == 0 || k == best_nt) ? 0.0 : -c * std::sin(u) * std::sin(t);
+    return Vec3(cx + a * std::cos(u), cy + y, z);
+  };
+  Quads out;
+  for (int i = 0; i < best_nu; ++i)
+    for (int k = 0; k < best_nt; ++k) {
+      // (i, k), (i, k+1), (i+1, k+1), (i+1, k) is anticlockwise seen from outside.
+      if (i == 0)
+        out.push_back({vertex(0, k), vertex(1, k + 1), vertex(1, k), vertex(1, k)});
+      else if (i == best_nu - 1)
+        out.push_back({vertex(i, k), vertex(i, k + 1), vertex(best_nu, k), vertex(best_nu, k)});
+      else
+        out.push_back({vertex(i, k), vertex(i, k + 1), vertex(i + 1, k + 1), vertex(i + 1, k)});
+    }
+  return out;
+}
+
 // --------------------------------------------------------------- the plugin
 
 struct Generator {
@@ -510,6 +552,14 @@ const std::vector<Generator>& generators() {
          coordinate_param("centre_x", "x of midship"),
          coordinate_param("centre_y", "y of the centre plane")}},
        wigley},
+      {{"ellipsoid",
+        "half-ellipsoid (x/a)^2 + (y/b)^2 + (z/c)^2 = 1, z <= 0, a = L/2, b = B/2, c = T: a smooth hull without edges",
+        {length_param("length", 2.5, "length L along x (> 0)"),
+         length_param("beam", 0.25, "beam B along y (> 0)"),
+         length_param("draft", 0.15625, "draft T (> 0)"), panels_param(),
+         coordinate_param("centre_x", "x of the centre"),
+         coordinate_param("centre_y", "y of the centre")}},
+       ellipsoid},
   };
   return list;
 }
@@ -542,7 +592,7 @@ PluginDescriptor describe() {
   d.name = "primitives";
   d.kind = PluginKind::io;
   d.version = "1.0.0";
-  d.summary = "mesh generators: hemisphere, sphere, cylinder, barge, Wigley hull";
+  d.summary = "mesh generators: hemisphere, sphere, cylinder, barge, Wigley hull, half-ellipsoid";
   for (const auto& g : generators()) d.generators.push_back(g.spec);
   return d;
 }

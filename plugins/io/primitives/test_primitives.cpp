@@ -141,7 +141,9 @@ TEST_P(primitivesEveryGenerator, DefaultMeshIsValid) {
   const Mesh mesh = generate(GetParam());
   expect_valid(mesh, 1024);
   EXPECT_EQ(mesh.source(), "generator " + GetParam());
-  EXPECT_LT(worst_shape(mesh), 5.0);
+  // The ellipsoid's end fans (every section's panels meet at the tip) are the
+  // one place where a generator makes slender triangles.
+  EXPECT_LT(worst_shape(mesh), GetParam() == "ellipsoid" ? 10.0 : 5.0);
 }
 
 TEST_P(primitivesEveryGenerator, PanelCountFollowsRequest) {
@@ -158,6 +160,7 @@ TEST(primitivesCount, PanelCountForExtremeProportions) {
       {"cylinder", {{"radius", 10.0}, {"draft", 0.1}}},
       {"barge", {{"length", 100.0}, {"beam", 1.0}, {"draft", 1.0}}},
       {"wigley", {{"length", 1.0}, {"beam", 1.0}, {"draft", 1.0}}},
+      {"ellipsoid", {{"length", 20.0}, {"beam", 1.0}, {"draft", 0.5}}},
       {"sphere", {{"centre_z", 0.99}}},
       {"sphere", {{"centre_z", -0.99}}},
   };
@@ -171,7 +174,7 @@ TEST(primitivesCount, PanelCountForExtremeProportions) {
 }
 
 TEST_P(primitivesEveryGenerator, RejectsNonPositiveSize) {
-  const std::string size = GetParam() == "barge" || GetParam() == "wigley" ? "length" : "radius";
+  const std::string size = GetParam() == "barge" || GetParam() == "wigley" || GetParam() == "ellipsoid" ? "length" : "radius";
   for (double bad : {0.0, -1.0, std::nan("")}) {
     try {
       generate(GetParam(), {{size, bad}});
@@ -196,13 +199,13 @@ TEST_P(primitivesEveryGenerator, DescriptorDocumentsEveryParameter) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, primitivesEveryGenerator,
-                         ::testing::Values("hemisphere", "sphere", "cylinder", "barge", "wigley"));
+                         ::testing::Values("hemisphere", "sphere", "cylinder", "barge", "wigley", "ellipsoid"));
 
 TEST(primitivesPlugin, Descriptor) {
   const auto& d = registry().get("primitives", hydra::PluginKind::io).descriptor;
   EXPECT_EQ(d.version, "1.0.0");
   EXPECT_TRUE(d.params.empty());
-  EXPECT_EQ(d.generators.size(), 5u);
+  EXPECT_EQ(d.generators.size(), 6u);
 }
 
 TEST(primitivesPlugin, UnknownGeneratorIsAnInputError) {
@@ -271,6 +274,12 @@ TEST(primitivesVolume, CylinderConverges) {
 TEST(primitivesVolume, WigleyConverges) {
   const double L = 2.5, B = 0.25, T = 0.15625;
   const auto errors = volume_errors("wigley", {}, 4.0 / 9.0 * L * B * T, kDoublings);
+  expect_second_order(errors);
+}
+
+TEST(primitivesVolume, EllipsoidConverges) {
+  const double L = 2.5, B = 0.25, T = 0.15625;  // half-ellipsoid: (2/3) pi (L/2) (B/2) T
+  const auto errors = volume_errors("ellipsoid", {}, 2.0 / 3.0 * kPi * (L / 2) * (B / 2) * T, kDoublings);
   expect_second_order(errors);
 }
 
@@ -399,3 +408,20 @@ TEST(primitivesGeometry, Wigley) {
 }
 
 }  // namespace
+
+TEST(primitivesGeometry, Ellipsoid) {
+  const double L = 4.0, B = 1.0, T = 0.5, a = L / 2, b = B / 2;
+  const Mesh mesh = generate("ellipsoid", {{"length", L}, {"beam", B}, {"draft", T}, {"panels", 2000LL}});
+  for (const auto& p : mesh.panels())
+    for (int k = 0; k < p.vertex_count; ++k) {
+      const Vec3& v = p.vertices[k];
+      EXPECT_NEAR(std::pow(v.x() / a, 2) + std::pow(v.y() / b, 2) + std::pow(v.z() / T, 2), 1.0, 1e-12);
+      EXPECT_LE(v.z(), 0.0);
+    }
+  // Waterline: the ellipse of semi-axes a, b (Ramanujan's perimeter, 1e-6 here),
+  // inscribed polygon: O(h^2) short.
+  const double h = (a - b) * (a - b) / ((a + b) * (a + b));
+  const double perimeter = kPi * (a + b) * (1 + 3 * h / (10 + std::sqrt(4 - 3 * h)));
+  EXPECT_NEAR(waterline_length(mesh), perimeter, 2e-3 * perimeter);
+  EXPECT_LT(waterline_length(mesh), perimeter);
+}
