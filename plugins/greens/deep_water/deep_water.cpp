@@ -19,6 +19,7 @@
 #include <numbers>
 #include <vector>
 
+#include "hydra/bem/panel_quadrature.hpp"
 #include "hydra/bem/rankine.hpp"
 #include "hydra/error.hpp"
 #include "hydra/greens/green_function.hpp"
@@ -30,57 +31,7 @@ using hydra::PanelInfluence;
 using hydra::Vec3;
 using Cd = std::complex<double>;
 
-struct QuadraturePoint {
-  Vec3 x;
-  double weight;
-};
-
-// Gauss-Legendre nodes and weights on [-1, 1].
-constexpr std::array<double, 2> kGauss2x = {-0.5773502691896257, 0.5773502691896257};
-constexpr std::array<double, 2> kGauss2w = {1.0, 1.0};
-constexpr std::array<double, 4> kGauss4x = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
-                                            0.8611363115940526};
-constexpr std::array<double, 4> kGauss4w = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
-                                            0.3478548451374538};
-
-// Tensor Gauss rule on the bilinear map of a quadrilateral; weights carry the
-// Jacobian so they sum to the panel area.
-template <std::size_t N>
-std::vector<QuadraturePoint> quad_rule(const hydra::Panel& p, const std::array<double, N>& xs,
-                                       const std::array<double, N>& ws) {
-  std::vector<QuadraturePoint> q;
-  const auto& v = p.vertices;
-  for (std::size_t a = 0; a < N; ++a)
-    for (std::size_t b = 0; b < N; ++b) {
-      const double s = xs[a], t = xs[b];
-      const Vec3 x = 0.25 * ((1 - s) * (1 - t) * v[0] + (1 + s) * (1 - t) * v[1] + (1 + s) * (1 + t) * v[2] +
-                             (1 - s) * (1 + t) * v[3]);
-      const Vec3 ds = 0.25 * ((1 - t) * (v[1] - v[0]) + (1 + t) * (v[2] - v[3]));
-      const Vec3 dt = 0.25 * ((1 - s) * (v[3] - v[0]) + (1 + s) * (v[2] - v[1]));
-      q.push_back({x, ws[a] * ws[b] * ds.cross(dt).norm()});
-    }
-  return q;
-}
-
-// Symmetric triangle rules (Strang & Fix 1973): 3 points (degree 2), 6 points (degree 4).
-std::vector<QuadraturePoint> triangle_rule(const hydra::Panel& p, bool fine) {
-  const auto& v = p.vertices;
-  std::vector<QuadraturePoint> q;
-  auto add = [&](double l0, double l1, double w) {
-    q.push_back({l0 * v[0] + l1 * v[1] + (1 - l0 - l1) * v[2], w * p.area});
-  };
-  if (!fine) {
-    add(2.0 / 3, 1.0 / 6, 1.0 / 3);
-    add(1.0 / 6, 2.0 / 3, 1.0 / 3);
-    add(1.0 / 6, 1.0 / 6, 1.0 / 3);
-    return q;
-  }
-  const double a = 0.445948490915965, wa = 0.223381589678011;
-  const double b = 0.091576213509771, wb = 0.109951743655322;
-  add(a, a, wa), add(1 - 2 * a, a, wa), add(a, 1 - 2 * a, wa);
-  add(b, b, wb), add(1 - 2 * b, b, wb), add(b, 1 - 2 * b, wb);
-  return q;
-}
+using hydra::bem::QuadraturePoint;
 
 struct PanelData {
   hydra::bem::PanelGeometry geometry, image;  // the panel and its mirror in z = 0
@@ -117,8 +68,8 @@ class DeepWater final : public hydra::GreenFunction {
       d.centroid = p.centroid;
       d.normal = p.normal;
       d.diameter = d.geometry.diameter;
-      d.medium = p.vertex_count == 4 ? quad_rule(p, kGauss2x, kGauss2w) : triangle_rule(p, false);
-      d.fine = p.vertex_count == 4 ? quad_rule(p, kGauss4x, kGauss4w) : triangle_rule(p, true);
+      d.medium = hydra::bem::panel_rule(p, hydra::bem::QuadratureLevel::medium);
+      d.fine = hydra::bem::panel_rule(p, hydra::bem::QuadratureLevel::fine);
       data_.push_back(std::move(d));
     }
   }
