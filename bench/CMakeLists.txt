@@ -5,3 +5,6 @@ add_executable(bench_first_order bench_first_order.cpp)
 target_link_libraries(bench_first_order PRIVATE hydra::core OpenMP::OpenMP_CXX BLAS::BLAS)
 target_compile_definitions(bench_first_order PRIVATE HYDRA_PLUGIN_DIR="${HYDRA_BIN_DIR}")
 add_dependencies(bench_first_order ${hydra_plugins})
+
+add_executable(bench_deep_water_wave_term bench_deep_water_wave_term.cpp)
+target_link_libraries(bench_deep_water_wave_term PRIVATE hydra::core)

@@ -20,6 +20,12 @@ target_compile_definitions(test_core PRIVATE ${hydra_test_definitions})
 add_dependencies(test_core ${hydra_plugins} hydra_test_plugins)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The deep-water wave-term kernel against an independent PV quadrature (Boost.Math).
+add_executable(test_deep_water_wave_term unit/greens/test_deep_water_wave_term.cpp)
+target_include_directories(test_deep_water_wave_term PRIVATE ${PROJECT_SOURCE_DIR}/core/src/greens)
+target_link_libraries(test_deep_water_wave_term PRIVATE hydra::core Boost::headers GTest::gtest_main)
+gtest_discover_tests(test_deep_water_wave_term DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+
 add_executable(test_cli cli/test_cli.cpp)
 target_link_libraries(test_cli PRIVATE hydra::core GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE ${hydra_test_definitions})

@@ -23,7 +23,7 @@
 #include "hydra/bem/rankine.hpp"
 #include "hydra/error.hpp"
 #include "hydra/greens/green_function.hpp"
-#include "wave_term.hpp"
+#include "hydra/greens/deep_water_wave_term.hpp"
 
 namespace {
 

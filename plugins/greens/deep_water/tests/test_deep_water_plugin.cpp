@@ -9,7 +9,7 @@
 
 #include "hydra/greens/green_function.hpp"
 #include "hydra/plugin/registry.hpp"
-#include "wave_term.hpp"
+#include "hydra/greens/deep_water_wave_term.hpp"
 
 using hydra::Vec3;
 

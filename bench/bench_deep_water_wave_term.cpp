@@ -1,8 +1,8 @@
 // Benchmark of the deep-water wave term: 10^7 evaluations of F with its gradient for
-// several distributions of (X, Y), single thread.  Usage: bench_deep_water_green [n]
+// several distributions of (X, Y), single thread.  Usage: bench_deep_water_wave_term [n]
 // Rates are per core: evaluations divided by the CPU time of the calling thread
 // (insensitive to other load on the machine); wall-clock rates are printed alongside.
-#include "wave_term.hpp"
+#include "hydra/greens/deep_water_wave_term.hpp"
 
 #include <chrono>
 #include <ctime>

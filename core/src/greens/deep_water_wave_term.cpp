@@ -1,8 +1,8 @@
 // Deep-water free-surface Green function: fast evaluation (see wave_term.hpp for the
 // definitions and references, wave_term_tables.hpp for the domain decomposition).
-#include "wave_term.hpp"
+#include "hydra/greens/deep_water_wave_term.hpp"
 
-#include "wave_term_tables.hpp"
+#include "deep_water_wave_term_tables.hpp"
 
 #include <array>
 #include <cmath>

@@ -14,8 +14,8 @@
 // too.  The floor thus only acts where a value is 1000 times below its envelope, i.e.
 // next to a zero crossing; the test also prints the plain relative error over all
 // points with a nonzero reference.
-#include "wave_term.hpp"
-#include "wave_term_tables.hpp"
+#include "hydra/greens/deep_water_wave_term.hpp"
+#include "deep_water_wave_term_tables.hpp"
 
 #include "pv_reference.hpp"
 

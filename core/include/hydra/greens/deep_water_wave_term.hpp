@@ -19,7 +19,7 @@
 //   G - 1/r - 1/r' = 2K F(KR, -KZ) - i 2 pi K e^{KZ} J0(KR),
 //   grad: dX/dx_h = K (x - xi)_h / R,  dY/dz = -K.
 //
-// Identities used (derived in the comments of wave_term.cpp and the generator):
+// Identities used (derived in the comments of deep_water_wave_term.cpp and the generator):
 //   dF/dY + F = -1/rho                                       (u/(u-1) = 1 + 1/(u-1))
 //   F(X, 0)   = -(pi/2) [H0(X) + Y0(X)]                      (Newman 1985; H0 = Struve)
 //   F(X, Y)   = -(pi/2) e^{-Y} [H0(X) + Y0(X)] - int_0^Y e^{t-Y} (X^2+t^2)^{-1/2} dt
@@ -28,7 +28,7 @@
 //   F ~ -pi e^{-Y} Y0(X) - sum_n n! P_n(Y/rho) / rho^{n+1}   (rho -> inf; Newman 1985)
 //   F = -e^{-Y} J0(X) ln(rho + Y) + T(rho, Y/rho),  T entire  (near X = Y = 0)
 //
-// Method (see wave_term.cpp): no quadrature at run time.  The quarter plane is split
+// Method (see deep_water_wave_term.cpp): no quadrature at run time.  The quarter plane is split
 // into (i) polar patches rho < 3 where the logarithmic singularity is subtracted
 // analytically and the entire remainder T is a tensor Chebyshev series in (rho, Y/rho);
 // (ii) dyadic Cartesian boxes 3 <= rho < 32 (and the strip X < 8, Y < 48 along the
@@ -36,7 +36,7 @@
 // exactly there); (iii) elsewhere: the asymptotic expansion above, truncated near its
 // smallest term (error ~ e^{-rho}).  The gradient
 // comes from differentiating the same series analytically.  The tables were fitted
-// offline (tools/generate_wave_term_tables.cpp) to a representation independent of the
+// offline (core/tools/deep_water_wave_term/generate_deep_water_wave_term_tables.cpp) to a representation independent of the
 // PV quadrature used in the tests; this is the economised-polynomial approach of
 // Newman (1985), with our own subdomains and fits.
 //
