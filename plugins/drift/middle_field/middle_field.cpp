@@ -75,12 +75,40 @@
 // F_z = -[flux]_z - rho g dV. The moments take each part at its own arm plus
 // the shift of the body's volume below z = 0 by xi_h (its first moment
 // changes by -A_wp xi_h xi_3): the pure moment (A_wp/2) Re{xi_h conj(xi_3)} x (-rho g e_z).
-// Rotating bodies (roll, pitch or yaw RAO nonzero) would need the rotated
-// hull's volume and waterline (the body-surface terms of Chen 2007), not
-// formed here: for them only surge, sway and yaw are returned. The quadrature
-// of S_F0 needs the body's waterline to be star-shaped about the control
-// cylinder's axis (every ray from the axis crosses it once); otherwise
-// heave, roll and pitch are not returned either.
+// A ROTATING body (rotation RAO alpha about r_b, hull point at arm r = x - r_b
+// displaced by X = xi + alpha x r + H r, H r = (1/2) alpha x (alpha x r); the
+// second-order rotation (Pinkster 1980, Chen 2007); its mean keeps r_b's
+// mean position fixed, as near_field's does) changes V(t) and its
+// first moment in three ways; the fluid balance itself (the flux through S_C,
+// the weight of V) is as above. (i) At the waterline the hull at height z lies
+// s(z) = X_n + (X_3 - z) c from the mean waterline, now with X = xi + alpha x r
+// of the waterline point: eq. (3) holds as written with xi replaced by X (X_n
+// = X . n, zeta_r = eta - X_3, Pinkster's relative elevation). (ii) The body's
+// volume below z = 0 is (volume preserved by the rigid motion) the mean body
+// below the preimage of z = 0, the plane z = -f(x, y), f = X_3 + (H r)_3 at
+// z = 0 (the z-dependence of (H r)_3 is third order there); its mean volume
+// loses, besides eq. (3)'s strip (c/2)<X_3^2>, the waterplane integral
+//   dV_wp = ∫_{A_wp} <(H r)_3> dA ,   <H> r = (1/4) Re{alpha x (conj(alpha) x r)} ,   (4)
+// which the fluid gains: F_z gets -rho g dV_wp, the moments its weight at the
+// arm r of each waterplane point. (iii) The body's lab-frame first moment
+// below z = 0, ∫_{B'} (r + X + H r) dV over the preimage B' (volume V', first
+// moment m'), is m' + xi V' + alpha x m' + H m'; beyond the slab terms already
+// in (3)-(4) its mean gains
+//   dm = <xi dV_1> + <alpha x dm_1> + <H> m_0 ,                                       (5)
+//   dV_1 = -∫_{A_wp} X_3 dA ,  dm_1 = -∫_{A_wp} r X_3 dA   (first-order slab, r at z = 0),
+// m_0 = ∫_{B_0} r dV the mean submerged volume's first moment about r_b. The
+// fluid's first moment loses dm, whose weight is the pure moment
+// (-dm) x (-rho g e_z) (only dm's horizontal part has a torque). For xi alone
+// (5) is -A_wp <xi xi_3>, the translating-body moment above. Chen 2007 forms
+// the same body terms by transforming the hull pressure integral; near_field
+// reaches them through Newton's law (its terms IV, V) with the mass matrix,
+// which this fluid balance does not need: it uses only the motions. The
+// waterplane integrals are exact for these (at most quadratic) integrands by
+// the 3-point edge-midpoint rule on the triangles joining the waterline
+// segments to the control cylinder's centre (signed areas: any simple polygon).
+// The quadrature of S_F0 needs the body's waterline to be star-shaped about
+// the control cylinder's axis (every ray from the axis crosses it once);
+// otherwise heave, roll and pitch are not returned.
 //
 // Moments are about the mean (fixed) position of each body's reference point,
 // the axis of the angular momentum balance (like the far-field yaw moment).
@@ -103,6 +131,27 @@ constexpr double kPi = std::numbers::pi;
 
 // Gauss-Legendre, 2 points on [-1, 1] (exact for cubics).
 constexpr std::array<double, 2> kGauss2 = {-0.5773502691896257, 0.5773502691896257};
+
+// Complex amplitudes. The bilinear cross product: Eigen's cross() returns
+// conj(a x b) for complex scalars (see near_field.cpp).
+using CVec3 = Eigen::Vector3cd;
+CVec3 cross(const CVec3& a, const CVec3& b) {
+  return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x()};
+}
+
+// Time average (1/2) Re{a x conj(b)} of the cross product of two harmonic vectors.
+Vec3 mean_cross(const CVec3& a, const CVec3& b) { return 0.5 * cross(a, b.conjugate()).real(); }
+
+// Mean of the quadratic part of the rotation, <H> y = (1/4) Re{alpha x (conj(alpha) x y)}.
+Vec3 mean_h(const CVec3& alpha, const Vec3& y) {
+  return 0.25 * cross(alpha, cross(alpha.conjugate(), y.cast<Cd>())).real();
+}
+
+// First-order rigid motion of a body: translation of its reference point and rotation.
+struct Motion {
+  CVec3 xi = CVec3::Zero(), alpha = CVec3::Zero();
+  CVec3 displacement(const Vec3& arm) const { return xi + cross(alpha, arm.cast<Cd>()); }  // X = xi + alpha x r
+};
 
 // Quadrature points of the control surface: position, weight (area or length) and normal.
 struct SurfacePoint {
@@ -253,6 +302,46 @@ std::vector<WaterlinePoint> body_waterline(const hydra::BemGeometry& geo, int bo
   return out;
 }
 
+// Quadrature of body b's mean waterplane A_wp for eqs. (4)-(5): the triangle
+// joining each waterline segment to `centre` (on z = 0), of signed area
+// (1/2) ((mid - centre) . n) length (negative where the segment faces the
+// centre: the fan covers any simple polygon), with the 3-point edge-midpoint
+// rule (exact for quadratics, the highest degree in (4)-(5)). Points on z = 0.
+std::vector<SurfacePoint> waterplane(const hydra::BemGeometry& geo, int body, const Vec3& centre) {
+  std::vector<SurfacePoint> out;
+  for (const auto& seg : geo.waterline) {
+    if (geo.body_of_panel[seg.panel] != body) continue;
+    const Vec3 s(seg.start.x(), seg.start.y(), 0), e(seg.end.x(), seg.end.y(), 0), c(centre.x(), centre.y(), 0);
+    const double area = 0.5 * (0.5 * (s + e) - c).dot(seg.normal) * seg.length();
+    for (const Vec3& x : std::array<Vec3, 3>{0.5 * (c + s), 0.5 * (s + e), 0.5 * (e + c)}) out.push_back({x, area / 3, Vec3(0, 0, 1)});
+  }
+  return out;
+}
+
+// m_0 = ∫ (x - ref) dV over body b's mean volume below z = 0 (eq. 5), by the
+// divergence theorem over its wetted panels (n out of the body; the lid z = 0
+// adds nothing): ∫ (x - x_r) dV = ∫ z (x - x_r) n_z dS, likewise for y, and
+// ∫ (z - z_r) dV = ∫ (z^2/2 - z_r z) n_z dS; quadratic integrands, so the
+// edge-midpoint rule on each triangle of a panel's fan is exact.
+Vec3 submerged_first_moment(const hydra::BemGeometry& geo, int body, const Vec3& ref) {
+  Vec3 m = Vec3::Zero();
+  auto integrand = [&](const Vec3& x) {
+    return Vec3(x.z() * (x.x() - ref.x()), x.z() * (x.y() - ref.y()), 0.5 * x.z() * x.z() - ref.z() * x.z());
+  };
+  for (int p = 0; p < geo.panel_count(); ++p) {
+    if (geo.body_of_panel[p] != body) continue;
+    const auto& v = geo.panels[p].vertices;
+    for (int i = 1; i + 1 < geo.panels[p].vertex_count; ++i) {
+      Vec3 area = 0.5 * (v[i] - v[0]).cross(v[i + 1] - v[0]);
+      if (area.dot(geo.panels[p].normal) < 0) area = -area;  // n out of the body
+      const Vec3 mean = (integrand(0.5 * (v[0] + v[i])) + integrand(0.5 * (v[i] + v[i + 1])) +
+                         integrand(0.5 * (v[i + 1] + v[0]))) / 3;
+      m += mean * area.z();
+    }
+  }
+  return m;
+}
+
 std::string metres(double v) {
   std::ostringstream o;
   o.precision(4);
@@ -302,8 +391,7 @@ class MiddleField final : public hydra::DriftMethod {
     const auto& sol = in.solution;
     for (int b = 0; b < sol.body_count(); ++b) {
       Drift f;
-      f.vertical = !rotates(in.rao, b, heading);
-      if (!sol.limiting_frequency()) f = body_drift(in, heading, b, f.vertical);
+      if (!sol.limiting_frequency()) f = body_drift(in, heading, b);
       for (int d = 0; d < 6; ++d)
         if (f.vertical || d == 0 || d == 1 || d == 5) out.push_back({b, d, "total", f.wrench[d]});
     }
@@ -314,18 +402,15 @@ class MiddleField final : public hydra::DriftMethod {
   using Vec6 = Eigen::Matrix<double, 6, 1>;
   struct Drift {
     Vec6 wrench = Vec6::Zero();  // Fx, Fy, Fz, Mx, My, Mz about the reference point
-    bool vertical = true;        // Fz, Mx, My valid (no rotation, star-shaped waterline)
+    bool vertical = true;        // Fz, Mx, My valid (star-shaped waterline)
   };
 
-  // Whether body b rotates at this heading (eq. 3 holds for fixed and translating bodies only).
-  static bool rotates(const Eigen::MatrixXcd& rao, int b, int heading) {
-    if (rao.rows() < 6 * (b + 1)) return false;
-    return rao.block(6 * b + 3, heading, 3, 1).norm() > 0.0;
-  }
-
-  static Eigen::Vector3cd translation(const Eigen::MatrixXcd& rao, int b, int heading) {
-    if (rao.rows() < 6 * (b + 1)) return Eigen::Vector3cd::Zero();
-    return rao.block(6 * b, heading, 3, 1);
+  static Motion motion(const Eigen::MatrixXcd& rao, int b, int heading) {
+    Motion m;
+    if (rao.rows() < 6 * (b + 1)) return m;  // no RAO rows: fixed
+    m.xi = rao.block(6 * b, heading, 3, 1);
+    m.alpha = rao.block(6 * b + 3, heading, 3, 1);
+    return m;
   }
 
   // Control surface of body b at wavenumber k (see the parameter docs for the
@@ -351,34 +436,44 @@ class MiddleField final : public hydra::DriftMethod {
     return w;
   }
 
-  // Eq. (3)'s terms on the body's waterline and the body's volume below z = 0
-  // for a translating body (xi = RAO of the reference point; zero if fixed);
-  // `flow` rows from `row` on are the waterline field points.
-  static Vec6 hull_terms(const hydra::DriftInput& in, int heading, int b, const std::vector<WaterlinePoint>& wl,
-                         const hydra::FlowValues& flow, std::size_t row) {
+  // Eqs. (3)-(5): the body's waterline strips, its waterplane and the shift of
+  // its volume below z = 0 (zero for a fixed body); `flow` rows from `row` on
+  // are the waterline field points.
+  static Vec6 hull_terms(const hydra::DriftInput& in, int heading, int b, const ControlSurface& c,
+                         const std::vector<WaterlinePoint>& wl, const hydra::FlowValues& flow, std::size_t row) {
     const auto& sol = in.solution;
-    const double rho = sol.environment().rho, g = sol.environment().g, omega = sol.omega();
+    const double rho_g = sol.environment().rho * sol.environment().g, omega = sol.omega();
     const Vec3 ref = sol.geometry().reference_points[b];
-    const Eigen::Vector3cd xi = translation(in.rao, b, heading);
+    const Motion m = motion(in.rao, b, heading);
     Vec6 out = Vec6::Zero();
-    double waterplane = 0;  // A_wp = ∮ x n_x dl (divergence theorem; exact at the midpoints of a polygon)
-    for (const auto& q : wl) {
+    for (const auto& q : wl) {  // eq. (3) with X = xi + alpha x r at the waterline
       const std::size_t i = row++;
       const Cd vn = flow.velocity[0](i, 0) * q.normal.x() + flow.velocity[1](i, 0) * q.normal.y();
-      const Cd eta = Cd(0, -omega / g) * (flow.potential(i, 0) - 0.25 * q.length * vn);  // at the midpoint
-      const Cd zeta_r = eta - xi.z(), x_n = xi.x() * q.normal.x() + xi.y() * q.normal.y();
+      const Cd eta = Cd(0, -omega / sol.environment().g) * (flow.potential(i, 0) - 0.25 * q.length * vn);  // at the midpoint
+      const CVec3 X = m.displacement(q.mid - ref);
+      const Cd zeta_r = eta - X.z(), x_n = X.x() * q.normal.x() + X.y() * q.normal.y();
       const double excess = 0.25 * q.slope * std::norm(zeta_r) - 0.5 * (x_n * std::conj(eta)).real();
-      out += wrench(q.mid - ref, Vec3(0, 0, -rho * g * excess * q.length));
-      waterplane += q.mid.x() * q.normal.x() * q.length;
+      out += wrench(q.mid - ref, Vec3(0, 0, -rho_g * excess * q.length));
     }
-    // The body's volume below z = 0 moves with xi: its first moment changes by
-    // -(A_wp/2) Re{xi_h conj(xi_3)} (mean), a pure moment of the fluid's weight.
-    const Vec3 arm(0.5 * (xi.x() * std::conj(xi.z())).real(), 0.5 * (xi.y() * std::conj(xi.z())).real(), 0.0);
-    out.tail<3>() += arm.cross(Vec3(0, 0, -rho * g * waterplane));
+    if (m.xi.isZero() && m.alpha.isZero()) return out;
+    // Eq. (4): the fluid gains <(H r)_3> dA over the waterplane; eq. (5): the
+    // first-order slab dV_1, dm_1 moved by the motion.
+    Cd dV1 = 0;
+    CVec3 dm1 = CVec3::Zero();
+    for (const auto& p : waterplane(sol.geometry(), b, c.centre)) {
+      const Vec3 r = p.x - ref;
+      out += wrench(r, Vec3(0, 0, -rho_g * mean_h(m.alpha, r).z() * p.weight));
+      const Cd X3 = m.displacement(r).z();
+      dV1 -= X3 * p.weight;
+      dm1 -= r.cast<Cd>() * (X3 * p.weight);
+    }
+    const Vec3 dm = 0.5 * (m.xi * std::conj(dV1)).real() + mean_cross(m.alpha, dm1) +
+                    mean_h(m.alpha, submerged_first_moment(sol.geometry(), b, ref));
+    out.tail<3>() += (-dm).cross(Vec3(0, 0, -rho_g));  // the fluid's first moment loses dm
     return out;
   }
 
-  Drift body_drift(const hydra::DriftInput& in, int heading, int b, bool vertical) const {
+  Drift body_drift(const hydra::DriftInput& in, int heading, int b) const {
     const auto& sol = in.solution;
     const auto& geo = sol.geometry();
     const double rho = sol.environment().rho, g = sol.environment().g, omega = sol.omega();
@@ -386,11 +481,9 @@ class MiddleField final : public hydra::DriftMethod {
     const ControlSurface s = surface(sol, b, h);
     std::vector<SurfacePoint> free_surface;
     std::vector<WaterlinePoint> hull_waterline;
-    if (vertical) {
-      free_surface = build_free_surface(geo, b, s, h);
-      hull_waterline = body_waterline(geo, b, -1e-6 * s.radius);
-      vertical = !free_surface.empty();
-    }
+    free_surface = build_free_surface(geo, b, s, h);
+    const bool vertical = !free_surface.empty();
+    if (vertical) hull_waterline = body_waterline(geo, b, -1e-6 * s.radius);
     std::vector<Vec3> points;
     for (const auto* set : std::array<const std::vector<SurfacePoint>*, 3>{&s.wall_and_bottom, &s.waterline, &free_surface})
       for (const auto& q : *set) points.push_back(q.x);
@@ -417,7 +510,7 @@ class MiddleField final : public hydra::DriftMethod {
       ++row;
       f.wrench += wrench(q.x - ref, Vec3(0, 0, -rho_g_eta2 * q.weight));
     }
-    if (vertical) f.wrench += hull_terms(in, heading, b, hull_waterline, flow, row);
+    if (vertical) f.wrench += hull_terms(in, heading, b, s, hull_waterline, flow, row);
     return f;
   }
 
@@ -431,7 +524,7 @@ hydra::PluginDescriptor describe() {
   d.name = "middle_field";
   d.kind = hydra::PluginKind::drift;
   d.version = "1.0.0";
-  d.summary = "mean drift from the momentum flux through a control cylinder round each body (6 dofs unless the body rotates: then surge, sway, yaw)";
+  d.summary = "mean drift from the momentum flux through a control cylinder round each body (6 dofs; surge, sway, yaw only if a ray from the centre crosses the waterline twice)";
   d.params = {
       ParamSpec{"radius", ParamType::real, "m", 0.0, 0.0, {}, {},
                 "control cylinder radius about the body's horizontal centre; 0: 1.5 x the body's largest horizontal "

@@ -203,8 +203,8 @@ TEST(MiddleField, FreeHemisphereInLongWavesHasNoDrift) {
               std::abs(rao(2, 0)), f.at(0) / (kRho * kG * a));
   EXPECT_GT(std::abs(rao(2, 0)), 0.9);  // the body really follows the wave
   EXPECT_LT(std::abs(f.at(0)), 1e-3 * kRho * kG * a);
-  // A rotating body's heave, roll and pitch need body terms not formed here: not returned.
-  EXPECT_EQ(f.count(2) + f.count(3) + f.count(4), 0u);
+  // A rotating body gets all six dofs (eqs. 4-5 of middle_field.cpp; checked in the floating-body tests below).
+  EXPECT_EQ(f.size(), 6u);
 }
 
 // A control surface must contain its own body only.
@@ -433,5 +433,128 @@ TEST(MiddleField, TranslatingHemisphereVerticalAgreesWithNearField) {
   for (bool surge : {false, true}) {
     const double coarse = difference.at(std::make_pair(600LL, surge)), fine = difference.at(std::make_pair(1500LL, surge));
     EXPECT_LT(fine, 0.76 * coarse) << "surge " << surge;
+  }
+}
+
+namespace {
+
+// A freely floating body (no external forces): the RAO from the first-order
+// solution, the body's mass matrix and hydrostatic restoring about `reference`.
+FixedCase floating_case(const Mesh& mesh, const MassProperties& mp, const Vec3& reference, double omega,
+                        const std::vector<double>& headings) {
+  const FirstOrderSolver solver({body("free", mesh, reference)}, water(), deep_water(), SolverOptions{true});
+  FirstOrderSolution sol = solver.solve(omega, headings);
+  const Hydrostatics hs = compute_hydrostatics(mesh, mp, kRho, kG, reference);
+  BodyDynamics dyn;
+  dyn.mass = hs.mass_matrix;
+  dyn.restoring = hs.restoring;
+  Eigen::MatrixXcd rao = solve_motions(sol.omega(), {dyn}, sol.added_mass(), sol.damping(), sol.excitation());
+  return {std::move(sol), std::move(rao), {mp}, {hs}};
+}
+
+// The floating hemisphere of the brief: a = 1, m = rho (2/3) pi a^3, CoG
+// (0, 0, -0.375 a), radii of gyration 0.5093, 0.5093, 0.6325 a; reference point the CoG.
+MassProperties hemisphere_mass() {
+  MassProperties mp;
+  mp.mass = 2094.395;
+  mp.cog = Vec3(0, 0, -0.375);
+  mp.inertia = mp.mass * Vec3(0.5093 * 0.5093, 0.5093 * 0.5093, 0.6325 * 0.6325).asDiagonal();
+  return mp;
+}
+
+const FixedCase& floating_hemisphere(long long panels, double ka) {
+  static std::map<std::pair<long long, double>, std::unique_ptr<FixedCase>> cache;
+  auto& c = cache[{panels, ka}];
+  if (!c) {
+    const MassProperties mp = hemisphere_mass();
+    c = std::make_unique<FixedCase>(floating_case(generate("hemisphere", {{"radius", 1.0}, {"panels", panels}}), mp,
+                                                  mp.cog, omega_of(ka, 1.0), {0.0}));
+  }
+  return *c;
+}
+
+// Half-ellipsoid x = a cos u, y = b sin u cos t, z = -c sin u sin t (u, t in
+// [0, pi]); smooth everywhere, wall-sided at the waterline; nu x nt quads,
+// triangles at the ends u = 0, pi; vertex order for normals into the fluid.
+Mesh half_ellipsoid(double a, double b, double c, int nu, int nt) {
+  auto point = [&](int i, int j) {
+    const double u = std::numbers::pi * i / nu, t = std::numbers::pi * j / nt;
+    const double su = i == nu ? 0.0 : std::sin(u), st = j == nt ? 0.0 : std::sin(t);  // exact zeros on y = 0, z = 0
+    return Vec3(a * std::cos(u), b * su * std::cos(t), -c * su * st);
+  };
+  std::vector<std::array<Vec3, 4>> quads;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nt; ++j) {
+      std::array<Vec3, 4> q = {point(i, j), point(i, j + 1), point(i + 1, j + 1), point(i + 1, j)};
+      if (i == 0) q = {point(0, 0), point(1, j + 1), point(1, j), point(1, j)};
+      if (i == nu - 1) q = {point(nu - 1, j), point(nu - 1, j + 1), point(nu, 0), point(nu, 0)};
+      quads.push_back(q);
+    }
+  return Mesh::from_quads(quads);
+}
+
+}  // namespace
+
+namespace {
+
+void print_floating(const char* name, int panels, double k, const FixedCase& c, const Pair& p) {
+  const double s = kRho * kG;
+  std::printf("%s %d panels k %.2f |xi1| %.3f |xi3| %.3f |alpha2| %.3f: Fz %.5f (near %.5f) My %.5f (near %.5f) |Fh| %.5f\n",
+              name, panels, k, std::abs(c.rao(0, 0)), std::abs(c.rao(2, 0)), std::abs(c.rao(4, 0)), p.middle.at(2) / s,
+              p.near.at(2) / s, p.middle.at(4) / s, p.near.at(4) / s, p.horizontal() / s);
+}
+
+int panels_of(const FixedCase& c) { return c.solution.geometry().panel_count(); }
+
+}  // namespace
+
+// Freely floating hemisphere (heave, surge and pitch, reference point at the
+// CoG): Fz and My against near_field, which reaches the rotation terms by
+// Newton's law with the mass matrix (its terms IV, V) where this plugin uses
+// the fluid volume's change (eqs. 4-5) and no mass: independent routes. The
+// body terms are large here (at ka = 1, near the pitch resonance, leaving out
+// eqs. 4-5 changes Fz from 2.47 to -0.24 rho g a^2). Both methods carry the
+// O(h) error of the first-order BEM; the differences measured on 1500 panels,
+// as a fraction of the load scale S = max(|Fz|, |F_h|) (moments: of
+// max(|My|, S a); in long waves F_h and My vanish, Fz does not), are Fz 0.13,
+// 0.30, 0.83, 1.3, 1.7% and My 0.0, 0.0, 0.18, 1.3, 1.6% at ka = 0.3, 0.5, 1,
+// 1.5, 2, and (where not ~0) fall from 600 panels by 0.52-0.65, My at ka = 1
+// by 0.84 (h ratio 0.65: O(h); the long test below extrapolates them to
+// <= 0.53%). Claim: 2.5% of S on 1500 panels (ka = 0.5 is left to the long test).
+TEST(MiddleField, FloatingHemisphereVerticalAgreesWithNearField) {
+  for (double ka : {0.3, 1.0, 1.5, 2.0}) {
+    const FixedCase& c = floating_hemisphere(1500, ka);
+    const Pair p = both(c, 0);
+    print_floating("floating hemisphere", panels_of(c), ka, c, p);
+    const double force_scale = std::max(std::abs(p.near.at(2)), p.horizontal());
+    const double moment_scale = std::max(std::abs(p.near.at(4)), force_scale * 1.0);  // a = 1
+    EXPECT_NEAR(p.middle.at(2), p.near.at(2), 0.025 * force_scale) << "ka " << ka;
+    EXPECT_NEAR(p.middle.at(4), p.near.at(4), 0.025 * moment_scale) << "ka " << ka;
+  }
+}
+
+// Mesh convergence of the comparison above (slow: HYDRA_LONG_TESTS). With both
+// methods' errors O(h), the Richardson extrapolation of the difference,
+// (d2 - r d1) / (1 - r) with r = sqrt(N1/N2), is the difference of the
+// converged values: measured <= 0.53% of S (Fz), <= 0.2% (My), ka = 0.3 .. 2;
+// claim 1%.
+TEST(MiddleField, FloatingHemisphereVerticalConvergesWithNearField) {
+  if (!std::getenv("HYDRA_LONG_TESTS")) GTEST_SKIP() << "set HYDRA_LONG_TESTS to run (~30 s)";
+  for (double ka : {0.3, 0.5, 1.0, 1.5, 2.0}) {
+    const FixedCase& coarse = floating_hemisphere(600, ka);
+    const FixedCase& fine = floating_hemisphere(1500, ka);
+    const Pair p1 = both(coarse, 0), p2 = both(fine, 0);
+    print_floating("floating hemisphere", panels_of(coarse), ka, coarse, p1);
+    print_floating("floating hemisphere", panels_of(fine), ka, fine, p2);
+    const double r = std::sqrt(static_cast<double>(panels_of(coarse)) / panels_of(fine));
+    for (int dof : {2, 4}) {
+      const double d1 = p1.middle.at(dof) - p1.near.at(dof), d2 = p2.middle.at(dof) - p2.near.at(dof);
+      const double extrapolated = (d2 - r * d1) / (1 - r);
+      const double force_scale = std::max(std::abs(p2.near.at(2)), p2.horizontal());
+      const double scale = dof == 2 ? force_scale : std::max(std::abs(p2.near.at(4)), force_scale * 1.0);  // a = 1
+      std::printf("  dof %d: difference %.5f -> %.5f, extrapolated %.5f (%.2f%% of S)\n", dof, d1 / (kRho * kG),
+                  d2 / (kRho * kG), extrapolated / (kRho * kG), 100 * std::abs(extrapolated) / scale);
+      EXPECT_LT(std::abs(extrapolated), 0.01 * scale) << "ka " << ka << " dof " << dof;
+    }
   }
 }
