@@ -558,3 +558,132 @@ TEST(MiddleField, FloatingHemisphereVerticalConvergesWithNearField) {
     }
   }
 }
+
+namespace {
+
+// Freely floating slender half-ellipsoid, semi-axes 2.5 (x), 0.5, 0.5: smooth,
+// so near_field's velocity-squared term converges like the rest (no edges);
+// m = rho V, CoG (0, 0, -0.15) (GM_T = 0.15, GM_L = 4.7), inertia of a
+// uniform ellipsoid m (b^2 + c^2, a^2 + c^2, a^2 + b^2) / 5; reference point the CoG.
+constexpr double kEllA = 2.5, kEllB = 0.5, kEllC = 0.5;
+
+const FixedCase& floating_ellipsoid(int nu, int nt, double k) {
+  static std::map<std::tuple<int, int, double>, std::unique_ptr<FixedCase>> cache;
+  auto& c = cache[{nu, nt, k}];
+  if (!c) {
+    MassProperties mp;
+    mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * kEllA * kEllB * kEllC;
+    mp.cog = Vec3(0, 0, -0.15);
+    mp.inertia = mp.mass / 5 *
+                 Vec3(kEllB * kEllB + kEllC * kEllC, kEllA * kEllA + kEllC * kEllC, kEllA * kEllA + kEllB * kEllB).asDiagonal();
+    c = std::make_unique<FixedCase>(
+        floating_case(half_ellipsoid(kEllA, kEllB, kEllC, nu, nt), mp, mp.cog, std::sqrt(kG * k), {0.0}));
+  }
+  return *c;
+}
+
+}  // namespace
+
+// The half-ellipsoid in head seas, where pitch matters: at k = 1.2 (pitch
+// 0.56 rad per m of amplitude) leaving out eqs. 4-5 changes Fz by 0.046 and
+// My by 0.033 (rho g units; |Fz| = 0.06, |My| = 0.02 here). Fz and My against
+// near_field at k = 1.2, 1.8, 2.5 (kL = 6 .. 12.5) on 480 and 1280 panels.
+// The scale is the body's: S = the largest max(|Fz|, |F_h|) over the three
+// frequencies (Fz is a small difference of large parts at k = 1.2), moments
+// max(|My|, S a), a = 2.5 the half-length. Measured on 1280 panels: |dFz| =
+// 2.1, 3.9, 4.5% of S, |dMy| = 0.2, 0.3, 0.8%; both fall from 480 panels by
+// 0.51-0.58 (h ratio 0.61: O(h), the BEM error of both; the long test below
+// follows them to 2880 panels and extrapolates). Claims: on 1280 panels Fz
+// within 6% and My within 2% of the scale, and each difference falls by at
+// least 0.7 from 480 panels (the larger of the two differences: a vanishing
+// coarse difference would make the ratio meaningless).
+TEST(MiddleField, FloatingEllipsoidPitchAgreesWithNearField) {
+  const std::vector<double> ks = {1.2, 1.8, 2.5};
+  std::vector<Pair> coarse, fine;
+  double scale = 0;
+  for (double k : ks) {
+    const FixedCase& c1 = floating_ellipsoid(40, 12, k);
+    const FixedCase& c2 = floating_ellipsoid(64, 20, k);
+    coarse.push_back(both(c1, 0));
+    fine.push_back(both(c2, 0));
+    print_floating("floating ellipsoid", panels_of(c1), k, c1, coarse.back());
+    print_floating("floating ellipsoid", panels_of(c2), k, c2, fine.back());
+    scale = std::max({scale, std::abs(fine.back().near.at(2)), fine.back().horizontal()});
+  }
+  for (std::size_t i = 0; i < ks.size(); ++i)
+    for (int dof : {2, 4}) {
+      const double tolerance = dof == 2 ? 0.06 * scale : 0.02 * std::max(std::abs(fine[i].near.at(4)), scale * kEllA);
+      const double d1 = coarse[i].middle.at(dof) - coarse[i].near.at(dof), d2 = fine[i].middle.at(dof) - fine[i].near.at(dof);
+      std::printf("k %.1f dof %d: difference %.5f -> %.5f (ratio %.2f), tolerance %.5f [rho g]\n", ks[i], dof,
+                  d1 / (kRho * kG), d2 / (kRho * kG), d2 / d1, tolerance / (kRho * kG));
+      EXPECT_LT(std::abs(d2), tolerance) << "k " << ks[i] << " dof " << dof;
+      EXPECT_LT(std::abs(d2), 0.7 * std::abs(d1)) << "k " << ks[i] << " dof " << dof;
+    }
+}
+
+// Mesh convergence of the ellipsoid comparison (slow: HYDRA_LONG_TESTS):
+// 1280 and 2880 panels (h ratio 0.67). The differences keep falling like h
+// and their Richardson extrapolation (as for the hemisphere) is the
+// difference of the converged values: claim 1.5% of S for Fz (measured
+// <= 0.87%), 1% of the moment scale for My (measured <= 0.16%).
+TEST(MiddleField, FloatingEllipsoidPitchConvergesWithNearField) {
+  if (!std::getenv("HYDRA_LONG_TESTS")) GTEST_SKIP() << "set HYDRA_LONG_TESTS to run (~40 s)";
+  const std::vector<double> ks = {1.2, 1.8, 2.5};
+  std::vector<Pair> coarse, fine;
+  double scale = 0, r = 0;
+  for (double k : ks) {
+    const FixedCase& c1 = floating_ellipsoid(64, 20, k);
+    const FixedCase& c2 = floating_ellipsoid(96, 30, k);
+    coarse.push_back(both(c1, 0));
+    fine.push_back(both(c2, 0));
+    print_floating("floating ellipsoid", panels_of(c2), k, c2, fine.back());
+    scale = std::max({scale, std::abs(fine.back().near.at(2)), fine.back().horizontal()});
+    r = std::sqrt(static_cast<double>(panels_of(c1)) / panels_of(c2));
+  }
+  for (std::size_t i = 0; i < ks.size(); ++i)
+    for (int dof : {2, 4}) {
+      const double d1 = coarse[i].middle.at(dof) - coarse[i].near.at(dof), d2 = fine[i].middle.at(dof) - fine[i].near.at(dof);
+      const double extrapolated = (d2 - r * d1) / (1 - r);
+      const double s = dof == 2 ? scale : std::max(std::abs(fine[i].near.at(4)), scale * kEllA);
+      std::printf("k %.1f dof %d: difference %.5f -> %.5f, extrapolated %.5f (%.2f%% of S)\n", ks[i], dof,
+                  d1 / (kRho * kG), d2 / (kRho * kG), extrapolated / (kRho * kG), 100 * std::abs(extrapolated) / s);
+      EXPECT_LT(std::abs(extrapolated), (dof == 2 ? 0.015 : 0.01) * s) << "k " << ks[i] << " dof " << dof;
+    }
+}
+
+// Conservation of momentum between two control surfaces for rotating bodies:
+// the body terms (eqs. 3-5) do not depend on the control surface, the flux
+// and the free-surface weight between R1 and R2 balance, so two radii differ
+// by the surface quadrature error only. Floating hemisphere (1500 panels) at
+// ka = 1, 1.5, R = 2a, 3a; half-ellipsoid (1280 panels) at k = 1.2, where
+// the body terms matter most, R = 4, 6 (the default is 3.75). Bound 1% of the
+// scale S of the tests above (the hemisphere's at its own ka, the
+// ellipsoid's the largest over the frequencies, from k = 2.5); measured
+// <= 0.2%. (Relative to the ellipsoid's own |Fz| = 0.056 rho g at k = 1.2
+// the difference is 1.5%: theta-quadrature error at the ellipse's tips, where
+// r_wl(theta) turns fast; with 20 intervals per wavelength and 6.4 x 20 R
+// points round the cylinder, 512 and 768, the radii agree to 0.1% of it.)
+TEST(MiddleField, FloatingVerticalIndependentOfControlSurfaceRadius) {
+  struct Case {
+    const char* name;
+    const FixedCase* c;
+    double r1, r2, a, scale;  // scale: 0 for max(|Fz|, |F_h|) of this case
+  };
+  const auto ellipsoid_largest = totals(method()->compute(floating_ellipsoid(64, 20, 2.5).input(), 0));
+  const double ellipsoid_scale = std::max(std::abs(ellipsoid_largest.at(2)), std::hypot(ellipsoid_largest.at(0), ellipsoid_largest.at(1)));
+  const std::vector<Case> cases = {{"hemisphere ka 1", &floating_hemisphere(1500, 1.0), 2.0, 3.0, 1.0, 0.0},
+                                   {"hemisphere ka 1.5", &floating_hemisphere(1500, 1.5), 2.0, 3.0, 1.0, 0.0},
+                                   {"ellipsoid k 1.2", &floating_ellipsoid(64, 20, 1.2), 4.0, 6.0, kEllA, ellipsoid_scale}};
+  for (const auto& c : cases) {
+    const auto f1 = totals(method({{"radius", c.r1}})->compute(c.c->input(), 0));
+    const auto f2 = totals(method({{"radius", c.r2}})->compute(c.c->input(), 0));
+    const double s = c.scale > 0 ? c.scale : std::max(std::abs(f1.at(2)), std::hypot(f1.at(0), f1.at(1)));
+    const double ms = std::max(std::abs(f1.at(4)), s * c.a);
+    std::printf("%s: Fz R=%.0f %.5f R=%.0f %.5f (%.3f%% of S); My %.5f %.5f (%.3f%%)\n", c.name, c.r1,
+                f1.at(2) / (kRho * kG), c.r2, f2.at(2) / (kRho * kG), 100 * std::abs(f2.at(2) - f1.at(2)) / s,
+                f1.at(4) / (kRho * kG), f2.at(4) / (kRho * kG), 100 * std::abs(f2.at(4) - f1.at(4)) / ms);
+    EXPECT_NEAR(f2.at(2), f1.at(2), 0.01 * s) << c.name;
+    EXPECT_NEAR(f2.at(3), f1.at(3), 0.01 * ms) << c.name;
+    EXPECT_NEAR(f2.at(4), f1.at(4), 0.01 * ms) << c.name;
+  }
+}
