@@ -76,9 +76,9 @@
 // the shift of the body's volume below z = 0 by xi_h (its first moment
 // changes by -A_wp xi_h xi_3): the pure moment (A_wp/2) Re{xi_h conj(xi_3)} x (-rho g e_z).
 // A ROTATING body (rotation RAO alpha about r_b, hull point at arm r = x - r_b
-// displaced by X = xi + alpha x r + H r, H r = (1/2) alpha x (alpha x r); the
-// second-order rotation (Pinkster 1980, Chen 2007); its mean keeps r_b's
-// mean position fixed, as near_field's does) changes V(t) and its
+// displaced by X + H r, X = xi + alpha x r, with the second-order rotation
+// H r = (1/2) alpha x (alpha x r) (Pinkster 1980); its mean keeps r_b's mean
+// position fixed, as near_field's does) changes V(t) and its
 // first moment in three ways; the fluid balance itself (the flux through S_C,
 // the weight of V) is as above. (i) At the waterline the hull at height z lies
 // s(z) = X_n + (X_3 - z) c from the mean waterline, now with X = xi + alpha x r
@@ -86,8 +86,9 @@
 // = X . n, zeta_r = eta - X_3, Pinkster's relative elevation). (ii) The body's
 // volume below z = 0 is (volume preserved by the rigid motion) the mean body
 // below the preimage of z = 0, the plane z = -f(x, y), f = X_3 + (H r)_3 at
-// z = 0 (the z-dependence of (H r)_3 is third order there); its mean volume
-// loses, besides eq. (3)'s strip (c/2)<X_3^2>, the waterplane integral
+// z = 0 (the z-dependence of (H r)_3 is third order there): the slab cut
+// off is ∫_{A_wp} f dA + ∮ (c/2) f^2 dl, so its mean volume loses, besides
+// eq. (3)'s strip (c/2)<X_3^2>, the waterplane integral
 //   dV_wp = ∫_{A_wp} <(H r)_3> dA ,   <H> r = (1/4) Re{alpha x (conj(alpha) x r)} ,   (4)
 // which the fluid gains: F_z gets -rho g dV_wp, the moments its weight at the
 // arm r of each waterplane point. (iii) The body's lab-frame first moment
@@ -99,10 +100,16 @@
 // m_0 = ∫_{B_0} r dV the mean submerged volume's first moment about r_b. The
 // fluid's first moment loses dm, whose weight is the pure moment
 // (-dm) x (-rho g e_z) (only dm's horizontal part has a torque). For xi alone
-// (5) is -A_wp <xi xi_3>, the translating-body moment above. Chen 2007 forms
-// the same body terms by transforming the hull pressure integral; near_field
-// reaches them through Newton's law (its terms IV, V) with the mass matrix,
-// which this fluid balance does not need: it uses only the motions. The
+// (5) is -A_wp <xi xi_3>, the translating-body moment above. Chen 2007
+// reaches his body terms by transforming the hull pressure integral with
+// vector identities (Lee 2006 shows that route and the fluid-volume one
+// agree); (3)-(5) are derived here in our convention, not transcribed.
+// near_field reaches the rotation terms through Newton's law (its terms IV,
+// V) with the mass matrix, which this fluid balance does not need: it uses
+// only the motions, so the comparison in test_middle_field.cpp is between
+// independent routes (floating hemisphere and half-ellipsoid: Fz, My within
+// 2.5% and 6% of the load scale on 1500 and 1280 panels, the differences
+// falling like the BEM's O(h)). The
 // waterplane integrals are exact for these (at most quadratic) integrands by
 // the 3-point edge-midpoint rule on the triangles joining the waterline
 // segments to the control cylinder's centre (signed areas: any simple polygon).
