@@ -203,8 +203,8 @@ TEST(MiddleField, FreeHemisphereInLongWavesHasNoDrift) {
               std::abs(rao(2, 0)), f.at(0) / (kRho * kG * a));
   EXPECT_GT(std::abs(rao(2, 0)), 0.9);  // the body really follows the wave
   EXPECT_LT(std::abs(f.at(0)), 1e-3 * kRho * kG * a);
-  // A rotating body's heave, roll and pitch need body terms not formed here: not returned.
-  EXPECT_EQ(f.count(2) + f.count(3) + f.count(4), 0u);
+  // A rotating body gets all six dofs (eqs. 4-5 of middle_field.cpp; checked in the floating-body tests below).
+  EXPECT_EQ(f.size(), 6u);
 }
 
 // A control surface must contain its own body only.
@@ -433,5 +433,257 @@ TEST(MiddleField, TranslatingHemisphereVerticalAgreesWithNearField) {
   for (bool surge : {false, true}) {
     const double coarse = difference.at(std::make_pair(600LL, surge)), fine = difference.at(std::make_pair(1500LL, surge));
     EXPECT_LT(fine, 0.76 * coarse) << "surge " << surge;
+  }
+}
+
+namespace {
+
+// A freely floating body (no external forces): the RAO from the first-order
+// solution, the body's mass matrix and hydrostatic restoring about `reference`.
+FixedCase floating_case(const Mesh& mesh, const MassProperties& mp, const Vec3& reference, double omega,
+                        const std::vector<double>& headings) {
+  const FirstOrderSolver solver({body("free", mesh, reference)}, water(), deep_water(), SolverOptions{true});
+  FirstOrderSolution sol = solver.solve(omega, headings);
+  const Hydrostatics hs = compute_hydrostatics(mesh, mp, kRho, kG, reference);
+  BodyDynamics dyn;
+  dyn.mass = hs.mass_matrix;
+  dyn.restoring = hs.restoring;
+  Eigen::MatrixXcd rao = solve_motions(sol.omega(), {dyn}, sol.added_mass(), sol.damping(), sol.excitation());
+  return {std::move(sol), std::move(rao), {mp}, {hs}};
+}
+
+// The floating hemisphere of the brief: a = 1, m = rho (2/3) pi a^3, CoG
+// (0, 0, -0.375 a), radii of gyration 0.5093, 0.5093, 0.6325 a; reference point the CoG.
+MassProperties hemisphere_mass() {
+  MassProperties mp;
+  mp.mass = 2094.395;
+  mp.cog = Vec3(0, 0, -0.375);
+  mp.inertia = mp.mass * Vec3(0.5093 * 0.5093, 0.5093 * 0.5093, 0.6325 * 0.6325).asDiagonal();
+  return mp;
+}
+
+const FixedCase& floating_hemisphere(long long panels, double ka) {
+  static std::map<std::pair<long long, double>, std::unique_ptr<FixedCase>> cache;
+  auto& c = cache[{panels, ka}];
+  if (!c) {
+    const MassProperties mp = hemisphere_mass();
+    c = std::make_unique<FixedCase>(floating_case(generate("hemisphere", {{"radius", 1.0}, {"panels", panels}}), mp,
+                                                  mp.cog, omega_of(ka, 1.0), {0.0}));
+  }
+  return *c;
+}
+
+// Half-ellipsoid x = a cos u, y = b sin u cos t, z = -c sin u sin t (u, t in
+// [0, pi]); smooth everywhere, wall-sided at the waterline; nu x nt quads,
+// triangles at the ends u = 0, pi; vertex order for normals into the fluid.
+Mesh half_ellipsoid(double a, double b, double c, int nu, int nt) {
+  auto point = [&](int i, int j) {
+    const double u = std::numbers::pi * i / nu, t = std::numbers::pi * j / nt;
+    const double su = i == nu ? 0.0 : std::sin(u), st = j == nt ? 0.0 : std::sin(t);  // exact zeros on y = 0, z = 0
+    return Vec3(a * std::cos(u), b * su * std::cos(t), -c * su * st);
+  };
+  std::vector<std::array<Vec3, 4>> quads;
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nt; ++j) {
+      std::array<Vec3, 4> q = {point(i, j), point(i, j + 1), point(i + 1, j + 1), point(i + 1, j)};
+      if (i == 0) q = {point(0, 0), point(1, j + 1), point(1, j), point(1, j)};
+      if (i == nu - 1) q = {point(nu - 1, j), point(nu - 1, j + 1), point(nu, 0), point(nu, 0)};
+      quads.push_back(q);
+    }
+  return Mesh::from_quads(quads);
+}
+
+}  // namespace
+
+namespace {
+
+void print_floating(const char* name, int panels, double k, const FixedCase& c, const Pair& p) {
+  const double s = kRho * kG;
+  std::printf("%s %d panels k %.2f |xi1| %.3f |xi3| %.3f |alpha2| %.3f: Fz %.5f (near %.5f) My %.5f (near %.5f) |Fh| %.5f\n",
+              name, panels, k, std::abs(c.rao(0, 0)), std::abs(c.rao(2, 0)), std::abs(c.rao(4, 0)), p.middle.at(2) / s,
+              p.near.at(2) / s, p.middle.at(4) / s, p.near.at(4) / s, p.horizontal() / s);
+}
+
+int panels_of(const FixedCase& c) { return c.solution.geometry().panel_count(); }
+
+}  // namespace
+
+// Freely floating hemisphere (heave, surge and pitch, reference point at the
+// CoG): Fz and My against near_field, which reaches the rotation terms by
+// Newton's law with the mass matrix (its terms IV, V) where this plugin uses
+// the fluid volume's change (eqs. 4-5) and no mass: independent routes. The
+// body terms are large here (at ka = 1, near the pitch resonance, leaving out
+// eqs. 4-5 changes Fz from 2.47 to -0.24 rho g a^2). Both methods carry the
+// O(h) error of the first-order BEM; the differences measured on 1500 panels,
+// as a fraction of the load scale S = max(|Fz|, |F_h|) (moments: of
+// max(|My|, S a); in long waves F_h and My vanish, Fz does not), are Fz 0.13,
+// 0.30, 0.83, 1.3, 1.7% and My 0.0, 0.0, 0.18, 1.3, 1.6% at ka = 0.3, 0.5, 1,
+// 1.5, 2, and (where not ~0) fall from 600 panels by 0.52-0.65, My at ka = 1
+// by 0.84 (h ratio 0.65: O(h); the long test below extrapolates them to
+// <= 0.53%). Claim: 2.5% of S on 1500 panels (ka = 0.5 is left to the long test).
+TEST(MiddleField, FloatingHemisphereVerticalAgreesWithNearField) {
+  for (double ka : {0.3, 1.0, 1.5, 2.0}) {
+    const FixedCase& c = floating_hemisphere(1500, ka);
+    const Pair p = both(c, 0);
+    print_floating("floating hemisphere", panels_of(c), ka, c, p);
+    const double force_scale = std::max(std::abs(p.near.at(2)), p.horizontal());
+    const double moment_scale = std::max(std::abs(p.near.at(4)), force_scale * 1.0);  // a = 1
+    EXPECT_NEAR(p.middle.at(2), p.near.at(2), 0.025 * force_scale) << "ka " << ka;
+    EXPECT_NEAR(p.middle.at(4), p.near.at(4), 0.025 * moment_scale) << "ka " << ka;
+  }
+}
+
+// Mesh convergence of the comparison above (slow: HYDRA_LONG_TESTS). With both
+// methods' errors O(h), the Richardson extrapolation of the difference,
+// (d2 - r d1) / (1 - r) with r = sqrt(N1/N2), is the difference of the
+// converged values: measured <= 0.53% of S (Fz), <= 0.2% (My), ka = 0.3 .. 2;
+// claim 1%.
+TEST(MiddleField, FloatingHemisphereVerticalConvergesWithNearField) {
+  if (!std::getenv("HYDRA_LONG_TESTS")) GTEST_SKIP() << "set HYDRA_LONG_TESTS to run (~30 s)";
+  for (double ka : {0.3, 0.5, 1.0, 1.5, 2.0}) {
+    const FixedCase& coarse = floating_hemisphere(600, ka);
+    const FixedCase& fine = floating_hemisphere(1500, ka);
+    const Pair p1 = both(coarse, 0), p2 = both(fine, 0);
+    print_floating("floating hemisphere", panels_of(coarse), ka, coarse, p1);
+    print_floating("floating hemisphere", panels_of(fine), ka, fine, p2);
+    const double r = std::sqrt(static_cast<double>(panels_of(coarse)) / panels_of(fine));
+    for (int dof : {2, 4}) {
+      const double d1 = p1.middle.at(dof) - p1.near.at(dof), d2 = p2.middle.at(dof) - p2.near.at(dof);
+      const double extrapolated = (d2 - r * d1) / (1 - r);
+      const double force_scale = std::max(std::abs(p2.near.at(2)), p2.horizontal());
+      const double scale = dof == 2 ? force_scale : std::max(std::abs(p2.near.at(4)), force_scale * 1.0);  // a = 1
+      std::printf("  dof %d: difference %.5f -> %.5f, extrapolated %.5f (%.2f%% of S)\n", dof, d1 / (kRho * kG),
+                  d2 / (kRho * kG), extrapolated / (kRho * kG), 100 * std::abs(extrapolated) / scale);
+      EXPECT_LT(std::abs(extrapolated), 0.01 * scale) << "ka " << ka << " dof " << dof;
+    }
+  }
+}
+
+namespace {
+
+// Freely floating slender half-ellipsoid, semi-axes 2.5 (x), 0.5, 0.5: smooth,
+// so near_field's velocity-squared term converges like the rest (no edges);
+// m = rho V, CoG (0, 0, -0.15) (GM_T = 0.15, GM_L = 4.7), inertia of a
+// uniform ellipsoid m (b^2 + c^2, a^2 + c^2, a^2 + b^2) / 5; reference point the CoG.
+constexpr double kEllA = 2.5, kEllB = 0.5, kEllC = 0.5;
+
+const FixedCase& floating_ellipsoid(int nu, int nt, double k) {
+  static std::map<std::tuple<int, int, double>, std::unique_ptr<FixedCase>> cache;
+  auto& c = cache[{nu, nt, k}];
+  if (!c) {
+    MassProperties mp;
+    mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * kEllA * kEllB * kEllC;
+    mp.cog = Vec3(0, 0, -0.15);
+    mp.inertia = mp.mass / 5 *
+                 Vec3(kEllB * kEllB + kEllC * kEllC, kEllA * kEllA + kEllC * kEllC, kEllA * kEllA + kEllB * kEllB).asDiagonal();
+    c = std::make_unique<FixedCase>(
+        floating_case(half_ellipsoid(kEllA, kEllB, kEllC, nu, nt), mp, mp.cog, std::sqrt(kG * k), {0.0}));
+  }
+  return *c;
+}
+
+}  // namespace
+
+// The half-ellipsoid in head seas, where pitch matters: at k = 1.2 (pitch
+// 0.56 rad per m of amplitude) leaving out eqs. 4-5 changes Fz by 0.046 and
+// My by 0.033 (rho g units; |Fz| = 0.06, |My| = 0.02 here). Fz and My against
+// near_field at k = 1.2, 1.8, 2.5 (kL = 6 .. 12.5) on 480 and 1280 panels.
+// The scale is the body's: S = the largest max(|Fz|, |F_h|) over the three
+// frequencies (Fz is a small difference of large parts at k = 1.2), moments
+// max(|My|, S a), a = 2.5 the half-length. Measured on 1280 panels: |dFz| =
+// 2.1, 3.9, 4.5% of S, |dMy| = 0.2, 0.3, 0.8%; both fall from 480 panels by
+// 0.51-0.58 (h ratio 0.61: O(h), the BEM error of both; the long test below
+// follows them to 2880 panels and extrapolates). Claims: on 1280 panels Fz
+// within 6% and My within 2% of the scale, and each difference falls by at
+// least 0.7 from 480 panels (the larger of the two differences: a vanishing
+// coarse difference would make the ratio meaningless).
+TEST(MiddleField, FloatingEllipsoidPitchAgreesWithNearField) {
+  const std::vector<double> ks = {1.2, 1.8, 2.5};
+  std::vector<Pair> coarse, fine;
+  double scale = 0;
+  for (double k : ks) {
+    const FixedCase& c1 = floating_ellipsoid(40, 12, k);
+    const FixedCase& c2 = floating_ellipsoid(64, 20, k);
+    coarse.push_back(both(c1, 0));
+    fine.push_back(both(c2, 0));
+    print_floating("floating ellipsoid", panels_of(c1), k, c1, coarse.back());
+    print_floating("floating ellipsoid", panels_of(c2), k, c2, fine.back());
+    scale = std::max({scale, std::abs(fine.back().near.at(2)), fine.back().horizontal()});
+  }
+  for (std::size_t i = 0; i < ks.size(); ++i)
+    for (int dof : {2, 4}) {
+      const double tolerance = dof == 2 ? 0.06 * scale : 0.02 * std::max(std::abs(fine[i].near.at(4)), scale * kEllA);
+      const double d1 = coarse[i].middle.at(dof) - coarse[i].near.at(dof), d2 = fine[i].middle.at(dof) - fine[i].near.at(dof);
+      std::printf("k %.1f dof %d: difference %.5f -> %.5f (ratio %.2f), tolerance %.5f [rho g]\n", ks[i], dof,
+                  d1 / (kRho * kG), d2 / (kRho * kG), d2 / d1, tolerance / (kRho * kG));
+      EXPECT_LT(std::abs(d2), tolerance) << "k " << ks[i] << " dof " << dof;
+      EXPECT_LT(std::abs(d2), 0.7 * std::abs(d1)) << "k " << ks[i] << " dof " << dof;
+    }
+}
+
+// Mesh convergence of the ellipsoid comparison (slow: HYDRA_LONG_TESTS):
+// 1280 and 2880 panels (h ratio 0.67). The differences keep falling like h
+// and their Richardson extrapolation (as for the hemisphere) is the
+// difference of the converged values: claim 1.5% of S for Fz (measured
+// <= 0.87%), 1% of the moment scale for My (measured <= 0.16%).
+TEST(MiddleField, FloatingEllipsoidPitchConvergesWithNearField) {
+  if (!std::getenv("HYDRA_LONG_TESTS")) GTEST_SKIP() << "set HYDRA_LONG_TESTS to run (~40 s)";
+  const std::vector<double> ks = {1.2, 1.8, 2.5};
+  std::vector<Pair> coarse, fine;
+  double scale = 0, r = 0;
+  for (double k : ks) {
+    const FixedCase& c1 = floating_ellipsoid(64, 20, k);
+    const FixedCase& c2 = floating_ellipsoid(96, 30, k);
+    coarse.push_back(both(c1, 0));
+    fine.push_back(both(c2, 0));
+    print_floating("floating ellipsoid", panels_of(c2), k, c2, fine.back());
+    scale = std::max({scale, std::abs(fine.back().near.at(2)), fine.back().horizontal()});
+    r = std::sqrt(static_cast<double>(panels_of(c1)) / panels_of(c2));
+  }
+  for (std::size_t i = 0; i < ks.size(); ++i)
+    for (int dof : {2, 4}) {
+      const double d1 = coarse[i].middle.at(dof) - coarse[i].near.at(dof), d2 = fine[i].middle.at(dof) - fine[i].near.at(dof);
+      const double extrapolated = (d2 - r * d1) / (1 - r);
+      const double s = dof == 2 ? scale : std::max(std::abs(fine[i].near.at(4)), scale * kEllA);
+      std::printf("k %.1f dof %d: difference %.5f -> %.5f, extrapolated %.5f (%.2f%% of S)\n", ks[i], dof,
+                  d1 / (kRho * kG), d2 / (kRho * kG), extrapolated / (kRho * kG), 100 * std::abs(extrapolated) / s);
+      EXPECT_LT(std::abs(extrapolated), (dof == 2 ? 0.015 : 0.01) * s) << "k " << ks[i] << " dof " << dof;
+    }
+}
+
+// Conservation of momentum between two control surfaces for rotating bodies:
+// the body terms (eqs. 3-5) do not depend on the control surface, the flux
+// and the free-surface weight between R1 and R2 balance, so two radii differ
+// by the surface quadrature error only. Floating hemisphere (1500 panels) at
+// ka = 1, 1.5, R = 2a, 3a; half-ellipsoid (1280 panels) at k = 1.2, where
+// the body terms matter most, R = 4, 6 (the default is 3.75). Bound 1% of the
+// scale S of the tests above (the hemisphere's at its own ka, the
+// ellipsoid's the largest over the frequencies, from k = 2.5); measured
+// <= 0.2%. (Relative to the ellipsoid's own |Fz| = 0.056 rho g at k = 1.2
+// the difference is 1.5%: theta-quadrature error at the ellipse's tips, where
+// r_wl(theta) turns fast; with 20 intervals per wavelength and 6.4 x 20 R
+// points round the cylinder, 512 and 768, the radii agree to 0.1% of it.)
+TEST(MiddleField, FloatingVerticalIndependentOfControlSurfaceRadius) {
+  struct Case {
+    const char* name;
+    const FixedCase* c;
+    double r1, r2, a, scale;  // scale: 0 for max(|Fz|, |F_h|) of this case
+  };
+  const auto ellipsoid_largest = totals(method()->compute(floating_ellipsoid(64, 20, 2.5).input(), 0));
+  const double ellipsoid_scale = std::max(std::abs(ellipsoid_largest.at(2)), std::hypot(ellipsoid_largest.at(0), ellipsoid_largest.at(1)));
+  const std::vector<Case> cases = {{"hemisphere ka 1", &floating_hemisphere(1500, 1.0), 2.0, 3.0, 1.0, 0.0},
+                                   {"hemisphere ka 1.5", &floating_hemisphere(1500, 1.5), 2.0, 3.0, 1.0, 0.0},
+                                   {"ellipsoid k 1.2", &floating_ellipsoid(64, 20, 1.2), 4.0, 6.0, kEllA, ellipsoid_scale}};
+  for (const auto& c : cases) {
+    const auto f1 = totals(method({{"radius", c.r1}})->compute(c.c->input(), 0));
+    const auto f2 = totals(method({{"radius", c.r2}})->compute(c.c->input(), 0));
+    const double s = c.scale > 0 ? c.scale : std::max(std::abs(f1.at(2)), std::hypot(f1.at(0), f1.at(1)));
+    const double ms = std::max(std::abs(f1.at(4)), s * c.a);
+    std::printf("%s: Fz R=%.0f %.5f R=%.0f %.5f (%.3f%% of S); My %.5f %.5f (%.3f%%)\n", c.name, c.r1,
+                f1.at(2) / (kRho * kG), c.r2, f2.at(2) / (kRho * kG), 100 * std::abs(f2.at(2) - f1.at(2)) / s,
+                f1.at(4) / (kRho * kG), f2.at(4) / (kRho * kG), 100 * std::abs(f2.at(4) - f1.at(4)) / ms);
+    EXPECT_NEAR(f2.at(2), f1.at(2), 0.01 * s) << c.name;
+    EXPECT_NEAR(f2.at(3), f1.at(3), 0.01 * ms) << c.name;
+    EXPECT_NEAR(f2.at(4), f1.at(4), 0.01 * ms) << c.name;
   }
 }
