@@ -127,6 +127,7 @@
 #include <sstream>
 #include <vector>
 
+#include "hydra/bem/harmonic.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/error.hpp"
 
@@ -139,26 +140,10 @@ constexpr double kPi = std::numbers::pi;
 // Gauss-Legendre, 2 points on [-1, 1] (exact for cubics).
 constexpr std::array<double, 2> kGauss2 = {-0.5773502691896257, 0.5773502691896257};
 
-// Complex amplitudes. The bilinear cross product: Eigen's cross() returns
-// conj(a x b) for complex scalars (see near_field.cpp).
-using CVec3 = Eigen::Vector3cd;
-CVec3 cross(const CVec3& a, const CVec3& b) {
-  return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x()};
-}
-
-// Time average (1/2) Re{a x conj(b)} of the cross product of two harmonic vectors.
-Vec3 mean_cross(const CVec3& a, const CVec3& b) { return 0.5 * cross(a, b.conjugate()).real(); }
-
-// Mean of the quadratic part of the rotation, <H> y = (1/4) Re{alpha x (conj(alpha) x y)}.
-Vec3 mean_h(const CVec3& alpha, const Vec3& y) {
-  return 0.25 * cross(alpha, cross(alpha.conjugate(), y.cast<Cd>())).real();
-}
-
-// First-order rigid motion of a body: translation of its reference point and rotation.
-struct Motion {
-  CVec3 xi = CVec3::Zero(), alpha = CVec3::Zero();
-  CVec3 displacement(const Vec3& arm) const { return xi + cross(alpha, arm.cast<Cd>()); }  // X = xi + alpha x r
-};
+// Complex amplitudes and the rigid motion: hydra/bem/harmonic.hpp.
+using hydra::CVec3;
+using hydra::mean_cross;
+using hydra::RigidMotion;
 
 // Quadrature points of the control surface: position, weight (area or length) and normal.
 struct SurfacePoint {
@@ -412,13 +397,6 @@ class MiddleField final : public hydra::DriftMethod {
     bool vertical = true;        // Fz, Mx, My valid (star-shaped waterline)
   };
 
-  static Motion motion(const Eigen::MatrixXcd& rao, int b, int heading) {
-    Motion m;
-    if (rao.rows() < 6 * (b + 1)) return m;  // no RAO rows: fixed
-    m.xi = rao.block(6 * b, heading, 3, 1);
-    m.alpha = rao.block(6 * b + 3, heading, 3, 1);
-    return m;
-  }
 
   // Control surface of body b at wavenumber k (see the parameter docs for the
   // automatic sizes); `h` the quadrature interval.
@@ -451,7 +429,7 @@ class MiddleField final : public hydra::DriftMethod {
     const auto& sol = in.solution;
     const double rho_g = sol.environment().rho * sol.environment().g, omega = sol.omega();
     const Vec3 ref = sol.geometry().reference_points[b];
-    const Motion m = motion(in.rao, b, heading);
+    const RigidMotion m = hydra::rigid_motion(in.rao, b, heading);
     Vec6 out = Vec6::Zero();
     for (const auto& q : wl) {  // eq. (3) with X = xi + alpha x r at the waterline
       const std::size_t i = row++;
@@ -462,20 +440,20 @@ class MiddleField final : public hydra::DriftMethod {
       const double excess = 0.25 * q.slope * std::norm(zeta_r) - 0.5 * (x_n * std::conj(eta)).real();
       out += wrench(q.mid - ref, Vec3(0, 0, -rho_g * excess * q.length));
     }
-    if (m.xi.isZero() && m.alpha.isZero()) return out;
+    if (m.at_rest()) return out;
     // Eq. (4): the fluid gains <(H r)_3> dA over the waterplane; eq. (5): the
     // first-order slab dV_1, dm_1 moved by the motion.
     Cd dV1 = 0;
     CVec3 dm1 = CVec3::Zero();
     for (const auto& p : waterplane(sol.geometry(), b, c.centre)) {
       const Vec3 r = p.x - ref;
-      out += wrench(r, Vec3(0, 0, -rho_g * mean_h(m.alpha, r).z() * p.weight));
+      out += wrench(r, Vec3(0, 0, -rho_g * hydra::mean_rotation_h(m.alpha, r).z() * p.weight));
       const Cd X3 = m.displacement(r).z();
       dV1 -= X3 * p.weight;
       dm1 -= r.cast<Cd>() * (X3 * p.weight);
     }
     const Vec3 dm = 0.5 * (m.xi * std::conj(dV1)).real() + mean_cross(m.alpha, dm1) +
-                    mean_h(m.alpha, submerged_first_moment(sol.geometry(), b, ref));
+                    hydra::mean_rotation_h(m.alpha, submerged_first_moment(sol.geometry(), b, ref));
     out.tail<3>() += (-dm).cross(Vec3(0, 0, -rho_g));  // the fluid's first moment loses dm
     return out;
   }

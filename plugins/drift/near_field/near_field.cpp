@@ -50,8 +50,8 @@
 // order mean translation; its hydrostatic force -rho g A_wp <H (r' - r_b)>_3
 // (and moment) changes F_z, M_x, M_y with the reference point, while F_x, F_y
 // do not depend on it (test_near_field.cpp, test 7).
-// Complex cross products use cross() below, never Eigen's cross(), which
-// conjugates its result for complex scalars.
+// Complex cross products use hydra::complex_cross (bem/harmonic.hpp), never
+// Eigen's cross(), which conjugates its result for complex scalars.
 // Fixed bodies (zero RAO) keep only I and II. The first-order fluid force
 // equals the inertia force only without external (mooring) forces: with
 // external stiffness or damping terms IV and V miss alpha x F_ext, which the
@@ -68,6 +68,7 @@
 
 #include <fmt/format.h>
 
+#include "hydra/bem/harmonic.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/error.hpp"
 #include "hydra/plugin/plugin.hpp"
@@ -77,51 +78,24 @@ namespace {
 
 using hydra::Vec3;
 using Cd = std::complex<double>;
-using CVec3 = Eigen::Vector3cd;
+using hydra::CVec3;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
 enum Term { kWaterline, kVelocitySquared, kMotionPressureGradient, kRotationInertia, kSecondOrderRotation, kTermCount };
 const std::array<const char*, kTermCount> kTermNames = {"waterline", "velocity_squared", "motion_pressure_gradient",
                                                       "rotation_inertia", "second_order_rotation"};
 
-// The bilinear cross product a x b of complex amplitudes. Not Eigen's cross():
-// for complex scalars Eigen returns conj(a x b) (Eigen/src/Geometry/OrthoMethods.h),
-// which turned alpha x x into conj(alpha) x x and so gave the displacement of
-// a rotating body the wrong phase (terms I and III were wrong whenever the
-// rotation was not in phase with the wave) and <H> lost its conj(alpha) (term
-// V). Products of the form Re{a x conj(b)} were unaffected (real part).
-CVec3 cross(const CVec3& a, const CVec3& b) {
-  return {a.y() * b.z() - a.z() * b.y(), a.z() * b.x() - a.x() * b.z(), a.x() * b.y() - a.y() * b.x()};
-}
-
-// Time average of the cross product of two harmonic vectors a, b: (1/2) Re{a x conj(b)}.
-Vec3 mean_cross(const CVec3& a, const CVec3& b) { return 0.5 * cross(a, b.conjugate()).real(); }
-
-// Time-averaged quadratic part of the rotation, <H> y = (1/4) Re{alpha x (conj(alpha) x y)}:
-// H y = (1/2) alpha x (alpha x y) for the real instantaneous rotation alpha(t).
-Vec3 mean_h(const CVec3& alpha, const Vec3& y) {
-  return 0.25 * cross(alpha, cross(alpha.conjugate(), y.cast<Cd>())).real();
-}
+// Complex amplitudes: hydra/bem/harmonic.hpp (complex_cross, never Eigen's
+// cross(), which conjugates for complex scalars; that bug once gave a rotating
+// body's displacement the wrong phase here).
+using hydra::complex_cross;
+using hydra::mean_cross;
 
 // Force and moment (about the reference point) of a force f applied at arm x.
 Vec6 wrench(const Vec3& f, const Vec3& x) {
   Vec6 w;
   w << f, x.cross(f);
   return w;
-}
-
-struct BodyMotion {
-  CVec3 xi = CVec3::Zero();     // translation of the reference point
-  CVec3 alpha = CVec3::Zero();  // rotation
-  CVec3 displacement(const Vec3& x) const { return xi + cross(alpha, x.cast<Cd>()); }  // X at arm x
-};
-
-BodyMotion motion_of(const Eigen::MatrixXcd& rao, int body, int heading) {
-  BodyMotion m;
-  if (rao.rows() < 6 * (body + 1)) return m;  // no RAO rows: fixed
-  m.xi = rao.block(6 * body, heading, 3, 1);
-  m.alpha = rao.block(6 * body + 3, heading, 3, 1);
-  return m;
 }
 
 // Total flow (incident + diffracted + radiated by all bodies' motions) at one point.
@@ -239,7 +213,7 @@ struct BodyContext {
   const hydra::BemGeometry& geometry;
   int body;
   Vec3 ref;
-  BodyMotion motion;
+  hydra::RigidMotion motion;
   double omega, rho, g;
 };
 
@@ -324,21 +298,21 @@ Vec6 second_order_rotation_term(const BodyContext& c, const hydra::MassPropertie
     const double z = panel.centroid.z(), dS = panel.area;
     F0 += rho_g * z * n * dS;
     M0 += rho_g * z * x.cross(n) * dS;
-    const double hx3 = mean_h(a, x).z();
+    const double hx3 = hydra::mean_rotation_h(a, x).z();
     force += rho_g * hx3 * n * dS;
     moment += rho_g * hx3 * x.cross(n) * dS;
-    const Vec3 arm_normal = mean_h(a, x).cross(n) + mean_cross(c.motion.displacement(x), cross(a, n.cast<Cd>())) +
-                            x.cross(mean_h(a, n));
+    const Vec3 arm_normal = hydra::mean_rotation_h(a, x).cross(n) + mean_cross(c.motion.displacement(x), complex_cross(a, n.cast<Cd>())) +
+                            x.cross(hydra::mean_rotation_h(a, n));
     moment += rho_g * z * arm_normal * dS;
   }
-  force -= mean_h(a, F0);
+  force -= hydra::mean_rotation_h(a, F0);
   const CVec3 F0c = F0.cast<Cd>();
   const CVec3 W = Vec3(0.0, 0.0, -mass.mass * c.g).cast<Cd>();
   const CVec3 rG = (mass.cog - c.ref).cast<Cd>();
-  moment -= mean_cross(xi, cross(a, F0c)) + mean_cross(a, cross(xi, F0c));
+  moment -= mean_cross(xi, complex_cross(a, F0c)) + mean_cross(a, complex_cross(xi, F0c));
   // <alpha x ((xi + alpha x r_G) x W)> = (1/2) Re{alpha x conj((xi + alpha x r_G) x W)}
-  moment -= mean_cross(a, cross(xi + cross(a, rG), W));
-  moment -= 2.0 * mean_h(a, M0);
+  moment -= mean_cross(a, complex_cross(xi + complex_cross(a, rG), W));
+  moment -= 2.0 * hydra::mean_rotation_h(a, M0);
   Vec6 out;
   out << force, moment;
   return out;
@@ -361,7 +335,7 @@ class NearField final : public hydra::DriftMethod {
     std::vector<hydra::DriftValue> out;
     for (int b = 0; b < s.body_count(); ++b) {
       const hydra::MassProperties mass = b < static_cast<int>(input.mass.size()) ? input.mass[b] : hydra::MassProperties{};
-      const BodyContext c{g, b, g.reference_points[b], motion_of(input.rao, b, heading), s.omega(),
+      const BodyContext c{g, b, g.reference_points[b], hydra::rigid_motion(input.rao, b, heading), s.omega(),
                           s.environment().rho, s.environment().g};
       std::array<Vec6, kTermCount> terms;
       terms[kWaterline] = waterline_term(c, total_wl, flare_);
