@@ -7,7 +7,14 @@ bodies:
   - name: hemi
     mesh: {generator: hemisphere, radius: 1.0, panels: 1024}
     mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
-frequencies: {omega: {from: 0.3, to: 5.4, count: 40}}
+# Up to ka = 2.35: the first irregular frequency of the hemisphere (ka ~ 2.56,
+# omega ~ 5.0 rad/s) spoils every result there until a lid removes it (issue 6).
+frequencies: {omega: {from: 0.3, to: 4.8, count: 40}}
 headings: [0, 90]
 green: deep_water
+# Mean drift by the three independent methods; the run prints their comparison
+# (drift_comparison.csv); on this mesh surge agrees within 6% of the peak
+# (4% far vs middle), the largest differences at the pitch resonance near
+# 3.4 rad/s; heave, roll, pitch within 1% (docs/drift.md).
+drift: [near_field, far_field, middle_field]
 outputs: {directory: out/hemisphere, formats: [csv, json]}

@@ -115,6 +115,24 @@ TEST(Cli, RunTheHemisphereExampleWritesHydrostatics) {
     EXPECT_EQ(rows, expected) << file;
   }
   expect_contains(r, "[40/40] deep_water");  // progress on stderr
+  // The example runs the three drift methods and prints their comparison. On
+  // its 1024 panels, below the first irregular frequency: surge far vs middle
+  // 3.7%, far vs near 5.6% of the peak (at the pitch resonance), heave/pitch
+  // middle vs near 1%: 5% and 8% bound them with the mesh's margin.
+  expect_contains(r, "far_field vs near_field");
+  std::ifstream comparison(cwd / "out/hemisphere/drift_comparison.csv");
+  ASSERT_TRUE(comparison) << "no drift_comparison.csv";
+  std::map<std::string, double> relative;
+  for (std::string row; std::getline(comparison, row);) {
+    std::vector<std::string> f;
+    std::stringstream cells(row);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    if (f.size() == 7 && f[0] == "deep_water") relative[f[2] + " " + f[3] + " " + f[4]] = std::stod(f[6]);
+  }
+  EXPECT_LT(relative.at("surge far_field middle_field"), 0.05);
+  EXPECT_LT(relative.at("surge far_field near_field"), 0.08);
+  EXPECT_LT(relative.at("heave middle_field near_field"), 0.03);
+  EXPECT_LT(relative.at("pitch middle_field near_field"), 0.03);
 }
 
 // Three drift methods in one run: drift.csv, drift_terms.csv (near-field
