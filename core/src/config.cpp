@@ -483,9 +483,6 @@ RunConfig load_config(const fs::path& file, PluginRegistry& registry) {
   if (auto d = root.get("drift"); d && !(d->is_sequence() && d->size() == 0))
     c.drifts = plugin_choices(*d, PluginKind::drift, registry);
   c.outputs = outputs(root.get("outputs"), c.name, registry);
-  if (c.outputs.kochin_directions > 0 && !c.environment.deep())
-    root.require("outputs").require("kochin_directions")
-        .fail("Kochin functions are implemented for deep water only; remove kochin_directions or use depth: infinite");
   return c;
 }
 

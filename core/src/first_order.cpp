@@ -183,23 +183,43 @@ FlowValues FirstOrderSolution::total_flow(const FlowValues& disturbance, const s
 }
 
 Eigen::VectorXcd FirstOrderSolution::kochin(int problem, const std::vector<double>& thetas) const {
-  if (!environment_.deep()) throw Error("kochin: only deep water is implemented");
   const auto& panels = geometry_->panels;
   Eigen::VectorXcd H = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(thetas.size()));
-  const double K = k_;
+  const double k = k_, h = environment_.depth;
+  const bool deep = environment_.deep();
+  // Vertical factor f(z) = cosh k(z+h) / cosh kh (e^{kz} in deep water) and
+  // f'/f = k tanh k(z+h), written with e^{kz} so that large kh cannot overflow.
+  std::vector<double> f(panels.size()), df_over_f(panels.size());
+  for (std::size_t p = 0; p < panels.size(); ++p) {
+    const double z = panels[p].centroid.z();
+    if (deep) {
+      f[p] = std::exp(k * z), df_over_f[p] = k;
+    } else {
+      f[p] = std::exp(k * z) * (1.0 + std::exp(-2.0 * k * (z + h))) / (1.0 + std::exp(-2.0 * k * h));
+      df_over_f[p] = k * std::tanh(k * (z + h));
+    }
+  }
   for (std::size_t t = 0; t < thetas.size(); ++t) {
     const double c = std::cos(thetas[t]), s = std::sin(thetas[t]);
     std::complex<double> sum = 0.0;
     for (std::size_t p = 0; p < panels.size(); ++p) {
       const Vec3& x = panels[p].centroid;
       const Vec3& n = panels[p].normal;
-      const std::complex<double> e = std::exp(std::complex<double>(K * x.z(), K * (x.x() * c + x.y() * s)));
-      const std::complex<double> de_dn = e * std::complex<double>(K * n.z(), K * (n.x() * c + n.y() * s));
+      const std::complex<double> e = f[p] * std::exp(std::complex<double>(0.0, k * (x.x() * c + x.y() * s)));
+      const std::complex<double> de_dn = e * std::complex<double>(df_over_f[p] * n.z(), k * (n.x() * c + n.y() * s));
       sum += (potential_(p, problem) * de_dn - normal_velocity_(p, problem) * e) * panels[p].area;
     }
     H[static_cast<Eigen::Index>(t)] = sum;
   }
   return H;
+}
+
+double FirstOrderSolution::kochin_factor() const {
+  if (environment_.deep()) return k_;
+  const double kh = k_ * environment_.depth;
+  // 2n tanh kh = tanh kh + 2kh / (2 cosh^2 kh) = tanh kh + kh / cosh^2 kh (no overflow of sinh 2kh).
+  const double c = std::cosh(std::min(kh, 350.0));
+  return k_ / (std::tanh(kh) + kh / (c * c));
 }
 
 }  // namespace hydra

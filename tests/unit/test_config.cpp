@@ -184,8 +184,9 @@ TEST(Config, ExclusiveMinimumOfALength) {
                      {"zero.yaml:2", "radius", "expected a value > 0"});
 }
 
-TEST(Config, KochinOutputOnlyInDeepWater) {
+TEST(Config, KochinOutputInAnyDepth) {
   EXPECT_EQ(load("kochin", body + "outputs: {kochin_directions: 72}\n").outputs.kochin_directions, 72);
-  expect_input_error([] { load("kochin_depth", "environment: {depth: 10}\n" + body + "outputs: {kochin_directions: 72}\n"); },
-                     {"kochin_depth.yaml:6", "deep water only"});
+  EXPECT_EQ(load("kochin_depth", "environment: {depth: 10}\n" + body + "outputs: {kochin_directions: 72}\n")
+                .outputs.kochin_directions,
+            72);
 }

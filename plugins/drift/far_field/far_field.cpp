@@ -2,8 +2,8 @@
 // from the conservation of momentum and angular momentum in the far field
 // (Maruo 1960 for Fx, Fy; Newman 1967, "The drift force and moment on ships
 // in waves", J. Ship Res. 11, 51-60, for Mz; Mei, Stiassnie & Yue 2005,
-// "Theory and applications of ocean surface waves", Sec. 7.4), deep water,
-// from the Kochin function of the total disturbance
+// "Theory and applications of ocean surface waves", Sec. 7.4), deep or
+// finite depth, from the Kochin function of the total disturbance
 //   H(theta) = sum_p w_p H_p(theta),  w = total_weights(rao, h)
 // (diffraction + radiation by the motions; first_order.hpp for H_p).
 //
@@ -29,7 +29,19 @@
 //   Fx = -(rho K^2/(8 pi)) ∫ |H|^2 cos theta dtheta + (rho omega/2) cos beta Re H(beta)   (4)
 //   Fy = -(rho K^2/(8 pi)) ∫ |H|^2 sin theta dtheta + (rho omega/2) sin beta Re H(beta)   (5)
 //   Mz =  (rho K/(8 pi))   ∫ Im{H' conj H} dtheta   - (rho omega/(2K)) Im H'(beta)        (6)
-// about the origin of the global axes (the Kochin phase reference). Checks:
+// about the origin of the global axes (the Kochin phase reference).
+// Finite depth h (k tanh kh = K, f(z) = cosh k(z+h)/cosh kh for e^{Kz}, n =
+// C_g/C): the same steps with ∫ f^2 dz = n tanh(kh)/k for 1/(2K) and the
+// vertical velocity f' no longer equal to k f. The S-S and E-S terms of (2)
+// then carry [k^2 ∫f^2 - ∫f'^2] (g/omega)^2 + 1 = 2kh/sinh 2kh + 1 = 2n where
+// deep water has 1, so the D-forms above gain a factor 2n (1/K -> 1/k), and
+// (3) the same factor through ∫ f^2 dz. With D = -(omega K_e/(2g)) H,
+// K_e = k/(2n tanh kh) (first_order.hpp), they become
+//   Fx = -(rho k K_e/(8 pi)) ∫ |H|^2 cos theta dtheta + (rho omega/(2 tanh kh)) cos beta Re H(beta)   (4')
+//   Fy = -(rho k K_e/(8 pi)) ∫ |H|^2 sin theta dtheta + (rho omega/(2 tanh kh)) sin beta Re H(beta)   (5')
+//   Mz =  (rho K_e/(8 pi))   ∫ Im{H' conj H} dtheta   - (rho omega/(2 k tanh kh)) Im H'(beta)         (6')
+// which are (4)-(6) when kh -> infinity; for a fixed body, with the optical
+// theorem, (4') is the energy form of formulas.md Sec. 2-3 (factor n). Checks:
 // without absorption the optical theorem ∫|H|^2 = (4 pi omega/K^2) Re H(beta)
 // turns (4) into the energy form of formulas.md Sec. 3 (n = 1/2); translating
 // a body by (x0, y0) multiplies H by exp(iK(x0 (cos theta - cos beta) + y0 (sin theta
@@ -111,8 +123,9 @@ struct FarField {
 };
 
 // Equations (4)-(6) above from the samples H_j on the grid, H(beta), and the spectrum.
+// `k` the wavenumber, `K_e` the Kochin factor (first_order.hpp), `tanh_kh` 1 in deep water.
 FarField far_field_drift(const Eigen::VectorXcd& H, Cd H_beta, const std::vector<Cd>& c, double beta, double rho,
-                         double omega, double K) {
+                         double omega, double k, double K_e, double tanh_kh) {
   const int n = static_cast<int>(H.size());
   double int_cos = 0.0, int_sin = 0.0;
   for (int j = 0; j < n; ++j) {
@@ -130,10 +143,10 @@ FarField far_field_drift(const Eigen::VectorXcd& H, Cd H_beta, const std::vector
     dH_beta += Cd(0.0, m) * c[static_cast<std::size_t>(k)] * std::polar(1.0, m * beta);
   }
   int_moment *= 2 * kPi;
-  const double scattered = rho * K * K / (8 * kPi);
-  return {-scattered * int_cos + 0.5 * rho * omega * std::cos(beta) * H_beta.real(),
-          -scattered * int_sin + 0.5 * rho * omega * std::sin(beta) * H_beta.real(),
-          rho * K / (8 * kPi) * int_moment - rho * omega / (2 * K) * dH_beta.imag()};
+  const double scattered = rho * k * K_e / (8 * kPi), interference = rho * omega / (2 * tanh_kh);  // (4')-(6')
+  return {-scattered * int_cos + interference * std::cos(beta) * H_beta.real(),
+          -scattered * int_sin + interference * std::sin(beta) * H_beta.real(),
+          scattered / k * int_moment - interference / k * dH_beta.imag()};
 }
 
 class FarFieldDrift final : public hydra::DriftMethod {
@@ -148,12 +161,13 @@ class FarFieldDrift final : public hydra::DriftMethod {
     check_applicable(s);
     const double beta = s.headings().at(static_cast<std::size_t>(heading));
     const double K = s.wavenumber(), omega = s.omega(), rho = s.environment().rho;
+    const double tanh_kh = s.environment().deep() ? 1.0 : std::tanh(K * s.environment().depth);
     const Eigen::VectorXcd w = s.total_weights(input.rao, heading);
     const Eigen::VectorXcd H = total_kochin(s, w, uniform_directions(directions_));
     const Cd H_beta = total_kochin(s, w, {beta})[0];  // exact, not interpolated
     const std::vector<Cd> c = fourier_coefficients(H);
     check_resolved(c, K);
-    const FarField f = far_field_drift(H, H_beta, c, beta, rho, omega, K);
+    const FarField f = far_field_drift(H, H_beta, c, beta, rho, omega, K, s.kochin_factor(), tanh_kh);
     // About the body's reference point r: M_z(r) = M_z(0) - (x_r F_y - y_r F_x).
     const hydra::Vec3& r = s.geometry().reference_points.at(0);
     const double mz = f.mz - (r.x() * f.fy - r.y() * f.fx);
@@ -162,9 +176,6 @@ class FarFieldDrift final : public hydra::DriftMethod {
 
  private:
   static void check_applicable(const hydra::FirstOrderSolution& s) {
-    if (!s.environment().deep())
-      throw hydra::Error("far_field: only deep water is implemented (the Kochin function is deep-water only); "
-                         "remove environment.depth or use the near_field drift method");
     if (s.body_count() != 1)
       throw hydra::Error("far_field: the far field gives the total drift on all bodies together, not each body's; "
                          "use it with a single body, or use the near_field drift method for several bodies");

@@ -278,22 +278,26 @@ TEST(FarField, RefusesSeveralBodies) {
   }
 }
 
-// Finite depth: refused (deep-water Kochin function only). A solution object
-// with a finite depth is built directly: no finite-depth Green function is shipped.
-TEST(FarField, RefusesFiniteDepth) {
+// Finite depth: the Kochin function (vertical factor cosh k(z+h)/cosh kh)
+// and equations (4')-(6') reduce to the deep-water ones when kh is large: the
+// same panel solution placed in h with kh = 15 (corrections e^{-2kh} ~ 1e-13)
+// gives the deep-water drift to 1e-9. (The physics in intermediate depth is
+// checked against MacCamy-Fuchs with the finite_depth Green function.)
+TEST(FarField, FiniteDepthFormulasTendToDeepWater) {
   const FirstOrderSolver solver({body("a", generate("hemisphere", {{"panels", 128LL}}))}, water(), deep_water());
-  const auto deep = solver.solve(2.0, {0.0});
-  Environment shallow = water();
-  shallow.depth = 10.0;
+  const double omega = 2.0, K = omega * omega / kG;
+  const auto deep = solver.solve(omega, {0.3});
+  Environment depth = water();
+  depth.depth = 15.0 / K;
   auto geometry = std::make_shared<const BemGeometry>(deep.geometry());
-  const FirstOrderSolution s(geometry, shallow, 2.0, deep.headings(), deep.panel_potential(),
+  const FirstOrderSolution s(geometry, depth, omega, deep.headings(), deep.panel_potential(),
                              deep.panel_normal_velocity(), {});
-  try {
-    drift(s, fixed(s), 0);
-    ADD_FAILURE() << "expected hydra::Error";
-  } catch (const Error& e) {
-    EXPECT_NE(std::string(e.what()).find("deep water"), std::string::npos) << e.what();
-  }
+  EXPECT_NEAR(s.kochin_factor() / K, 1.0, 1e-11);
+  const auto a = drift(deep, fixed(deep), 0), b = drift(s, fixed(s), 0);
+  EXPECT_NEAR(b.fx, a.fx, 1e-9 * std::abs(a.fx));
+  EXPECT_NEAR(b.fy, a.fy, 1e-9 * std::abs(a.fx));
+  EXPECT_NEAR(b.mz, a.mz, 1e-9 * std::abs(a.fx));
+  EXPECT_GT(std::abs(a.fx), 1.0);
 }
 
 // A body far from the origin needs more directions than the default: refused

@@ -120,12 +120,17 @@ class FirstOrderSolution {
   FlowValues total_flow(const FlowValues& disturbance, const std::vector<Vec3>& points,
                         const Eigen::MatrixXcd& rao, int heading) const;
 
-  // Kochin function of problem p (deep water) at directions theta [rad]:
-  //   H(theta) = ∫_S (phi d/dn - dphi/dn) e^{K zeta + i K (xi cos theta + eta sin theta)} dS ,
-  // so that far away phi ~ -(i K / 2) sqrt(2 / (pi K R)) e^{-i (K R - pi/4)} e^{K z} H(theta)
-  // (from Green's identity 4 pi phi = ∫ (phi dG/dn - G dphi/dn) dS and the far field of G).
-  // The mean power radiated by a unit velocity amplitude is (rho omega K / (8 pi)) ∫ |H|^2 dtheta.
+  // Kochin function of problem p at directions theta [rad], k the wavenumber:
+  //   H(theta) = ∫_S (phi d/dn - dphi/dn) f(zeta) e^{i k (xi cos theta + eta sin theta)} dS ,
+  //   f(z) = cosh k(z + h) / cosh kh  (e^{k z} in deep water),
+  // so that far away phi ~ -(i K_e / 2) sqrt(2 / (pi k R)) e^{-i (k R - pi/4)} f(z) H(theta)
+  // (from Green's identity 4 pi phi = ∫ (phi dG/dn - G dphi/dn) dS and the far field
+  // -2 pi i C0 cosh k(z+h) cosh k(zeta+h) H0^(2)(kR) of G, John 1950), with
+  //   K_e = C0 cosh^2 kh = k / (2 n tanh kh),  n = (1/2)(1 + 2kh / sinh 2kh)   (K_e = K deep).
+  // The mean power radiated by a unit velocity amplitude is (rho omega K_e / (8 pi)) ∫ |H|^2 dtheta.
   Eigen::VectorXcd kochin(int problem, const std::vector<double>& thetas) const;
+  // K_e above [1/m] (K = omega^2/g in deep water).
+  double kochin_factor() const;
 
  private:
   Eigen::MatrixXcd pressure_integral(const Eigen::MatrixXcd& potentials) const;  // ∫ phi n_i dS, 6B x cols
