@@ -323,12 +323,14 @@ Quads sphere_quads(const std::string& generator, double a, double cx, double cy,
   return revolve(layout.meridian, layout.n_phi, cx, cy);
 }
 
-// Bottom disc from the axis outwards, then the side up to the waterline.
-Meridian cylinder_meridian(double radius, double draft, double h) {
+// Bottom disc from the axis outwards (unless the cylinder stands on the sea
+// bed: no panels there), then the side up to the waterline.
+Meridian cylinder_meridian(double radius, double draft, double h, bool bottom) {
   const int n_bottom = std::max(1, int(std::lround(radius / h)));
   const int n_side = std::max(1, int(std::lround(draft / h)));
   Meridian m;
-  for (int j = 0; j < n_bottom; ++j) m.push_back({radius * (double(j) / n_bottom), -draft});
+  if (bottom)
+    for (int j = 0; j < n_bottom; ++j) m.push_back({radius * (double(j) / n_bottom), -draft});
   for (int k = 0; k <= n_side; ++k) m.push_back({radius, grid_depth(draft, k, n_side)});
   return m;
 }
@@ -352,8 +354,9 @@ Quads cylinder(const ParamSet& p) {
   const std::string g = "cylinder";
   const double radius = positive_length(p, g, "radius");
   const double draft = positive_length(p, g, "draft");
-  const double area = kPi * radius * radius + 2.0 * kPi * radius * draft;
-  const auto at = [radius, draft](double h) { return cylinder_meridian(radius, draft, h); };
+  const bool bottom = p.boolean("bottom");
+  const double area = (bottom ? kPi * radius * radius : 0.0) + 2.0 * kPi * radius * draft;
+  const auto at = [radius, draft, bottom](double h) { return cylinder_meridian(radius, draft, h, bottom); };
   const RevolutionLayout layout = choose_revolution(at, area, panel_target(p, g));
   return revolve(layout.meridian, layout.n_phi, coordinate(p, g, "centre_x"),
                  coordinate(p, g, "centre_y"));
@@ -534,7 +537,9 @@ const std::vector<Generator>& generators() {
         "truncated vertical circular cylinder with a flat bottom (side + bottom disc)",
         {length_param("radius", 1.0, "radius (> 0)"), length_param("draft", 1.0, "draft (> 0)"),
          panels_param(), coordinate_param("centre_x", "x of the axis"),
-         coordinate_param("centre_y", "y of the axis")}},
+         coordinate_param("centre_y", "y of the axis"),
+         ParamSpec{"bottom", ParamType::boolean, "", ParamValue{true}, std::nullopt, std::nullopt, {},
+                   "panel the bottom disc; false for a cylinder standing on the sea bed (draft = depth)"}}},
        cylinder},
       {{"barge",
         "rectangular box barge, sides parallel to the axes (bottom + four sides)",

@@ -369,6 +369,20 @@ TEST(primitivesGeometry, Cylinder) {
   EXPECT_NEAR(waterline_length(mesh), 2.0 * kPi * a, 1e-3 * 2.0 * kPi * a);
 }
 
+// Standing on the sea bed: the side only, down to z = -draft, the bottom edge
+// a free edge; about the requested count.
+TEST(primitivesGeometry, BottomMountedCylinderHasNoBottom) {
+  const Mesh mesh = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"bottom", false}, {"panels", 600LL}});
+  double deepest = 0.0;
+  for (const auto& p : mesh.panels()) {
+    EXPECT_LT(std::abs(p.normal.z()), 1e-12);
+    for (int k = 0; k < p.vertex_count; ++k) deepest = std::min(deepest, p.vertices[k].z());
+  }
+  EXPECT_DOUBLE_EQ(deepest, -1.0);
+  EXPECT_NEAR(double(mesh.size()), 600.0, 60.0);
+  EXPECT_NEAR(waterline_length(mesh), 2.0 * kPi, 1e-3 * 2.0 * kPi);
+}
+
 TEST(primitivesGeometry, Barge) {
   const double L = 3.0, B = 1.25, T = 0.4;
   const Mesh mesh = generate("barge", {{"length", L}, {"beam", B}, {"draft", T}, {"centre_x", 0.5}});
