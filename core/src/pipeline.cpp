@@ -1,9 +1,12 @@
 #include "hydra/pipeline.hpp"
 
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <tuple>
 
 #include <fmt/format.h>
+
 #include <spdlog/spdlog.h>
 
 #include "hydra/bem/motions.hpp"
@@ -188,6 +191,22 @@ void log_drift_comparison(const RunResults& results) {
                  results.bodies[c.body].name, dofs[c.dof], c.method_a, c.method_b, c.max_absolute, 100.0 * c.max_relative);
 }
 
+// The printed summary of green_comparison.csv: each quantity's worst dof per pair.
+void log_green_comparison(const RunResults& results) {
+  constexpr const char* dofs[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+  const auto rows = compare_greens(results);
+  if (rows.empty()) return;
+  spdlog::info("first order, largest difference over frequency between Green functions (worst dof):");
+  std::map<std::tuple<std::string, std::string, std::string>, const GreenComparison*> worst;
+  for (const auto& c : rows) {
+    auto& w = worst[{c.quantity, c.green_a, c.green_b}];
+    if (!w || c.max_relative > w->max_relative) w = &c;
+  }
+  for (const auto& [key, c] : worst)
+    spdlog::info("  {:<10} {} vs {}: {:6.3f}% of the peak ({} {})", c->quantity, c->green_a, c->green_b,
+                 100.0 * c->max_relative, results.bodies[c->body].name, dofs[c->dof]);
+}
+
 }  // namespace
 
 RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry) {
@@ -201,6 +220,7 @@ RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry)
     results.bodies.push_back(body_hydrostatics(body, meshes.back(), config.environment));
   }
   if (!config.hydrostatics_only()) solve_frequencies(config, registry, meshes, results);
+  log_green_comparison(results);
   log_drift_comparison(results);
   write_outputs(results, config, registry);
   return results;

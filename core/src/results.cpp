@@ -4,8 +4,8 @@
 #include <cmath>
 #include <complex>
 #include <map>
-#include <tuple>
 #include <numbers>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -169,6 +169,65 @@ std::vector<DriftComparison> compare_drift(const RunResults& results) {
   return out;
 }
 
+namespace {
+
+// Values of one quantity-dof at one frequency, for the comparison: the
+// diagonal term of a 6B x 6B matrix, or every heading of a 6B x H one.
+std::vector<std::complex<double>> comparable_values(const FrequencyResults& f, const std::string& quantity, int row) {
+  if (quantity == "added_mass") return {f.added_mass(row, row)};
+  if (quantity == "damping") return {f.damping(row, row)};
+  const Eigen::MatrixXcd& m = quantity == "excitation" ? f.excitation : f.rao;
+  std::vector<std::complex<double>> v;
+  for (Eigen::Index h = 0; h < m.cols(); ++h) v.push_back(m(row, h));
+  return v;
+}
+
+Table green_comparison_table(const RunResults& results) {
+  Table t{"green_comparison",
+          {"quantity", "body", "dof", "green_a", "green_b", "max_absolute_difference", "max_relative_difference"}, {}};
+  for (const auto& c : compare_greens(results))
+    t.rows.push_back({c.quantity, results.bodies[c.body].name, std::string(kDofNames[c.dof]), c.green_a, c.green_b,
+                      c.max_absolute, c.max_relative});
+  return t;
+}
+
+}  // namespace
+
+std::vector<GreenComparison> compare_greens(const RunResults& results) {
+  std::map<std::string, std::map<double, const FrequencyResults*>> by_green;  // green -> omega -> results
+  for (const auto& f : results.frequencies) by_green[f.green][f.omega] = &f;
+  std::vector<GreenComparison> out;
+  if (by_green.size() < 2) return out;
+  const int rows = 6 * static_cast<int>(results.bodies.size());
+  for (const char* quantity : {"added_mass", "damping", "excitation", "rao"})
+    for (auto a = by_green.begin(); a != by_green.end(); ++a)
+      for (auto b = std::next(a); b != by_green.end(); ++b) {
+        std::vector<GreenComparison> dofs;
+        double largest = 0.0;  // over every dof: the round-off floor
+        std::vector<double> peaks(static_cast<std::size_t>(rows), 0.0);
+        for (int r = 0; r < rows; ++r) {
+          GreenComparison c{quantity, r / 6, r % 6, a->first, b->first, 0.0, 0.0};
+          for (const auto& [omega, fa] : a->second) {
+            const auto it = b->second.find(omega);
+            if (it == b->second.end() || fa->added_mass.rows() != rows) continue;
+            const auto va = comparable_values(*fa, quantity, r), vb = comparable_values(*it->second, quantity, r);
+            for (std::size_t k = 0; k < std::min(va.size(), vb.size()); ++k) {
+              c.max_absolute = std::max(c.max_absolute, std::abs(va[k] - vb[k]));
+              peaks[r] = std::max({peaks[r], std::abs(va[k]), std::abs(vb[k])});
+            }
+          }
+          largest = std::max(largest, peaks[r]);
+          dofs.push_back(c);
+        }
+        for (int r = 0; r < rows; ++r) {
+          auto& c = dofs[static_cast<std::size_t>(r)];
+          c.max_relative = peaks[r] > 1e-9 * largest ? c.max_absolute / peaks[r] : 0.0;
+          out.push_back(c);
+        }
+      }
+  return out;
+}
+
 std::vector<Table> tidy_tables(const RunResults& results) {
   std::vector<Table> tables = {hydrostatics_table(results)};
   if (results.frequencies.empty()) return tables;
@@ -179,6 +238,7 @@ std::vector<Table> tidy_tables(const RunResults& results) {
   if (std::any_of(results.frequencies.begin(), results.frequencies.end(),
                   [](const FrequencyResults& f) { return f.kochin.size() > 0; }))
     tables.push_back(kochin_table(results));
+  if (!compare_greens(results).empty()) tables.push_back(green_comparison_table(results));
   if (results.drift.empty()) return tables;
   tables.push_back(drift_table(results));
   tables.push_back(drift_terms_table(results));

@@ -72,6 +72,19 @@ struct DriftComparison {
 };
 std::vector<DriftComparison> compare_drift(const RunResults& results);
 
+// For each pair of Green functions run on the same frequencies, quantity
+// (added_mass, damping: diagonal terms; excitation, rao: every heading) and
+// body dof, the largest difference over frequency (and heading): absolute,
+// and relative to the largest magnitude either reaches for that dof (0 where
+// both are round-off, below 1e-9 of the quantity's largest value).
+struct GreenComparison {
+  std::string quantity;
+  int body = 0, dof = 0;
+  std::string green_a, green_b;
+  double max_absolute = 0.0, max_relative = 0.0;
+};
+std::vector<GreenComparison> compare_greens(const RunResults& results);
+
 using Cell = std::variant<std::string, double, long long>;
 
 struct Table {
@@ -82,7 +95,8 @@ struct Table {
 
 // The tidy tables of a run (docs/config.md, "Files written"): hydrostatics,
 // and with frequencies added_mass, damping, excitation, rao (and kochin if
-// asked for), and with drift methods drift, drift_terms, drift_comparison.
+// asked for), and with drift methods drift, drift_terms, drift_comparison;
+// with two Green functions or more, green_comparison.
 std::vector<Table> tidy_tables(const RunResults& results);
 
 }  // namespace hydra
