@@ -126,7 +126,24 @@ Eigen::MatrixXcd total_kochin(const FirstOrderSolution& solution, const Eigen::M
   return H;
 }
 
-void solve_frequencies(const RunConfig& config, const PluginRegistry& registry, const std::vector<Mesh>& meshes,
+// The configured Green functions, each checked to serve the environment at
+// every frequency: refused with the config's location before any work is done.
+std::vector<std::shared_ptr<GreenFunction>> checked_greens(const RunConfig& config, const PluginRegistry& registry) {
+  std::vector<std::shared_ptr<GreenFunction>> greens;
+  for (const auto& choice : config.greens) {
+    greens.push_back(registry.create_as<GreenFunction>(registry.get(choice.plugin, PluginKind::green), choice.params));
+    std::string reason;
+    if (!greens.back()->supports(config.environment, reason)) throw InputError(choice.where, reason);
+    for (double omega : config.omegas)
+      if (!greens.back()->supports_frequency(config.environment, omega, reason))
+        throw InputError(choice.where, reason);
+  }
+  return greens;
+}
+
+
+void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
+                       const std::vector<std::shared_ptr<GreenFunction>>& greens, const std::vector<Mesh>& meshes,
                        RunResults& results) {
   std::vector<SolverBody> bodies;
   std::vector<BodyDynamics> dynamics;
@@ -154,8 +171,9 @@ void solve_frequencies(const RunConfig& config, const PluginRegistry& registry, 
   }
   const std::size_t total = config.omegas.size() * config.greens.size();
   std::size_t done = 0;
-  for (const auto& choice : config.greens) {
-    auto green = registry.create_as<GreenFunction>(registry.get(choice.plugin, PluginKind::green), choice.params);
+  for (std::size_t g = 0; g < config.greens.size(); ++g) {
+    const auto& choice = config.greens[g];
+    const auto& green = greens[g];
     const FirstOrderSolver solver(bodies, config.environment, green, options);
     spdlog::info("{}: {} panels, frequency-independent influence in {:.2f} s", choice.plugin,
                  solver.geometry().panel_count(), solver.rankine_assembly_seconds());
@@ -213,13 +231,15 @@ RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry)
   RunResults results;
   results.name = config.name;
   results.environment = config.environment;
+  const auto greens = config.hydrostatics_only() ? std::vector<std::shared_ptr<GreenFunction>>{}
+                                                 : checked_greens(config, registry);
   std::vector<Mesh> meshes;
   for (const auto& body : config.bodies) {
     meshes.push_back(load_body_mesh(body, registry));
     check_depth(body, meshes.back(), config.environment);
     results.bodies.push_back(body_hydrostatics(body, meshes.back(), config.environment));
   }
-  if (!config.hydrostatics_only()) solve_frequencies(config, registry, meshes, results);
+  if (!config.hydrostatics_only()) solve_frequencies(config, registry, greens, meshes, results);
   log_green_comparison(results);
   log_drift_comparison(results);
   write_outputs(results, config, registry);

@@ -98,6 +98,8 @@ void FirstOrderSolver::assemble_rankine() {
 }
 
 FirstOrderSolution FirstOrderSolver::solve(double omega, const std::vector<double>& headings_rad) const {
+  std::string reason;
+  if (!green_->supports_frequency(environment_, omega, reason)) throw InputError("green function: " + reason);
   SolveTimings timings;
   const int n = geometry_->panel_count();
   const bool limit = omega == 0.0 || !std::isfinite(omega);

@@ -232,6 +232,9 @@ TEST(Cli, BadConfigsGiveOneLineErrorsWithFileLineColumn) {
       {"type", "environment: {g: fast}\n" + body, {"type.yaml:1:18", "'fast' is not a number"}},
       {"green", body + "green: deep_watr\n", {"green.yaml:4", "unknown green plugin 'deep_watr'"}},
       {"mesh", "bodies:\n  - mesh: {file: inverted.gdf}\n    fixed: true\n", {"inverted.gdf", "normals point into"}},
+      // deep_water in 10 m of water for waves up to 40 m long: refused before any work.
+      {"shallow", "environment: {depth: 10}\n" + body + "green: deep_water\nfrequencies: {omega: [1.0, 2.0]}\n",
+       {"shallow.yaml:5", "omega = 1 rad/s", "use the finite_depth Green function"}},
   };
   for (const auto& [name, text, fragments] : cases) {
     SCOPED_TRACE(name);

@@ -19,6 +19,8 @@
 #include <numbers>
 #include <vector>
 
+#include <fmt/format.h>
+
 #include "hydra/bem/panel_quadrature.hpp"
 #include "hydra/bem/rankine.hpp"
 #include "hydra/error.hpp"
@@ -40,15 +42,32 @@ struct PanelData {
   std::vector<QuadraturePoint> medium, fine;
 };
 
+constexpr double kDeepEnoughKh = 6.0 * std::numbers::pi;
+
 class DeepWater final : public hydra::GreenFunction {
  public:
   DeepWater(double far_ratio, double near_ratio, double single_point_kd)
       : far_ratio_(far_ratio), near_ratio_(near_ratio), single_point_kd_(single_point_kd) {}
 
+  // Finite depth too where the water is deep for the waves: the sea bed's
+  // effect on G falls like e^{-2Kh}, negligible from three wavelengths
+  // (Kh >= 6 pi: e^{-2Kh} < 1e-16); not at omega = 0 or infinity, where the
+  // bed's images remain.
   bool supports(const hydra::Environment& env, std::string& reason) const override {
+    if (env.depth > 0.0) return true;
+    reason = "deep_water: environment.depth = " + std::to_string(env.depth) + " m is not positive";
+    return false;
+  }
+
+  bool supports_frequency(const hydra::Environment& env, double omega, std::string& reason) const override {
     if (env.deep()) return true;
-    reason = "deep_water is the infinite-depth Green function; environment.depth is " + std::to_string(env.depth) +
-             " m: use 'finite_depth', or depth: infinite";
+    const double Kh = std::isfinite(omega) ? omega * omega / env.g * env.depth : 0.0;
+    if (Kh >= kDeepEnoughKh) return true;
+    reason = fmt::format(
+        "deep_water: at omega = {:.4g} rad/s the depth {:.4g} m is {:.2f} wavelengths; it stands for finite depth "
+        "only from 3 wavelengths (K h >= 6 pi){}: use the finite_depth Green function, or depth: infinite",
+        omega, env.depth, Kh / (2 * std::numbers::pi),
+        std::isfinite(omega) && omega > 0 ? "" : " and not at the limiting frequencies");
     return false;
   }
 

@@ -60,6 +60,14 @@ class BOOST_SYMBOL_VISIBLE GreenFunction : public Plugin {
   // When false, `reason` says why (shown to the user).
   virtual bool supports(const Environment& environment, std::string& reason) const = 0;
 
+  // Whether it applies at circular frequency omega [rad/s] in `environment`
+  // (asked before each frequency is solved; e.g. a deep-water function in
+  // water that is deep only for the shorter waves). Default: wherever supports() holds.
+  virtual bool supports_frequency(const Environment& environment, double omega, std::string& reason) const {
+    (void)omega;
+    return supports(environment, reason);
+  }
+
   // Point value G(x, xi) and grad_x G at circular frequency omega [rad/s],
   // including the Rankine parts. omega = 0 and omega = infinity are the
   // rigid-wall (dG/dz = 0) and zero-potential (G = 0) free-surface limits.

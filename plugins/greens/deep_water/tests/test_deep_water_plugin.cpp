@@ -4,6 +4,7 @@
 // point, so the plugin's distance-based Gauss rules must reach the accuracy
 // below at the distances where it switches rule.
 #include <cstdio>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -97,9 +98,18 @@ TEST(deepWaterPlugin, LimitsAndPointValues) {
   hydra::Environment env;
   std::string reason;
   EXPECT_TRUE(green->supports(env, reason));
+  EXPECT_TRUE(green->supports_frequency(env, 0.0, reason));
+  // Finite depth only where it is at least three wavelengths (K h >= 6 pi).
   env.depth = 10.0;
+  EXPECT_TRUE(green->supports(env, reason));
+  const double omega_3 = std::sqrt(6.0 * std::numbers::pi * env.g / env.depth);
+  EXPECT_TRUE(green->supports_frequency(env, 1.001 * omega_3, reason));
+  EXPECT_FALSE(green->supports_frequency(env, 0.999 * omega_3, reason));
+  EXPECT_NE(reason.find("finite_depth"), std::string::npos) << reason;
+  EXPECT_FALSE(green->supports_frequency(env, 0.0, reason));
+  EXPECT_FALSE(green->supports_frequency(env, std::numeric_limits<double>::infinity(), reason));
+  env.depth = -1.0;
   EXPECT_FALSE(green->supports(env, reason));
-  EXPECT_NE(reason.find("finite_depth"), std::string::npos);
   env.depth = std::numeric_limits<double>::infinity();
   const hydra::Mesh mesh = hydra::Mesh::from_quads(
       {{Vec3(0, -0.1, -0.25), Vec3(0, 0.1, -0.25), Vec3(0, 0.1, -0.05), Vec3(0, -0.1, -0.05)}});
