@@ -1,5 +1,6 @@
 # One line per plugin: each folder is self-contained (see docs/plugins.md).
 add_subdirectory(greens/deep_water)
+add_subdirectory(greens/finite_depth)
 add_subdirectory(drift/near_field)
 add_subdirectory(drift/far_field)
 add_subdirectory(drift/middle_field)

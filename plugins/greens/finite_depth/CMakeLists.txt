@@ -1,0 +1,4 @@
+# The finite_depth plugin: the constant-depth pulsating source around core's
+# deep-water wave-term kernel (hydra/greens/deep_water_wave_term.hpp).
+hydra_add_plugin(greens finite_depth SOURCES finite_depth.cpp finite_depth_kernel.cpp
+                 TESTS tests/test_finite_depth.cpp)

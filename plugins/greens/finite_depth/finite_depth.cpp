@@ -1,0 +1,213 @@
+// The "finite_depth" Green-function plugin: panel influence coefficients of
+// the pulsating source in water of constant depth h (finite_depth_kernel.hpp
+// for the kernel, its equations and the switch between its two forms).
+//
+//   Rankine part (frequency independent): 1/r + 1/r' + 1/r2 (the source, its
+//     image in the free surface z = 0 and in the sea bed z = -h), integrated
+//     exactly over each flat panel (core's hydra::bem::rankine), multipole
+//     beyond `far_ratio` diameters. A panel touching the sea bed has its bed
+//     image next to itself (sharing the edge on z = -h); the exact formulas
+//     hold there (on-plane and edge conventions of rankine.hpp).
+//   Wave part G - 1/r - 1/r' - 1/r2: Gauss quadrature over the source panel,
+//     with deep_water's distance-based policy: the centroid beyond `near_ratio`
+//     diameters D when κ D <= `single_point_kd`, κ = max(k0, k_1) the largest
+//     wavenumber on which the wave part varies (propagating k0, first
+//     evanescent k_1 ~ π/h); 2x2 / 3 points nearer, 4x4 / 6 points within
+//     one diameter (the logarithmic free-surface singularity, carried by the
+//     deep-water term, is the only non-smooth feature).
+//   Per-frequency data (roots, tables) are built on first use of each omega
+//   and kept for the plugin's life (a few kB each) behind a mutex; the last
+//   one used is read lock-free.
+#include <atomic>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "finite_depth_kernel.hpp"
+#include "hydra/bem/panel_quadrature.hpp"
+#include "hydra/bem/rankine.hpp"
+#include "hydra/error.hpp"
+#include "hydra/greens/green_function.hpp"
+
+namespace {
+
+using hydra::PanelInfluence;
+using hydra::Vec3;
+using Cd = std::complex<double>;
+using hydra::bem::QuadraturePoint;
+using hydra::finite_depth::FrequencyKernel;
+
+// Mirror image in the sea bed z = -h (as mirrored_in_free_surface: order
+// reversed so that the normal is the mirror of panel.normal).
+hydra::Panel mirrored_in_sea_bed(const hydra::Panel& panel, double h) {
+  const int n = panel.vertex_count == 3 ? 3 : 4;
+  std::array<Vec3, 4> v;
+  for (int i = 0; i < n; ++i) {
+    v[i] = panel.vertices[n - 1 - i];
+    v[i].z() = -2.0 * h - v[i].z();
+  }
+  if (n == 3) v[3] = v[2];
+  return hydra::make_panel(v, n, panel.source_line);
+}
+
+struct PanelData {
+  hydra::bem::PanelGeometry geometry, surface_image, bed_image;
+  Vec3 centroid, normal;
+  double diameter = 0.0;
+  std::vector<QuadraturePoint> medium, fine;
+};
+
+class FiniteDepth final : public hydra::GreenFunction {
+ public:
+  FiniteDepth(double far_ratio, double near_ratio, double single_point_kd, double series_radius)
+      : far_ratio_(far_ratio), near_ratio_(near_ratio), single_point_kd_(single_point_kd),
+        series_radius_(series_radius) {}
+
+  bool supports(const hydra::Environment& env, std::string& reason) const override {
+    if (std::isfinite(env.depth) && env.depth > 0) return true;
+    reason = "finite_depth is the constant-depth Green function; environment.depth is " + std::to_string(env.depth) +
+             ": give a finite depth > 0 m, or use 'deep_water' for depth: infinite";
+    return false;
+  }
+
+  hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double omega) const override {
+    const auto w = kernel(omega).green(x, xi);
+    return {w.G, w.grad};
+  }
+
+  void prepare(const std::vector<hydra::Panel>& panels, const hydra::Environment& env) override {
+    std::string reason;
+    if (!supports(env, reason)) throw hydra::InputError("finite_depth: " + reason);
+    const double h = env.depth, tolerance = 1e-9 * h;
+    for (std::size_t i = 0; i < panels.size(); ++i)
+      for (int k = 0; k < panels[i].vertex_count; ++k)
+        if (panels[i].vertices[k].z() < -h - tolerance)
+          throw hydra::InputError("finite_depth: panel " + std::to_string(i) + " (input line " +
+                                  std::to_string(panels[i].source_line) + ") has a vertex at z = " +
+                                  std::to_string(panels[i].vertices[k].z()) + " m, below the sea bed z = -" +
+                                  std::to_string(h) + " m; deepen environment.depth or fix the mesh");
+    {
+      std::lock_guard lock(mutex_);
+      last_.store(nullptr);
+      kernels_.clear();
+    }
+    g_ = env.g;
+    h_ = h;
+    data_.clear();
+    data_.reserve(panels.size());
+    for (const auto& p : panels) {
+      PanelData d;
+      d.geometry = hydra::bem::make_panel_geometry(p);
+      d.surface_image = hydra::bem::make_panel_geometry(hydra::bem::mirrored_in_free_surface(p));
+      d.bed_image = hydra::bem::make_panel_geometry(mirrored_in_sea_bed(p, h));
+      d.centroid = p.centroid;
+      d.normal = p.normal;
+      d.diameter = d.geometry.diameter;
+      d.medium = hydra::bem::panel_rule(p, hydra::bem::QuadratureLevel::medium);
+      d.fine = hydra::bem::panel_rule(p, hydra::bem::QuadratureLevel::fine);
+      data_.push_back(std::move(d));
+    }
+  }
+
+  PanelInfluence influence_rankine(int panel, const Vec3& x) const override {
+    const PanelData& d = data_[static_cast<std::size_t>(panel)];
+    PanelInfluence f;
+    // Image relations of rankine.hpp, for either mirror plane.
+    for (const auto* g : {&d.geometry, &d.surface_image, &d.bed_image}) {
+      const auto r = hydra::bem::rankine(*g, x, far_ratio_);
+      f.single_layer += r.source;
+      f.double_layer += r.dipole;
+      f.gradient += r.source_gradient.cast<Cd>();
+    }
+    return f;
+  }
+
+  PanelInfluence influence_wave(int panel, const Vec3& x, double omega) const override {
+    const PanelData& d = data_[static_cast<std::size_t>(panel)];
+    const FrequencyKernel& k = kernel(omega);
+    const double kappa = std::isfinite(k.K()) ? std::max(k.k0(), k.k1()) : k.k1();
+    PanelInfluence f;
+    const double distance = (x - d.centroid).norm() / d.diameter;
+    if (distance >= near_ratio_ && kappa * d.diameter <= single_point_kd_) {
+      add_point(f, k, x, d.centroid, d.normal, d.geometry.area);
+      return f;
+    }
+    for (const auto& q : distance >= 1.0 ? d.medium : d.fine) add_point(f, k, x, q.x, d.normal, q.weight);
+    return f;
+  }
+
+ private:
+  // grad_ξ G = (-dG/dx, -dG/dy, dG/dζ): G depends on x - ξ horizontally.
+  static void add_point(PanelInfluence& f, const FrequencyKernel& k, const Vec3& x, const Vec3& xi, const Vec3& n,
+                        double w) {
+    const auto v = k.wave_part(x, xi);
+    f.single_layer += w * v.G;
+    f.double_layer += w * (-v.grad.x() * n.x() - v.grad.y() * n.y() + v.dG_dzeta * n.z());
+    f.gradient += w * v.grad;
+  }
+
+  // Entries are immutable once built and live until the next prepare(), so
+  // the lock-free fast path may hand out the last one used.
+  struct Entry {
+    double omega;
+    FrequencyKernel kernel;
+  };
+
+  const FrequencyKernel& kernel(double omega) const {
+    const Entry* last = last_.load(std::memory_order_acquire);
+    if (last && last->omega == omega) return last->kernel;
+    if (!(h_ > 0)) throw hydra::Error("finite_depth: evaluate() or influence_*() called before prepare()");
+    std::lock_guard lock(mutex_);
+    auto& slot = kernels_[omega];
+    if (!slot) {
+      const double K = std::isfinite(omega) ? omega * omega / g_ : omega;
+      slot = std::make_unique<Entry>(Entry{omega, FrequencyKernel(h_, K, series_radius_)});
+    }
+    last_.store(slot.get(), std::memory_order_release);
+    return slot->kernel;
+  }
+
+  double far_ratio_, near_ratio_, single_point_kd_, series_radius_;
+  double g_ = 9.81, h_ = 0.0;
+  std::vector<PanelData> data_;
+  mutable std::mutex mutex_;
+  mutable std::map<double, std::unique_ptr<Entry>> kernels_;
+  mutable std::atomic<const Entry*> last_{nullptr};
+};
+
+hydra::PluginDescriptor describe() {
+  using hydra::ParamSpec;
+  using hydra::ParamType;
+  hydra::PluginDescriptor d;
+  d.name = "finite_depth";
+  d.kind = hydra::PluginKind::green;
+  d.version = "1.0.0";
+  d.summary = "constant-depth pulsating source (John's series far, deep-water term plus per-frequency Chebyshev "
+              "tables near; exact Rankine panel integrals with free-surface and sea-bed images)";
+  d.params = {
+      ParamSpec{"far_ratio", ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0, {},
+                "Rankine terms (source and both images): exact panel integrals nearer than this many panel "
+                "diameters, multipole beyond"},
+      ParamSpec{"near_ratio", ParamType::real, "", 3.0, 1.0, 100.0, {},
+                "wave part: one-point (centroid) quadrature beyond this many panel diameters, Gauss rules nearer"},
+      ParamSpec{"single_point_kd", ParamType::real, "", 0.5, 0.0, 10.0, {},
+                "wave part: one-point quadrature only on panels with kappa D at most this (D: panel diameter, "
+                "kappa = max(k0, k1), k1 ~ pi/depth the first evanescent wavenumber)"},
+      ParamSpec{"series_radius", ParamType::real, "", 1.0, 0.5, 2.0, {},
+                "horizontal distance R, in units of the depth, from which John's eigenfunction series is used "
+                "(nearer: deep-water term plus tabulated remainder)"},
+  };
+  return d;
+}
+
+hydra::Plugin* create(const hydra::ParamSet& p) {
+  return new FiniteDepth(p.real("far_ratio"), p.real("near_ratio"), p.real("single_point_kd"),
+                         p.real("series_radius"));
+}
+
+}  // namespace
+
+HYDRA_PLUGIN(describe, create)
