@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "../../../../tests/physics/first_order_support.hpp"
+#include "hydra/bem/rankine.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "hydra/plugin/registry.hpp"
 
@@ -167,4 +168,214 @@ TEST(finiteDepth, PointValuesMatchIntegralRepresentation) {
       }
   std::printf("worst relative error: R < h (tables) G %.1e grad %.1e; R >= h (series) G %.1e grad %.1e\n",
               worst_near, worst_near_grad, worst_far, worst_far_grad);
+}
+
+namespace {
+
+// Composite 8x8-subpanel, 8-point Gauss rule of the wave part of a plugin over
+// a flat quadrilateral: G - rankine from evaluate(), grad_ξ G from the
+// reciprocity G(x, ξ) = G(ξ, x) (evaluate with the points swapped), so that
+// the double layer is checked independently of the plugin's dG/dζ.
+hydra::PanelInfluence fine_wave(const hydra::GreenFunction& green, const hydra::Panel& p, const Vec3& x, double omega,
+                                double h) {
+  static const double gx[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
+                               0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
+  static const double gw[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
+                               0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
+  const auto& v = p.vertices;
+  hydra::PanelInfluence f;
+  const int sub = 8;
+  auto rankine = [&](const Vec3& a, const Vec3& b, Eigen::Vector3d& grad) {
+    double G = 0;
+    grad.setZero();
+    for (const Vec3& img : {b, Vec3(b.x(), b.y(), -b.z()), Vec3(b.x(), b.y(), -2 * h - b.z())}) {
+      if (!std::isfinite(h) && img.z() < -1e10) continue;
+      const Vec3 r = a - img;
+      G += 1 / r.norm();
+      grad -= r / std::pow(r.norm(), 3);
+    }
+    return G;
+  };
+  for (int a = 0; a < sub; ++a)
+    for (int b = 0; b < sub; ++b)
+      for (int i = 0; i < 8; ++i)
+        for (int j = 0; j < 8; ++j) {
+          const double s = -1 + (2.0 * a + 1 + gx[i]) / sub, t = -1 + (2.0 * b + 1 + gx[j]) / sub;
+          const Vec3 xi = 0.25 * ((1 - s) * (1 - t) * v[0] + (1 + s) * (1 - t) * v[1] + (1 + s) * (1 + t) * v[2] +
+                                  (1 - s) * (1 + t) * v[3]);
+          const Vec3 ds = 0.25 * ((1 - t) * (v[1] - v[0]) + (1 + t) * (v[2] - v[3]));
+          const Vec3 dt = 0.25 * ((1 - s) * (v[3] - v[0]) + (1 + s) * (v[2] - v[1]));
+          const double w = gw[i] * gw[j] * ds.cross(dt).norm() / (sub * sub);
+          const auto g = green.evaluate(x, xi, omega);
+          const auto back = green.evaluate(xi, x, omega);  // its gradient is grad_ξ G(x, ξ)
+          Eigen::Vector3d rx, rxi;
+          const double r0 = rankine(x, xi, rx);
+          rankine(xi, x, rxi);
+          f.single_layer += w * (g.value - r0);
+          f.double_layer += w * (back.gradient - rxi.cast<std::complex<double>>()).cwiseProduct(p.normal.cast<std::complex<double>>()).sum();  // no conjugate
+          f.gradient += w * (g.gradient - rx.cast<std::complex<double>>());
+        }
+  return f;
+}
+
+double relative_error(const hydra::PanelInfluence& a, const hydra::PanelInfluence& b) {
+  const double scale = std::abs(b.single_layer) + b.gradient.norm();
+  return (std::abs(a.single_layer - b.single_layer) + std::abs(a.double_layer - b.double_layer) +
+          (a.gradient - b.gradient).norm()) / scale;
+}
+
+const hydra::Mesh& two_panels() {
+  static const hydra::Mesh mesh = hydra::Mesh::from_quads(
+      {{Vec3(0, -0.1, -0.25), Vec3(0, 0.1, -0.25), Vec3(0, 0.1, -0.05), Vec3(0, -0.1, -0.05)},
+       {Vec3(-0.1, -0.1, -0.6), Vec3(-0.1, 0.1, -0.6), Vec3(0.1, 0.1, -0.6), Vec3(0.1, -0.1, -0.6)}});
+  return mesh;
+}
+
+}  // namespace
+
+// Requirement 2: with h many wavelengths deep (Kh = 20, 50) the finite-depth
+// G, grad G and panel influences equal deep_water's. The propagating and
+// evanescent differences are O(e^{-Kh}); what remains is the sea-bed image and
+// its own (negative, K >> 1/h) image in the free surface, 1/r2 - 1/r2'
+// ~ -z/(2h²) + O(R²/h³): an O(1/h²) depth effect, not an error, below 1e-4 of
+// G only for |z| <= 0.6 m, R <= 1 m and h >= 100 m, which is what is compared.
+TEST(finiteDepth, DeepWaterLimit) {
+  hydra::PluginRegistry r;
+  auto fd = load(r, "finite_depth"), deep = load(r, "deep_water");
+  double worst_point = 0, worst_panel = 0;
+  for (auto [K, h] : std::vector<std::pair<double, double>>{{0.2, 100.0}, {0.5, 100.0}, {0.2, 250.0}}) {
+    const double omega = std::sqrt(K * kG);
+    fd->prepare(two_panels().panels(), depth(h));
+    deep->prepare(two_panels().panels(), hydra::Environment{});
+    for (double R : {0.0, 0.1, 0.5, 1.0})
+      for (auto [z, zeta] : std::vector<std::pair<double, double>>{{-0.05, -0.1}, {-0.5, -0.2}, {-0.6, -0.3}}) {
+        const Vec3 x(R, 0.3 * R, z), xi(0, 0, zeta);
+        const auto a = fd->evaluate(x, xi, omega), b = deep->evaluate(x, xi, omega);
+        const double e = std::max(std::abs(a.value - b.value) / std::abs(b.value),
+                                  (a.gradient - b.gradient).norm() / b.gradient.norm());
+        worst_point = std::max(worst_point, e);
+        EXPECT_LT(e, 1e-4) << "K " << K << " h " << h << " R " << R << " z " << z;
+      }
+    for (int j = 0; j < 2; ++j)
+      for (const Vec3& x : {Vec3(0.3, 0.1, -0.2), Vec3(0.8, -0.5, -0.4), Vec3(0.05, 0.0, -0.15)}) {
+        auto a = fd->influence_rankine(j, x), b = deep->influence_rankine(j, x);
+        a += fd->influence_wave(j, x, omega);
+        b += deep->influence_wave(j, x, omega);
+        const double scale = std::abs(b.single_layer);
+        const double e = std::max({std::abs(a.single_layer - b.single_layer) / scale,
+                                   (a.gradient - b.gradient).norm() / b.gradient.norm(),
+                                   std::abs(a.double_layer - b.double_layer) / b.gradient.norm()});
+        worst_panel = std::max(worst_panel, e);
+        EXPECT_LT(e, 1e-4) << "K " << K << " h " << h << " panel " << j;
+      }
+  }
+  std::printf("deep-water limit: worst relative difference, points %.1e, panel influences %.1e\n", worst_point,
+              worst_panel);
+}
+
+// Requirement 3: the wave influences against the fine quadrature of
+// evaluate() (8x8 subpanels x 8x8 Gauss) for the deep_water test's panels and
+// distances, in h = 1 and 3 m, Kh = 0.5 .. 10. Same claims as deep_water's
+// test: beyond 3 D with κ D <= 0.5 the midpoint rule errs by
+// ((D/R)^2 + (κ D)^2)/24 (twice that allowed); the Gauss rules < 1e-3.
+TEST(finiteDepth, WaveInfluenceMatchesFineQuadrature) {
+  hydra::PluginRegistry r;
+  auto green = load(r, "finite_depth");
+  double worst = 0;
+  for (double h : {1.0, 3.0}) {
+    green->prepare(two_panels().panels(), depth(h));
+    for (double K : {0.5, 5.0}) {
+      const double omega = std::sqrt(K * kG), k0 = K / std::tanh(K * h);  // k0 >= K: a bound is enough below
+      for (int j = 0; j < 2; ++j)
+        for (double diameters : {0.5, 1.5, 2.9, 3.1, 10.0})
+          for (const Vec3& dir : {Vec3(1, 0, 0), Vec3(0.6, 0.64, -0.48), Vec3(0, 0, -1)}) {
+            const hydra::Panel& p = two_panels().panels()[j];
+            const double D = 0.2 * std::sqrt(2.0), R = diameters * D;
+            const Vec3 x = p.centroid + R * dir.normalized();
+            if (x.z() > -0.01 || x.z() < -h) continue;
+            const auto pa = green->influence_wave(j, x, omega), pb = fine_wave(*green, p, x, omega, h);
+            const double e = relative_error(pa, pb);
+            if (std::getenv("FD_DEBUG"))
+              std::printf("S %g %g / %g %g  D %g %g / %g %g  gz %g / %g\n", pa.single_layer.real(), pa.single_layer.imag(),
+                          pb.single_layer.real(), pb.single_layer.imag(), pa.double_layer.real(), pa.double_layer.imag(),
+                          pb.double_layer.real(), pb.double_layer.imag(), pa.gradient.z().real(), pb.gradient.z().real());
+            worst = std::max(worst, e);
+            const double kappa = std::max(k0, std::numbers::pi / h);
+            const bool single_point = diameters >= 3.0 && kappa * D <= 0.5;
+            const double bound = single_point ? ((D / R) * (D / R) + (kappa * D) * (kappa * D)) / 12.0 : 1e-3;
+            EXPECT_LT(e, bound) << "h " << h << " panel " << j << " K " << K << " at " << diameters << " D";
+          }
+    }
+  }
+  std::printf("worst relative error of the wave influence: %.2e\n", worst);
+}
+
+// Requirement 4: vertices below the sea bed are refused with the panel's
+// index and input line; panels touching it (bottom-mounted bodies) work, the
+// bed image of such a panel lying next to it.
+TEST(finiteDepth, SeaBedChecksAndBottomMountedPanels) {
+  hydra::PluginRegistry r;
+  auto green = load(r, "finite_depth");
+  std::vector<hydra::Panel> panels = two_panels().panels();
+  panels[1] = hydra::make_panel({Vec3(0, -0.1, -1.2), Vec3(0, 0.1, -1.2), Vec3(0, 0.1, -1.0), Vec3(0, -0.1, -1.0)}, 4, 17);
+  hydra::test::expect_input_error([&] { green->prepare(panels, depth(1.1)); },
+                                  {"panel 1", "line 17", "deepen environment.depth or fix the mesh"});
+  // Touching z = -h exactly (vertical panel from the bed up): finite, and the
+  // Rankine part including the bed image equals the direct integral over the
+  // panel united with its mirror (a panel twice as tall), by symmetry.
+  green->prepare(panels, depth(1.2));
+  const std::vector<hydra::Panel> tall = {
+      hydra::make_panel({Vec3(0, -0.1, -1.4), Vec3(0, 0.1, -1.4), Vec3(0, 0.1, -1.0), Vec3(0, -0.1, -1.0)}, 4)};
+  for (const Vec3& x : {panels[1].centroid, Vec3(0.0, 0.0, -1.2), Vec3(0.1, 0.05, -1.15), Vec3(0.3, 0.0, -1.2)}) {
+    const auto f = green->influence_rankine(1, x);
+    const auto direct = hydra::bem::rankine_exact(tall[0], x);
+    const auto surface = hydra::bem::rankine_exact(hydra::bem::mirrored_in_free_surface(panels[1]), x);
+    EXPECT_NEAR(f.single_layer.real(), direct.source + surface.source, 1e-12);
+    EXPECT_NEAR(f.double_layer.real(), direct.dipole + surface.dipole, 1e-12);
+    EXPECT_LT((f.gradient.real() - direct.source_gradient - surface.source_gradient).norm(), 1e-12);
+    const auto w = green->influence_wave(1, x, 3.0);
+    EXPECT_TRUE(std::isfinite(std::abs(w.single_layer)) && std::isfinite(w.gradient.norm()));
+  }
+  // dG/dz = 0 on the sea bed and dG/dz = K G on z = 0 (point values).
+  const double h = 1.2, omega = 3.0, K = omega * omega / kG;
+  for (const Vec3& xi : {Vec3(0, 0, -0.3), Vec3(0, 0, -1.2)})
+    for (double R : {0.3, 0.9, 2.5}) {
+      const auto bed = green->evaluate(Vec3(R, 0, -h), xi, omega);
+      EXPECT_LT(std::abs(bed.gradient.z()), 1e-9 * bed.gradient.norm());
+      const auto top = green->evaluate(Vec3(R, 0, 0), xi, omega);
+      EXPECT_LT(std::abs(top.gradient.z() - K * top.value), 1e-8 * std::abs(top.gradient.z()) + 1e-10);
+    }
+}
+
+// Requirement 5.
+TEST(finiteDepth, SupportsFiniteDepthOnly) {
+  hydra::PluginRegistry r;
+  auto green = load(r, "finite_depth");
+  std::string reason;
+  EXPECT_TRUE(green->supports(depth(10.0), reason));
+  EXPECT_FALSE(green->supports(hydra::Environment{}, reason));
+  EXPECT_NE(reason.find("deep_water"), std::string::npos);
+  EXPECT_FALSE(green->supports(depth(0.0), reason));
+  EXPECT_FALSE(green->supports(depth(-3.0), reason));
+}
+
+// The two limits: omega = infinity gives G = 0 on z = 0; omega = 0 dG/dz = 0
+// on z = 0 (and on the bed), both finite.
+TEST(finiteDepth, FrequencyLimits) {
+  hydra::PluginRegistry r;
+  auto green = load(r, "finite_depth");
+  green->prepare(two_panels().panels(), depth(2.0));
+  for (double R : {0.2, 1.5, 3.0}) {
+    const auto inf = green->evaluate(Vec3(R, 0, 0), Vec3(0, 0, -0.4), hydra::kInfiniteFrequency);
+    EXPECT_LT(std::abs(inf.value), 1e-9);
+    const auto zero = green->evaluate(Vec3(R, 0, 0), Vec3(0, 0, -0.4), 0.0);
+    EXPECT_LT(std::abs(zero.gradient.z()), 1e-9);
+    EXPECT_TRUE(std::isfinite(zero.value.real()));
+    const auto zero_bed = green->evaluate(Vec3(R, 0, -2.0), Vec3(0, 0, -0.4), 0.0);
+    EXPECT_LT(std::abs(zero_bed.gradient.z()), 1e-9);
+  }
+  const auto w0 = green->influence_wave(0, Vec3(0.3, 0.1, -0.2), 0.0);
+  const auto wi = green->influence_wave(0, Vec3(0.3, 0.1, -0.2), hydra::kInfiniteFrequency);
+  EXPECT_TRUE(std::isfinite(std::abs(w0.single_layer)) && std::isfinite(std::abs(wi.single_layer)));
+  EXPECT_EQ(w0.single_layer.imag(), 0.0);
 }
