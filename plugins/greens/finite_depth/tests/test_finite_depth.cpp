@@ -379,3 +379,37 @@ TEST(finiteDepth, FrequencyLimits) {
   EXPECT_TRUE(std::isfinite(std::abs(w0.single_layer)) && std::isfinite(std::abs(wi.single_layer)));
   EXPECT_EQ(w0.single_layer.imag(), 0.0);
 }
+
+// Requirement 3, end to end: truncated cylinder (radius 1, draft 1) in
+// h = 3, 6, 12 m against deep_water: added mass and damping in heave and surge
+// approach deep water as h grows. Printed trend; the claim checked is that the
+// deviation shrinks with h at each frequency and is < 2% at h = 12 (its
+// bottom is 11 m, ~ 3.5 wavelengths/2π at the lowest K = 0.5, above the bed).
+TEST(finiteDepth, CylinderApproachesDeepWater) {
+  using namespace hydra;
+  using namespace hydra::test;
+  const Mesh mesh = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 400LL}});
+  auto& reg = shipped_plugins();
+  const auto& p = reg.get("finite_depth", PluginKind::green);
+  const FirstOrderSolver deep({body("cyl", mesh)}, water(), deep_water());
+  std::printf("K [1/m], h: A33/A33deep-1, B33/B33deep-1, A11/A11deep-1, B11/B11deep-1\n");
+  for (double K : {0.5, 1.0, 2.0}) {
+    const double omega = std::sqrt(K * 9.81);
+    const auto d = deep.solve(omega, {});
+    double previous = 1e9;
+    for (double h : {3.0, 6.0, 12.0}) {
+      Environment env = water();
+      env.depth = h;
+      const FirstOrderSolver fd({body("cyl", mesh)}, env,
+                                reg.create_as<GreenFunction>(p, ParamSet::defaults(p.descriptor.params)));
+      const auto s = fd.solve(omega, {});
+      const double e[4] = {s.added_mass()(2, 2) / d.added_mass()(2, 2) - 1, s.damping()(2, 2) / d.damping()(2, 2) - 1,
+                           s.added_mass()(0, 0) / d.added_mass()(0, 0) - 1, s.damping()(0, 0) / d.damping()(0, 0) - 1};
+      std::printf("  %.1f %5.1f: %+.4f %+.4f %+.4f %+.4f\n", K, h, e[0], e[1], e[2], e[3]);
+      const double worst = std::max({std::abs(e[0]), std::abs(e[1]), std::abs(e[2]), std::abs(e[3])});
+      EXPECT_LT(worst, previous) << "K " << K << " h " << h;
+      previous = worst;
+      if (h == 12.0) EXPECT_LT(worst, 0.02) << "K " << K;
+    }
+  }
+}
