@@ -10,3 +10,4 @@ endfunction()
 
 hydra_physics_test(test_first_order 900 test_hulme.cpp test_identities.cpp test_velocities.cpp)
 hydra_physics_test(test_drift 1200 test_drift.cpp)
+hydra_physics_test(test_finite_depth_physics 900 test_finite_depth.cpp)

@@ -155,6 +155,7 @@ struct SurfacePoint {
 struct ControlSurface {
   Vec3 centre = Vec3::Zero();  // on z = 0
   double radius = 0.0, depth = 0.0;
+  bool on_sea_bed = false;  // the body stands on the sea bed: no disc, surge, sway, yaw only
   std::vector<SurfacePoint> wall_and_bottom;  // S_C: wall (normal radial) and disc (normal -e_z)
   std::vector<SurfacePoint> waterline;        // Gamma_C: circle just below z = 0
 };
@@ -193,9 +194,11 @@ int intervals(double length, double h, int minimum) {
 // Wall r = R, -d < z < 0: trapezoidal rule in theta (spectrally accurate for
 // the periodic integrand), 2-point Gauss on each of the z intervals.
 // Bottom disc z = -d: 2-point Gauss in r (weight r dr) times the same theta rule.
-ControlSurface build_surface(const Vec3& centre, double R, double d, double h, int n_theta) {
+// `bottom_disc` false: the sea bed closes the volume under a body standing on
+// it (the disc's vertical normal adds only to Fz, Mx, My, not computed then).
+ControlSurface build_surface(const Vec3& centre, double R, double d, double h, int n_theta, bool bottom_disc) {
   ControlSurface s;
-  s.centre = centre, s.radius = R, s.depth = d;
+  s.centre = centre, s.radius = R, s.depth = d, s.on_sea_bed = !bottom_disc;
   const double dtheta = 2 * kPi / n_theta;
   const int nz = intervals(d, h, 8), nr = intervals(R, h, 4);
   for (int t = 0; t < n_theta; ++t) {
@@ -206,7 +209,7 @@ ControlSurface build_surface(const Vec3& centre, double R, double d, double h, i
         const double z = -d * (i + 0.5 * (1 + g)) / nz;
         s.wall_and_bottom.push_back({centre + R * radial + Vec3(0, 0, z), 0.5 * (d / nz) * R * dtheta, radial});
       }
-    for (int i = 0; i < nr; ++i)
+    for (int i = 0; bottom_disc && i < nr; ++i)
       for (double g : kGauss2) {
         const double r = R * (i + 0.5 * (1 + g)) / nr;
         s.wall_and_bottom.push_back({centre + r * radial + Vec3(0, 0, -d), 0.5 * (R / nr) * r * dtheta, Vec3(0, 0, -1)});
@@ -347,14 +350,15 @@ std::string metres(double v) {
 // lie in the fluid, not on (or a fraction of a panel from) a hull.
 constexpr double kClearance = 0.05;
 
-void check_surface(const hydra::BemGeometry& geo, int body, const Vec3& centre, double radius, double depth) {
+void check_surface(const hydra::BemGeometry& geo, int body, const Vec3& centre, double radius, double depth,
+                   bool on_sea_bed) {
   const std::string name = "middle_field: body '" + geo.body_names[body] + "': ";
   for (int p = 0; p < geo.panel_count(); ++p) {
     const auto& panel = geo.panels[p];
     for (int v = 0; v < panel.vertex_count; ++v) {
       const Vec3& x = panel.vertices[v];
       const double r = (x - centre).head<2>().norm();
-      const bool inside = r <= (1 - kClearance) * radius && x.z() >= -depth + kClearance * radius;
+      const bool inside = r <= (1 - kClearance) * radius && (on_sea_bed || x.z() >= -depth + kClearance * radius);
       const bool near = r < (1 + kClearance) * radius && x.z() > -depth - kClearance * radius;
       if (geo.body_of_panel[p] == body && !inside)
         throw hydra::InputError(name + "the control surface (radius " + metres(radius) + ", depth " +
@@ -407,12 +411,14 @@ class MiddleField final : public hydra::DriftMethod {
     const double gap = R - e.radius;
     double d = o_.depth > 0 ? o_.depth : e.draft + gap;
     if (!sol.environment().deep()) d = std::min(d, sol.environment().depth);  // the sea bed closes V: no flux
-    check_surface(geo, b, e.centre, R, d);  // before sizing the quadrature by the (then positive) gap
+    // A body standing on the sea bed: the bed closes V under it and round it.
+    const bool on_sea_bed = !sol.environment().deep() && e.draft >= sol.environment().depth * (1 - 1e-9);
+    check_surface(geo, b, e.centre, R, d, on_sea_bed);  // before sizing the quadrature by the (then positive) gap
     const double wavelength = 2 * kPi / sol.wavenumber();
     // The integrand varies on the wavelength and, near the body, on the gap.
     h = std::min(wavelength / o_.panels_per_wavelength, gap);
     const int n_theta = intervals(2 * kPi * R, h, static_cast<int>(o_.min_circumference));
-    return build_surface(e.centre, R, d, h, n_theta);
+    return build_surface(e.centre, R, d, h, n_theta, !on_sea_bed);
   }
 
   static Vec6 wrench(const Vec3& arm, const Vec3& force) {
@@ -467,7 +473,7 @@ class MiddleField final : public hydra::DriftMethod {
     std::vector<SurfacePoint> free_surface;
     std::vector<WaterlinePoint> hull_waterline;
     free_surface = build_free_surface(geo, b, s, h);
-    const bool vertical = !free_surface.empty();
+    const bool vertical = !free_surface.empty() && !s.on_sea_bed;
     if (vertical) hull_waterline = body_waterline(geo, b, -1e-6 * s.radius);
     std::vector<Vec3> points;
     for (const auto* set : std::array<const std::vector<SurfacePoint>*, 3>{&s.wall_and_bottom, &s.waterline, &free_surface})
