@@ -162,7 +162,8 @@ std::vector<DriftComparison> compare_drift(const RunResults& results) {
           c.max_absolute = std::max(c.max_absolute, std::abs(va - it->second));
           peak = std::max({peak, std::abs(va), std::abs(it->second)});
         }
-        const double floor = 1e-9 * scale[{c.green, c.body, c.dof >= 3}];
+        // Round-off of a sum of large terms (e.g. the yaw moment of an axisymmetric body) reaches ~1e-8.
+        const double floor = 1e-6 * scale[{c.green, c.body, c.dof >= 3}];
         c.max_relative = peak > floor ? c.max_absolute / peak : 0.0;
         out.push_back(c);
       }

@@ -187,6 +187,30 @@ TEST(Cli, DriftExampleWritesThreeMethodsAndTheirComparison) {
   EXPECT_EQ(surge_rows, 3 * 6);  // three methods x six frequencies
 }
 
+// Two Green functions in one run (issue 5): in 100 m of water, deep for the
+// waves and for the 1 m hemisphere, deep_water and finite_depth agree; the
+// run writes and prints green_comparison. Measured: <= 7e-6 of each
+// quantity's peak (the sea bed's images change G by ~(1/100)^2/2 = 5e-5).
+TEST(Cli, DeepAndFiniteDepthGreenFunctionsAgreeInDeepWater) {
+  const fs::path cwd = fs::temp_directory_path() / "hydra_cli_greens";
+  fs::remove_all(cwd);
+  fs::create_directories(cwd);
+  const auto r = hydra("run " + quote(examples + "/deep_vs_finite_depth.yaml"), cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "largest difference over frequency between Green functions");
+  std::ifstream csv(cwd / "out/deep_vs_finite_depth/green_comparison.csv");
+  ASSERT_TRUE(csv) << "no green_comparison.csv";
+  std::string row;
+  std::getline(csv, row);
+  EXPECT_EQ(row, "quantity,body,dof,green_a,green_b,max_absolute_difference,max_relative_difference");
+  int rows = 0;
+  while (std::getline(csv, row)) {
+    ++rows;
+    EXPECT_LT(std::stod(row.substr(row.rfind(',') + 1)), 2e-4) << row;
+  }
+  EXPECT_EQ(rows, 4 * 6);
+}
+
 TEST(Cli, CheckValidatesWithoutWriting) {
   const fs::path cwd = fs::temp_directory_path() / "hydra_cli_check";
   fs::remove_all(cwd);
@@ -235,6 +259,9 @@ TEST(Cli, BadConfigsGiveOneLineErrorsWithFileLineColumn) {
       // deep_water in 10 m of water for waves up to 40 m long: refused before any work.
       {"shallow", "environment: {depth: 10}\n" + body + "green: deep_water\nfrequencies: {omega: [1.0, 2.0]}\n",
        {"shallow.yaml:5", "omega = 1 rad/s", "use the finite_depth Green function"}},
+      // The unit hemisphere reaches z = -1 m, below a 0.5 m deep sea bed.
+      {"seabed", "environment: {depth: 0.5}\n" + body + "frequencies: {omega: [1.0]}\n",
+       {"generator hemisphere", "below the sea bed", "increase environment.depth"}},
   };
   for (const auto& [name, text, fragments] : cases) {
     SCOPED_TRACE(name);

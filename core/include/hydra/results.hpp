@@ -63,7 +63,7 @@ struct RunResults {
 // For each Green function, body, dof and pair of drift methods, the largest
 // difference over frequency and heading: absolute, and relative to the
 // largest magnitude either method reaches for that dof (0 where that dof is
-// round-off, below 1e-9 of the body's largest force or moment: zero by symmetry).
+// round-off, below 1e-6 of the body's largest force or moment: zero by symmetry).
 struct DriftComparison {
   std::string green;
   int body = 0, dof = 0;

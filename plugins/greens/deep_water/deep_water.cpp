@@ -14,6 +14,7 @@
 //     surface together).
 //   Limits: omega = 0 -> wave part 0; omega = infinity -> wave part -2/r',
 //     integrated exactly as the image.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
@@ -43,16 +44,20 @@ struct PanelData {
 };
 
 constexpr double kDeepEnoughKh = 6.0 * std::numbers::pi;
+constexpr double kDeepEnoughDepthPerSize = 10.0;
 
 class DeepWater final : public hydra::GreenFunction {
  public:
   DeepWater(double far_ratio, double near_ratio, double single_point_kd)
       : far_ratio_(far_ratio), near_ratio_(near_ratio), single_point_kd_(single_point_kd) {}
 
-  // Finite depth too where the water is deep for the waves: the sea bed's
-  // effect on G falls like e^{-2Kh}, negligible from three wavelengths
-  // (Kh >= 6 pi: e^{-2Kh} < 1e-16); not at omega = 0 or infinity, where the
-  // bed's images remain.
+  // Finite depth too where the water is deep for the waves and for the body:
+  // the sea bed changes G's wave part like e^{-2Kh}, negligible from three
+  // wavelengths (Kh >= 6 pi), and through its images by about (L/h)^2 / 2 for
+  // a body of size L (finite_depth's tests: 1e-5 at L/h = 1/100; the truncated
+  // cylinder's A33, B33, X3 within 4e-5 at h = 12 L, K h = 7.6); so h >= 10 L
+  // is required (prepare) as well, and omega = 0 or infinity are refused,
+  // where only the images remain.
   bool supports(const hydra::Environment& env, std::string& reason) const override {
     if (env.depth > 0.0) return true;
     reason = "deep_water: environment.depth = " + std::to_string(env.depth) + " m is not positive";
@@ -77,6 +82,7 @@ class DeepWater final : public hydra::GreenFunction {
   }
 
   void prepare(const std::vector<hydra::Panel>& panels, const hydra::Environment& env) override {
+    if (!env.deep()) check_body_small_against_depth(panels, env.depth);
     g_ = env.g;
     data_.clear();
     data_.reserve(panels.size());
@@ -128,6 +134,19 @@ class DeepWater final : public hydra::GreenFunction {
   }
 
  private:
+  static void check_body_small_against_depth(const std::vector<hydra::Panel>& panels, double depth) {
+    Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+    for (const auto& p : panels)
+      for (int v = 0; v < p.vertex_count; ++v) lo = lo.cwiseMin(p.vertices[v]), hi = hi.cwiseMax(p.vertices[v]);
+    const double size = std::max({hi.x() - lo.x(), hi.y() - lo.y(), -lo.z()});
+    if (depth >= kDeepEnoughDepthPerSize * size) return;
+    throw hydra::InputError(fmt::format(
+        "deep_water: the depth {:.4g} m is {:.1f} times the bodies' size {:.4g} m; it stands for finite depth only "
+        "from {:.0f} times (the sea bed's images change G by about (size/depth)^2/2): use the finite_depth Green "
+        "function, or depth: infinite",
+        depth, depth / size, size, kDeepEnoughDepthPerSize));
+  }
+
   double wavenumber(double omega) const { return std::isfinite(omega) ? omega * omega / g_ : omega; }
 
   // One quadrature point xi of the wave part: G, dG/dn_xi and grad_x G.

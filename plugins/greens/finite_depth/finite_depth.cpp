@@ -73,6 +73,17 @@ class FiniteDepth final : public hydra::GreenFunction {
     return false;
   }
 
+  // omega = 0 is refused: between the rigid lid and the sea bed a source's
+  // flux spreads out like ln R, so the heave added mass diverges as omega -> 0
+  // (the kernel's regularised K = 0 value would give a finite, arbitrary one).
+  bool supports_frequency(const hydra::Environment& env, double omega, std::string& reason) const override {
+    if (!supports(env, reason)) return false;
+    if (omega > 0.0) return true;
+    reason = "finite_depth: omega = 0 has no finite heave added mass in water of finite depth (it diverges "
+             "logarithmically as omega -> 0); give omega > 0";
+    return false;
+  }
+
   hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double omega) const override {
     const auto w = kernel(omega).green(x, xi);
     return {w.G, w.grad};

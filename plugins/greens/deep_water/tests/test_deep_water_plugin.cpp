@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "hydra/error.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "hydra/plugin/registry.hpp"
 #include "hydra/greens/deep_water_wave_term.hpp"
@@ -113,6 +114,13 @@ TEST(deepWaterPlugin, LimitsAndPointValues) {
   env.depth = std::numeric_limits<double>::infinity();
   const hydra::Mesh mesh = hydra::Mesh::from_quads(
       {{Vec3(0, -0.1, -0.25), Vec3(0, 0.1, -0.25), Vec3(0, 0.1, -0.05), Vec3(0, -0.1, -0.05)}});
+  // In finite depth the body must be small against the depth (h >= 10 size;
+  // this panel's size is its 0.25 m draft).
+  hydra::Environment bed = env;
+  bed.depth = 2.0;
+  EXPECT_THROW(green->prepare(mesh.panels(), bed), hydra::InputError);
+  bed.depth = 2.6;
+  EXPECT_NO_THROW(green->prepare(mesh.panels(), bed));
   green->prepare(mesh.panels(), env);
   const Vec3 x(0.3, 0.1, -0.2);
   // omega = 0: no wave part; omega = infinity: minus twice the image (G = 1/r - 1/r').

@@ -378,6 +378,12 @@ TEST(finiteDepth, FrequencyLimits) {
   const auto wi = green->influence_wave(0, Vec3(0.3, 0.1, -0.2), hydra::kInfiniteFrequency);
   EXPECT_TRUE(std::isfinite(std::abs(w0.single_layer)) && std::isfinite(std::abs(wi.single_layer)));
   EXPECT_EQ(w0.single_layer.imag(), 0.0);
+  // The solver is not given omega = 0 in finite depth: heave added mass diverges there.
+  std::string reason;
+  EXPECT_FALSE(green->supports_frequency(depth(2.0), 0.0, reason));
+  EXPECT_NE(reason.find("diverges"), std::string::npos) << reason;
+  EXPECT_TRUE(green->supports_frequency(depth(2.0), 0.5, reason));
+  EXPECT_TRUE(green->supports_frequency(depth(2.0), hydra::kInfiniteFrequency, reason));
 }
 
 // Requirement 3, end to end: truncated cylinder (radius 1, draft 1) in
