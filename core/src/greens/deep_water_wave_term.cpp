@@ -185,7 +185,7 @@ Hankel hankel_large(double x) {
 
 }  // namespace
 
-namespace detail {
+// Bessel functions (public: finite_depth uses them too).
 
 BesselJ01 bessel_j01(double x) {
   if (x <= 3.0) {
@@ -216,7 +216,7 @@ Bessel01 bessel01(double x) {
           h.p0 * h.sin_chi0 + h.q0 * h.cos_chi0, -h.p1 * h.cos_chi0 + h.q1 * h.sin_chi0};
 }
 
-}  // namespace detail
+
 
 namespace {
 
@@ -338,7 +338,7 @@ WaveTermValue far_field(double X, double Y, double rho) {
   }
   WaveTermValue w{f, fx * nu * s, fy * s};
   if (Y < 40.0) {  // e^{-40} Y0 is below rounding of the series part (here X >= 8)
-    const detail::Bessel01 b = detail::bessel01(X);
+    const Bessel01 b = bessel01(X);
     const double e = kPi * std::exp(-Y);
     w.F -= e * b.y0;
     w.dF_dX += e * b.y1;  // d/dX(-Y0) = Y1
@@ -381,7 +381,7 @@ GreenValue wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double
   }
   const double X = K * R, Y = -K * Z;
   const WaveTermValue w = pv_wave_term(X, Y);
-  const detail::BesselJ01 j = detail::bessel_j01(X);
+  const BesselJ01 j = bessel_j01(X);
   const double e = std::exp(K * Z);
   const std::complex<double> i(0.0, 1.0);
   out.G = 2.0 * K * w.F - i * (2.0 * kPi * K * e * j.j0);

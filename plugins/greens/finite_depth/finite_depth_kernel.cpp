@@ -113,7 +113,7 @@ void FrequencyKernel::add_propagating(double R, double z, double zeta, WavePart&
   const double e1 = std::exp(k * Z), e2 = std::exp(-k * (Z + 4 * h_)), e3 = std::exp(k * (d - 2 * h_)),
                e4 = std::exp(-k * (d + 2 * h_));
   const double C = c0_ * (e1 + e2 + e3 + e4), Cz = c0_ * k * (e1 - e2 + e3 - e4), Czeta = c0_ * k * (e1 - e2 - e3 + e4);
-  const auto b = hydra::greens::deep_water::detail::bessel01(k * R);
+  const auto b = hydra::greens::deep_water::bessel01(k * R);
   w.G += -C * b.y0;
   dR_re += C * k * b.y1;
   w.grad.z() += -Cz * b.y0;
@@ -127,7 +127,7 @@ void FrequencyKernel::add_imaginary(double R, double z, double zeta, WavePart& w
   const double e1 = std::exp(k * Z), e2 = std::exp(-k * (Z + 4 * h_)), e3 = std::exp(k * (d - 2 * h_)),
                e4 = std::exp(-k * (d + 2 * h_));
   const double C = c0_ * (e1 + e2 + e3 + e4), Cz = c0_ * k * (e1 - e2 + e3 - e4), Czeta = c0_ * k * (e1 - e2 - e3 + e4);
-  const auto b = hydra::greens::deep_water::detail::bessel_j01(k * R);
+  const auto b = hydra::greens::deep_water::bessel_j01(k * R);
   const Cd i(0.0, 1.0);
   w.G += -i * C * b.j0;
   dR += i * C * k * b.j1;
@@ -236,7 +236,7 @@ void FrequencyKernel::build_tables() {
   for (int i = 0; i < kDegreeR; ++i) {
     R[i] = Rs_ * std::sqrt(0.5 * (1.0 + chebyshev_node(i, kDegreeR)));
     for (int n = 0; n < n_terms && k[n] * R[i] <= kEvanescentCut; ++n) K0[i][n] = boost::math::cyl_bessel_k(0, k[n] * R[i]);
-    if (K_ > 0 && std::isfinite(K_)) Y0[i] = hydra::greens::deep_water::detail::bessel01(k0_ * R[i]).y0;
+    if (K_ > 0 && std::isfinite(K_)) Y0[i] = hydra::greens::deep_water::bessel01(k0_ * R[i]).y0;
   }
   // Half of the regularised K = 0 propagating term goes to each part (N(0) = 2 + 2).
   auto propagating = [&](int i, double N_half) {

@@ -139,8 +139,8 @@ TEST(Tables, CellIndexCoversBoxRegion) {
 TEST(Bessel, MatchesBoost) {
   double worst = 0;
   for (double x = 1e-4; x < 300; x *= 1.01) {
-    const auto b = dw::detail::bessel01(x);
-    const auto j = dw::detail::bessel_j01(x);
+    const auto b = dw::bessel01(x);
+    const auto j = dw::bessel_j01(x);
     const double j0 = boost::math::cyl_bessel_j(0, x), j1 = boost::math::cyl_bessel_j(1, x);
     const double y0 = boost::math::cyl_neumann(0, x), y1 = boost::math::cyl_neumann(1, x);
     const double m0 = std::hypot(j0, y0), m1 = std::hypot(j1, y1);

@@ -80,8 +80,8 @@ GreenValue green(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double K);
 // G minus 1/r minus 1/r' (the wave part).  K = 0 -> 0, K = +infinity -> -2/r'.
 GreenValue wave_part(const Eigen::Vector3d& x, const Eigen::Vector3d& xi, double K);
 
-namespace detail {
-// Fast J0, J1, Y0, Y1 of x > 0 (Chebyshev fits, ~1e-15 absolute); exposed for tests.
+// Fast Bessel functions, shared by the free-surface Green functions.
+// J0, J1, Y0, Y1 of x > 0 (Chebyshev fits, ~1e-15 absolute).
 struct Bessel01 {
   double j0, j1, y0, y1;
 };
@@ -91,6 +91,6 @@ struct BesselJ01 {
   double j0, j1;
 };
 BesselJ01 bessel_j01(double x);
-}  // namespace detail
+
 
 }  // namespace hydra::greens::deep_water
