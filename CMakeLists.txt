@@ -14,6 +14,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HYDRA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HYDRA_BUILD_TESTS "Build the test suite" ON)
 option(HYDRA_BUILD_BENCH "Build the benchmarks" ON)
+option(HYDRA_BUILD_PHYSICS_TESTS "Build the physics validation tests (tests/physics)" ON)
 
 # Everything (executable, core library, plugins) lands in one directory:
 # the executable finds its plugins next to itself.

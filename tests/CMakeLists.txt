@@ -32,4 +32,6 @@ target_link_libraries(test_cli PRIVATE hydra::core GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE ${hydra_test_definitions})
 add_dependencies(test_cli hydra ${hydra_plugins} hydra_test_plugins)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
-add_subdirectory(physics)
+if(HYDRA_BUILD_PHYSICS_TESTS)  # not run under the sanitizers: not built there either
+  add_subdirectory(physics)
+endif()
