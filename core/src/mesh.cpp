@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include <Eigen/Geometry>
+#include <fmt/format.h>
 
 namespace hydra {
 
@@ -83,15 +84,28 @@ namespace {
 
 // Mirror image of a panel in the plane x = 0 (axis 0) or y = 0 (axis 1); the
 // vertex order is reversed so that the normal still points into the fluid.
+// Vertex 0 stays first (0, n-1, ..., 1): the centroid's split into triangles
+// (0,1,2) + (0,2,3) then uses the mirrored diagonal, so that centroid, normal
+// and area of the image are the exact mirrors even of a non-planar quad, as
+// the symmetric solver assumes (its images are the fundamental panel seen
+// from reflected field points).
 Panel mirrored(const Panel& p, int axis) {
   std::array<Vec3, 4> v;
   const int n = p.vertex_count;
   for (int i = 0; i < n; ++i) {
-    v[i] = p.vertices[n - 1 - i];
+    v[i] = p.vertices[(n - i) % n];
     v[i][axis] = -v[i][axis];
   }
   if (n == 3) v[3] = v[2];
-  return make_panel(v, n, p.source_line);
+  Panel image = make_panel(v, n, p.source_line);
+  // The same values up to round-off; taken exactly so that the full mesh is
+  // symmetric to the last bit, and so is its full-mesh solution.
+  image.centroid = p.centroid;
+  image.centroid[axis] = -image.centroid[axis];
+  image.normal = p.normal;
+  image.normal[axis] = -image.normal[axis];
+  image.area = p.area;
+  return image;
 }
 
 }  // namespace
@@ -153,6 +167,89 @@ std::vector<WaterlineSegment> Mesh::waterline(double tolerance) const {
     }
   }
   return segments;
+}
+
+namespace {
+
+std::string panel_name(const Panel& p, std::size_t index) {
+  return p.source_line > 0 ? fmt::format("panel {} (line {})", index + 1, p.source_line) : fmt::format("panel {}", index + 1);
+}
+
+std::string plane_names(int reflection) {
+  if (reflection == (kReflectX | kReflectY)) return "x = 0 and y = 0";
+  return reflection == kReflectX ? "x = 0" : "y = 0";
+}
+
+// Side of a plane (axis 0: x = 0, 1: y = 0) a panel is on: +1, -1, or 0 for
+// one lying across it with its normal in it (a candidate to be its own image);
+// a panel across the plane but leaning out of it is on its normal's side.
+int side(const Panel& p, int axis, double tolerance) {
+  const double c = p.centroid[axis];
+  if (std::abs(c) > tolerance) return c > 0.0 ? 1 : -1;
+  if (std::abs(p.normal[axis]) <= 1e-6) return 0;
+  return p.normal[axis] > 0.0 ? 1 : -1;
+}
+
+// Whether q is the mirror image of p under `reflection`.
+bool is_mirror(const Panel& p, const Panel& q, int reflection, double tolerance) {
+  if ((q.centroid - reflect(p.centroid, reflection)).norm() > tolerance) return false;
+  if ((q.normal - reflect(p.normal, reflection)).norm() > 1e-6) return false;
+  if (std::abs(q.area - p.area) > 1e-6 * p.area || q.vertex_count != p.vertex_count) return false;
+  for (int k = 0; k < p.vertex_count; ++k) {
+    const Vec3 v = reflect(p.vertices[k], reflection);
+    bool found = false;
+    for (int l = 0; l < q.vertex_count && !found; ++l) found = (q.vertices[l] - v).norm() <= tolerance;
+    if (!found) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string match_symmetry_images(const Mesh& mesh, const Symmetry& planes, double tolerance, SymmetryImages& out) {
+  const int mask = reflection_mask(planes);
+  const auto& panels = mesh.panels();
+  out = SymmetryImages{};
+  out.planes = planes;
+  std::vector<bool> taken(panels.size(), false);
+  for (std::size_t i = 0; i < panels.size(); ++i) {
+    bool fundamental = true;
+    for (int axis = 0; axis < 2; ++axis)
+      if (mask & (1 << axis)) fundamental = fundamental && side(panels[i], axis, tolerance) >= 0;
+    if (!fundamental) continue;
+    out.images[0].push_back(static_cast<int>(i));
+    taken[i] = true;
+  }
+  // Panels sorted by centroid x, to look for an image among those within tolerance in x.
+  std::vector<int> by_x(panels.size());
+  for (std::size_t i = 0; i < panels.size(); ++i) by_x[i] = static_cast<int>(i);
+  std::sort(by_x.begin(), by_x.end(), [&](int a, int b) { return panels[a].centroid.x() < panels[b].centroid.x(); });
+  for (int g = 1; g < 4; ++g) {
+    if ((g & ~mask) != 0) continue;
+    for (std::size_t o = 0; o < out.images[0].size(); ++o) {
+      const Panel& p = panels[static_cast<std::size_t>(out.images[0][o])];
+      int found = -1;
+      // Its own orbit first: a panel across a plane is its own image there.
+      for (int h = 0; h < g && found < 0; ++h)
+        if ((h & ~mask) == 0 && is_mirror(p, panels[out.images[h][o]], g, tolerance)) found = out.images[h][o];
+      const double x = reflect(p.centroid, g).x();
+      auto k = std::lower_bound(by_x.begin(), by_x.end(), x - tolerance,
+                                [&](int a, double v) { return panels[a].centroid.x() < v; });
+      for (; found < 0 && k != by_x.end() && panels[*k].centroid.x() <= x + tolerance; ++k)
+        if (!taken[*k] && is_mirror(p, panels[*k], g, tolerance)) found = *k;
+      if (found < 0)
+        return fmt::format("{} has no mirror image in {} (centroid and vertices within {:.3g} m, same normal "
+                           "and area)", panel_name(p, static_cast<std::size_t>(out.images[0][o])), plane_names(g),
+                           tolerance);
+      taken[static_cast<std::size_t>(found)] = true;
+      out.images[g].push_back(found);
+    }
+  }
+  for (std::size_t i = 0; i < panels.size(); ++i)
+    if (!taken[i])
+      return fmt::format("{} is not the mirror image of a panel on the other side (the mesh is not symmetric "
+                         "about {})", panel_name(panels[i], i), plane_names(mask));
+  return "";
 }
 
 double Mesh::characteristic_length() const {

@@ -101,4 +101,33 @@ class Mesh {
 // Geometry of one flat panel from its vertices (vertex_count 3 or 4).
 Panel make_panel(const std::array<Vec3, 4>& vertices, int vertex_count, int source_line = 0);
 
+// Reflections in the vertical symmetry planes, as bit masks: bit 0 reflects
+// in x = 0, bit 1 in y = 0 (3: both, a rotation by pi about the z axis).
+inline constexpr int kReflectX = 1, kReflectY = 2;
+inline int reflection_mask(const Symmetry& s) { return (s.x_plane ? kReflectX : 0) | (s.y_plane ? kReflectY : 0); }
+inline Vec3 reflect(Vec3 p, int reflection) {
+  if (reflection & kReflectX) p.x() = -p.x();
+  if (reflection & kReflectY) p.y() = -p.y();
+  return p;
+}
+
+// A mesh symmetric about some vertical planes as its fundamental panels
+// (centroid x > 0 for the x plane, y > 0 for the y plane, or lying across the
+// plane) and their mirror images: images[g][f] is the panel that reflection g
+// (a mask within `reflection_mask(planes)`) makes of fundamental panel f;
+// images[0] lists the fundamental panels. A panel lying across a plane is its
+// own image in it (generated meshes of revolution have such panels). Every
+// panel is in exactly one orbit {images[g][f]}.
+struct SymmetryImages {
+  Symmetry planes;
+  std::array<std::vector<int>, 4> images;
+  std::size_t fundamental_count() const { return images[0].size(); }
+};
+
+// Pairs every panel with its mirror images: centroids and vertices within
+// `tolerance` [m], normals and areas agreeing to 1e-6 relative. Returns "" and
+// fills `out` when the mesh is symmetric about `planes`, otherwise says which
+// panel has no image.
+std::string match_symmetry_images(const Mesh& mesh, const Symmetry& planes, double tolerance, SymmetryImages& out);
+
 }  // namespace hydra
