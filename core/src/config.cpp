@@ -345,8 +345,30 @@ MassProperties mass_properties(const Node& n) {
   return mp;
 }
 
+// `symmetry: [x, y]` (planes x = 0, y = 0; [] for none) or {x_plane: bool, y_plane: bool}.
+Symmetry symmetry_planes(const Node& n) {
+  Symmetry s;
+  if (n.is_map()) {
+    n.allow_keys({"x_plane", "y_plane"});
+    if (auto x = n.get("x_plane")) s.x_plane = x->boolean();
+    if (auto y = n.get("y_plane")) s.y_plane = y->boolean();
+    return s;
+  }
+  if (!n.is_sequence()) n.fail("expected a list of symmetry planes [x, y] or {x_plane: true, y_plane: true}");
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    const std::string plane = n.at(i).scalar();
+    if (plane != "x" && plane != "y")
+      n.at(i).fail("'" + plane + "' is not a symmetry plane: x (the plane x = 0) or y (y = 0)");
+    bool& flag = plane == "x" ? s.x_plane : s.y_plane;
+    if (flag) n.at(i).fail("plane '" + plane + "' is listed twice");
+    flag = true;
+  }
+  return s;
+}
+
 BodyConfig body(const Node& n, std::size_t index, const fs::path& base, const PluginRegistry& registry) {
-  n.allow_keys({"name", "mesh", "mass", "fixed", "reference_point", "external_stiffness", "external_damping"});
+  n.allow_keys({"name", "mesh", "mass", "fixed", "reference_point", "external_stiffness", "external_damping",
+                "symmetry"});
   BodyConfig b;
   b.where = n.where();
   b.name = n.get("name") ? n.get("name")->scalar() : fmt::format("body{}", index + 1);
@@ -358,6 +380,8 @@ BodyConfig body(const Node& n, std::size_t index, const fs::path& base, const Pl
   if (auto r = n.get("reference_point")) b.reference_point = r->vec3();
   if (auto k = n.get("external_stiffness")) b.external_stiffness = k->matrix<6>();
   if (auto c = n.get("external_damping")) b.external_damping = c->matrix<6>();
+  b.symmetry_where = b.where;
+  if (auto s = n.get("symmetry")) b.symmetry = symmetry_planes(*s), b.symmetry_where = s->where();
   return b;
 }
 

@@ -21,6 +21,8 @@ namespace fs = std::filesystem;
 
 namespace hydra {
 
+std::string symmetry_name(const Symmetry& s);
+
 Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry) {
   const LoadedPlugin& plugin = registry.get(body.mesh.plugin, PluginKind::io);
   auto io = registry.create_as<IoPlugin>(plugin, ParamSet{});
@@ -40,7 +42,26 @@ Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry) {
     mesh.set_source(body.mesh.generator.empty() ? body.mesh.file.string() : "generator " + body.mesh.generator);
   // Checks run on the stored panels so that errors point at lines of the file.
   for (const auto& w : check_mesh(mesh)) spdlog::warn("{}", w);
-  return mesh.reflected();
+  Mesh full = mesh.reflected();
+  // The config's planes add to a half mesh's; either way the full body must
+  // have them, checked here so that the error names the body before any work.
+  const Symmetry planes{full.symmetry().x_plane || body.symmetry.x_plane,
+                        full.symmetry().y_plane || body.symmetry.y_plane};
+  full.set_symmetry(planes);
+  if (reflection_mask(planes) != 0) {
+    SymmetryImages images;
+    const std::string defect = match_symmetry_images(full, planes, 1e-6 * full.characteristic_length(), images);
+    if (!defect.empty())
+      throw InputError(body.symmetry_where, fmt::format("body '{}': the mesh {} is not symmetric about {}: {}",
+                                                        body.name, full.source(), symmetry_name(planes), defect));
+  }
+  return full;
+}
+
+std::string symmetry_name(const Symmetry& s) {
+  if (s.x_plane && s.y_plane) return "x = 0 and y = 0";
+  if (s.x_plane) return "x = 0";
+  return s.y_plane ? "y = 0" : "no plane";
 }
 
 namespace {
@@ -142,6 +163,20 @@ std::vector<std::shared_ptr<GreenFunction>> checked_greens(const RunConfig& conf
 }
 
 
+// Which symmetry planes the solver uses, and those of single bodies it cannot
+// (a plane is used only when every body has it).
+void log_symmetry(const std::vector<SolverBody>& bodies, const Symmetry& used) {
+  if (reflection_mask(used) != 0)
+    spdlog::info("symmetry about {}: {} problems of a {} of the size per problem", symmetry_name(used),
+                 used.x_plane && used.y_plane ? 4 : 2, used.x_plane && used.y_plane ? "quarter" : "half");
+  for (const auto& b : bodies) {
+    const Symmetry s = b.mesh.symmetry();
+    if ((s.x_plane && !used.x_plane) || (s.y_plane && !used.y_plane))
+      spdlog::info("body '{}' is symmetric about {}, but not every body is: the full problem is solved for "
+                   "that plane", b.name, symmetry_name(s));
+  }
+}
+
 void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
                        const std::vector<std::shared_ptr<GreenFunction>>& greens, const std::vector<Mesh>& meshes,
                        RunResults& results) {
@@ -177,6 +212,7 @@ void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
     const FirstOrderSolver solver(bodies, config.environment, green, options);
     spdlog::info("{}: {} panels, frequency-independent influence in {:.2f} s", choice.plugin,
                  solver.geometry().panel_count(), solver.rankine_assembly_seconds());
+    log_symmetry(bodies, solver.symmetry());
     for (double omega : config.omegas) {
       const FirstOrderSolution solution = solver.solve(omega, headings);
       results.frequencies.push_back(frequency_results(choice.plugin, solution, dynamics));

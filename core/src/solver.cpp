@@ -1,5 +1,6 @@
 #include "hydra/bem/solver.hpp"
 
+#include <bit>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -53,7 +54,145 @@ std::shared_ptr<BemGeometry> make_geometry(const std::vector<SolverBody>& bodies
   return g;
 }
 
+// Boundary values dphi/dn of every problem on the panels (panels x (6B + H)):
+// generalised normals (radiation) and -dphi_I/dn (diffraction).
+Eigen::MatrixXcd normal_velocities(const BemGeometry& geometry, double omega, const std::vector<double>& headings,
+                                   const Environment& environment) {
+  const int n = geometry.panel_count();
+  const int R = 6 * geometry.body_count(), H = static_cast<int>(headings.size());
+  Eigen::MatrixXcd q(n, R + H);
+  q.leftCols(R) = geometry.generalised_normals.cast<std::complex<double>>();
+  for (int h = 0; h < H; ++h) {
+    const IncidentWave wave(omega, headings[h], environment);
+    for (int i = 0; i < n; ++i)
+      q(i, R + h) = -normal_component(wave.velocity(geometry.panels[i].centroid), geometry.panels[i].normal);
+  }
+  return q;
+}
+
+// -S q (zgemm: the product of two panels x panels matrices is the costliest
+// step after the LU).
+Eigen::MatrixXcd minus_product(const Eigen::MatrixXcd& single, const Eigen::MatrixXcd& q) {
+  const int n = static_cast<int>(single.rows()), cols = static_cast<int>(q.cols());
+  Eigen::MatrixXcd rhs(n, cols);
+  const std::complex<double> minus_one(-1.0), zero(0.0);
+  const char no = 'N';
+  zgemm_(&no, &no, &n, &cols, &n, &minus_one, single.data(), &n, q.data(), &n, &zero, rhs.data(), &n, 1, 1);
+  return rhs;
+}
+
+// chi_s(g) of symmetry class s for reflection g (both masks of planes): -1
+// for each plane the class is antisymmetric about and g reflects in.
+double character(int symmetry_class, int reflection) {
+  return std::popcount(static_cast<unsigned>(symmetry_class & reflection)) % 2 ? -1.0 : 1.0;
+}
+
 }  // namespace
+
+// The reduced problem's geometry: all bodies' fundamental panels and their
+// images (global panel indices), and the Rankine parts of the influence of
+// fundamental panel j at g x_i for each reflection g (fundamental i, j).
+//
+// A panel lying across a plane is its own image there (its stabiliser Stab_j,
+// the reflections leaving it in place, has more than the identity): the sum
+// over g counts it |Stab_j| times, so its column carries 1 / |Stab_j|, and in
+// a class antisymmetric under one of those reflections its value is zero (the
+// row and column become the identity's).
+struct SymmetryPlan {
+  Symmetry planes;
+  std::vector<int> reflections;  // the group: masks g within the planes, identity first; also the classes
+  std::array<std::vector<int>, 4> images;
+  std::vector<double> weight;                 // 1 / |Stab_j|
+  std::array<std::vector<bool>, 4> distinct;  // distinct[g][j]: images[g][j] differs from images[h][j], h < g
+  std::array<std::vector<bool>, 4> present;   // present[s][j]: class s can be nonzero on panel j
+  std::vector<Eigen::MatrixXd> single, dipole, normal_gradient;  // per reflection, fundamental x fundamental
+  int size() const { return static_cast<int>(images[0].size()); }
+  int order() const { return static_cast<int>(reflections.size()); }
+
+  void classify_orbits() {
+    weight.assign(size(), 0.0);
+    for (int s : reflections) present[s].assign(size(), true);
+    for (int g : reflections) distinct[g].assign(size(), true);
+    for (int j = 0; j < size(); ++j)
+      for (int g : reflections) {
+        for (int h : reflections)
+          if (h < g && images[h][j] == images[g][j]) distinct[g][j] = false;
+        if (images[g][j] != images[0][j]) continue;  // g not in Stab_j
+        weight[j] += 1.0;
+        for (int s : reflections)
+          if (character(s, g) < 0.0) present[s][j] = false;
+      }
+    for (auto& w : weight) w = 1.0 / w;
+  }
+
+  // The class-s part (1/|G|) sum_g chi_s(g) v(g P_f) of full-mesh panel values v (panels x columns).
+  Eigen::MatrixXcd project(const Eigen::MatrixXcd& v, int symmetry_class) const {
+    Eigen::MatrixXcd part = Eigen::MatrixXcd::Zero(size(), v.cols());
+    for (int g : reflections)
+      for (int f = 0; f < size(); ++f) part.row(f) += character(symmetry_class, g) * v.row(images[g][f]);
+    part /= static_cast<double>(order());
+    zero_absent(symmetry_class, part);  // zero but for round-off
+    return part;
+  }
+
+  void zero_absent(int symmetry_class, Eigen::MatrixXcd& part) const {
+    for (int f = 0; f < size(); ++f)
+      if (!present[symmetry_class][f]) part.row(f).setZero();
+  }
+
+  // Adds class s's values to full-mesh panel values: v(g P_f) += chi_s(g) part(f), once per distinct panel.
+  void recombine(const Eigen::MatrixXcd& part, int symmetry_class, Eigen::MatrixXcd& v) const {
+    for (int g : reflections)
+      for (int f = 0; f < size(); ++f)
+        if (distinct[g][f]) v.row(images[g][f]) += character(symmetry_class, g) * part.row(f);
+  }
+
+  // Class s's equation on a panel where it must vanish: phi_s = 0 (identity row and column).
+  void pin_absent(int symmetry_class, Eigen::MatrixXcd& matrix) const {
+    for (int f = 0; f < size(); ++f)
+      if (!present[symmetry_class][f]) {
+        matrix.row(f).setZero();
+        matrix.col(f).setZero();
+        matrix(f, f) = 1.0;
+      }
+  }
+};
+
+namespace {
+
+std::shared_ptr<SymmetryPlan> make_symmetry_plan(const std::vector<SolverBody>& bodies, const Symmetry& planes) {
+  auto plan = std::make_shared<SymmetryPlan>();
+  plan->planes = planes;
+  const int mask = reflection_mask(planes);
+  for (int g = 0; g < 4; ++g)
+    if ((g & ~mask) == 0) plan->reflections.push_back(g);
+  int offset = 0;
+  for (const auto& b : bodies) {
+    SymmetryImages images;
+    const std::string defect =
+        match_symmetry_images(b.mesh, planes, 1e-6 * b.mesh.characteristic_length(), images);
+    if (!defect.empty()) throw InputError(SourceLocation{b.mesh.source()}, "body '" + b.name + "' is not symmetric: " + defect);
+    for (int g : plan->reflections)
+      for (int p : images.images[g]) plan->images[g].push_back(p + offset);
+    offset += static_cast<int>(b.mesh.size());
+  }
+  plan->classify_orbits();
+  return plan;
+}
+
+}  // namespace
+
+Symmetry common_symmetry(const std::vector<SolverBody>& bodies) {
+  Symmetry s{true, true};
+  for (const auto& b : bodies) {
+    s.x_plane = s.x_plane && b.mesh.symmetry().x_plane;
+    s.y_plane = s.y_plane && b.mesh.symmetry().y_plane;
+  }
+  if (bodies.empty()) s = Symmetry{};
+  return s;
+}
+
+Symmetry FirstOrderSolver::symmetry() const { return symmetry_ ? symmetry_->planes : Symmetry{}; }
 
 void lu_solve(Eigen::MatrixXcd& matrix, Eigen::MatrixXcd& rhs, double* factor_seconds) {
   const int n = static_cast<int>(matrix.rows()), nrhs = static_cast<int>(rhs.cols());
@@ -76,11 +215,18 @@ FirstOrderSolver::FirstOrderSolver(const std::vector<SolverBody>& bodies, const 
   std::string reason;
   if (!green_->supports(environment_, reason)) throw InputError("green function: " + reason);
   green_->prepare(geometry_->panels, environment_);
+  const Symmetry planes = common_symmetry(bodies);
+  if (options_.symmetry && reflection_mask(planes) != 0) symmetry_ = make_symmetry_plan(bodies, planes);
   assemble_rankine();
 }
 
 void FirstOrderSolver::assemble_rankine() {
   const auto t0 = Clock::now();
+  if (symmetry_) {
+    assemble_rankine_symmetric();
+    rankine_seconds_ = seconds_since(t0);
+    return;
+  }
   const int n = geometry_->panel_count();
   rankine_single_.resize(n, n);
   rankine_double_.resize(n, n);
@@ -104,6 +250,7 @@ FirstOrderSolution FirstOrderSolver::solve(double omega, const std::vector<doubl
   const int n = geometry_->panel_count();
   const bool limit = omega == 0.0 || !std::isfinite(omega);
   const std::vector<double> headings = limit ? std::vector<double>{} : headings_rad;
+  if (symmetry_) return solve_symmetric(omega, headings);
   const auto& panels = geometry_->panels;
 
   // (2 pi I - D) and S, Rankine parts plus this frequency's wave parts; and
@@ -126,18 +273,8 @@ FirstOrderSolution FirstOrderSolver::solve(double omega, const std::vector<doubl
 
   // Right-hand sides -S q: radiation (generalised normals) and diffraction (-dphi_I/dn).
   t0 = Clock::now();
-  const int R = 6 * geometry_->body_count(), H = static_cast<int>(headings.size());
-  Eigen::MatrixXcd q(n, R + H);
-  q.leftCols(R) = geometry_->generalised_normals.cast<std::complex<double>>();
-  for (int h = 0; h < H; ++h) {
-    const IncidentWave wave(omega, headings[h], environment_);
-    for (int i = 0; i < n; ++i) q(i, R + h) = -normal_component(wave.velocity(panels[i].centroid), panels[i].normal);
-  }
-  Eigen::MatrixXcd rhs(n, R + H);
-  const std::complex<double> minus_one(-1.0), zero(0.0);
-  const int cols = R + H;
-  const char no = 'N';
-  zgemm_(&no, &no, &n, &cols, &n, &minus_one, single.data(), &n, q.data(), &n, &zero, rhs.data(), &n, 1, 1);
+  Eigen::MatrixXcd q = normal_velocities(*geometry_, omega, headings, environment_);
+  Eigen::MatrixXcd rhs = minus_product(single, q);
   single.resize(0, 0);  // release before the factorisation needs its workspace
   double factor = 0.0;
   lu_solve(lhs, rhs, &factor);
@@ -151,6 +288,115 @@ FirstOrderSolution FirstOrderSolver::solve(double omega, const std::vector<doubl
   }
   timings.solve = seconds_since(t0) - timings.factorization;
   FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(rhs), std::move(q), timings);
+  if (velocities) solution.set_sources(std::move(sources), green_);
+  return solution;
+}
+
+// Rankine parts of the reduced problem: influence of fundamental panel j at
+// g x_i for each reflection g. The Rankine terms (1/r and its free-surface
+// and sea-bed images) depend on horizontal distance and depths only, so they
+// are invariant under the reflection like G.
+void FirstOrderSolver::assemble_rankine_symmetric() {
+  auto& plan = *symmetry_;
+  const int F = plan.size(), m = plan.order();
+  const bool velocities = options_.velocities;
+  plan.single.assign(m, Eigen::MatrixXd(F, F));
+  plan.dipole.assign(m, Eigen::MatrixXd(F, F));
+  plan.normal_gradient.assign(velocities ? m : 0, Eigen::MatrixXd(F, F));
+  const auto& panels = geometry_->panels;
+  const auto& fundamental = plan.images[0];
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int j = 0; j < F; ++j)
+    for (int i = 0; i < F; ++i) {
+      const Panel& field = panels[fundamental[i]];
+      for (int a = 0; a < m; ++a) {
+        const int g = plan.reflections[a];
+        const PanelInfluence f = green_->influence_rankine(fundamental[j], reflect(field.centroid, g));
+        plan.single[a](i, j) = f.single_layer.real();
+        plan.dipole[a](i, j) = f.double_layer.real();
+        // n_i . grad over g P_j at x_i = (g n_i) . grad over P_j at g x_i.
+        if (velocities) plan.normal_gradient[a](i, j) = f.gradient.real().dot(reflect(field.normal, g));
+      }
+    }
+}
+
+// The class matrices M_s = sum_g chi_s(g) M(x_i, g P_j) of (2 pi I - D), S
+// and, for velocities, (-2 pi I + K), with this frequency's wave parts.
+namespace {
+struct ClassMatrices {
+  std::vector<Eigen::MatrixXcd> lhs, single, source_lhs;
+};
+}  // namespace
+
+FirstOrderSolution FirstOrderSolver::solve_symmetric(double omega, const std::vector<double>& headings) const {
+  const auto& plan = *symmetry_;
+  const int F = plan.size(), m = plan.order();
+  const bool velocities = options_.velocities;
+  const auto& panels = geometry_->panels;
+  const auto& fundamental = plan.images[0];
+  SolveTimings timings;
+
+  auto t0 = Clock::now();
+  ClassMatrices M;
+  M.lhs.assign(m, Eigen::MatrixXcd::Zero(F, F));
+  M.single.assign(m, Eigen::MatrixXcd::Zero(F, F));
+  M.source_lhs.assign(velocities ? m : 0, Eigen::MatrixXcd::Zero(F, F));
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int j = 0; j < F; ++j)
+    for (int i = 0; i < F; ++i) {
+      const Panel& field = panels[fundamental[i]];
+      for (int a = 0; a < m; ++a) {
+        const int g = plan.reflections[a];
+        const PanelInfluence w = green_->influence_wave(fundamental[j], reflect(field.centroid, g), omega);
+        const std::complex<double> single = plan.single[a](i, j) + w.single_layer;
+        const std::complex<double> lhs = -(plan.dipole[a](i, j) + w.double_layer);
+        const std::complex<double> source =
+            velocities ? plan.normal_gradient[a](i, j) + normal_component(w.gradient, reflect(field.normal, g))
+                       : std::complex<double>(0.0);
+        for (int c = 0; c < m; ++c) {
+          const double chi = character(plan.reflections[c], g) * plan.weight[j];
+          M.single[c](i, j) += chi * single;
+          M.lhs[c](i, j) += chi * lhs;
+          if (velocities) M.source_lhs[c](i, j) += chi * source;
+        }
+      }
+    }
+  for (int c = 0; c < m; ++c) {
+    M.lhs[c].diagonal().array() += 2.0 * std::numbers::pi;
+    plan.pin_absent(plan.reflections[c], M.lhs[c]);
+    if (velocities) {
+      M.source_lhs[c].diagonal().array() -= 2.0 * std::numbers::pi;
+      plan.pin_absent(plan.reflections[c], M.source_lhs[c]);
+    }
+  }
+  timings.assembly = seconds_since(t0);
+
+  // Each class: project q, solve, add its part to the full-mesh values.
+  t0 = Clock::now();
+  Eigen::MatrixXcd q = normal_velocities(*geometry_, omega, headings, environment_);
+  Eigen::MatrixXcd potential = Eigen::MatrixXcd::Zero(q.rows(), q.cols());
+  Eigen::MatrixXcd sources = velocities ? Eigen::MatrixXcd::Zero(q.rows(), q.cols()) : Eigen::MatrixXcd();
+  for (int c = 0; c < m; ++c) {
+    const int s = plan.reflections[c];
+    const Eigen::MatrixXcd q_s = plan.project(q, s);
+    Eigen::MatrixXcd phi_s = minus_product(M.single[c], q_s);
+    plan.zero_absent(s, phi_s);
+    M.single[c].resize(0, 0);
+    double factor = 0.0;
+    lu_solve(M.lhs[c], phi_s, &factor);
+    timings.factorization += factor;
+    M.lhs[c].resize(0, 0);
+    plan.recombine(phi_s, s, potential);
+    if (velocities) {
+      Eigen::MatrixXcd sigma_s = q_s;
+      lu_solve(M.source_lhs[c], sigma_s, &factor);
+      timings.factorization += factor;
+      M.source_lhs[c].resize(0, 0);
+      plan.recombine(sigma_s, s, sources);
+    }
+  }
+  timings.solve = seconds_since(t0) - timings.factorization;
+  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q), timings);
   if (velocities) solution.set_sources(std::move(sources), green_);
   return solution;
 }

@@ -190,3 +190,27 @@ TEST(Config, KochinOutputInAnyDepth) {
                 .outputs.kochin_directions,
             72);
 }
+
+// Symmetry planes of a body's mesh: a list of planes or a mapping of flags;
+// whether the mesh has them is checked when it is loaded (test_symmetry.cpp).
+TEST(Config, SymmetryPlanesAsListOrMapping) {
+  const std::string head = "bodies:\n  - mesh: {generator: hemisphere}\n    fixed: true\n";
+  const auto list = load("symlist", head + "    symmetry: [x, y]\n");
+  EXPECT_TRUE(list.bodies[0].symmetry.x_plane);
+  EXPECT_TRUE(list.bodies[0].symmetry.y_plane);
+  EXPECT_EQ(list.bodies[0].symmetry_where.line, 4);
+  const auto map = load("symmap", head + "    symmetry: {y_plane: true}\n");
+  EXPECT_FALSE(map.bodies[0].symmetry.x_plane);
+  EXPECT_TRUE(map.bodies[0].symmetry.y_plane);
+  const auto none = load("symnone", head);
+  EXPECT_FALSE(none.bodies[0].symmetry.x_plane || none.bodies[0].symmetry.y_plane);
+  expect_input_error([&] { load("symz", head + "    symmetry: [x, z]\n"); },
+                     {"symz.yaml:4", "'z' is not a symmetry plane"});
+  expect_input_error([&] { load("symtwice", head + "    symmetry: [y, y]\n"); }, {"symtwice.yaml:4", "listed twice"});
+  expect_input_error([&] { load("symkey", head + "    symmetry: {y_plan: true}\n"); },
+                     {"symkey.yaml:4", "unknown key 'y_plan'", "y_plane"});
+  expect_input_error([&] { load("symbool", head + "    symmetry: {x_plane: maybe}\n"); },
+                     {"symbool.yaml:4", "not a boolean"});
+  expect_input_error([&] { load("symscalar", head + "    symmetry: x\n"); },
+                     {"symscalar.yaml:4", "expected a list of symmetry planes"});
+}

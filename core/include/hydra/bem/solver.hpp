@@ -17,6 +17,20 @@
 // whose gradient needs only first derivatives of G anywhere in the fluid.
 // The potential formulation stays the one that gives phi (and so added mass,
 // damping and excitation): it is the more accurate of the two for a given mesh.
+//
+// Vertical symmetry planes (Mesh::symmetry(), shared by every body) reduce
+// each problem to one per symmetry class (WAMIT's ISX/ISY; Capytaine). With
+// the reflections g of the planes (masks, mesh.hpp) and the classes s
+// (characters chi_s(g) = (-1)^{number of planes in both s and g}: for one
+// plane symmetric and antisymmetric, for two four), G is invariant under g,
+// so the influence of image panel gP_j at x_i is that of P_j at g x_i, and
+//   M_s(i, j) = sum_g chi_s(g) M(x_i, g P_j)   over fundamental panels i, j
+// (size N / |G|) is the matrix of class s. Each right-hand side is projected
+// on the classes, q_s(j) = (1/|G|) sum_g chi_s(g) q(g P_j) (radiation and
+// diffraction alike, whatever the reference point or heading), solved with
+// M_s, and recombined on the full mesh, phi(g P_j) = sum_s chi_s(g) phi_s(j):
+// the solution has the full-mesh layout. Assembly costs N^2 / |G|
+// influences, the LU |G| factorisations of size N / |G| (1/|G|^2 of the work).
 
 #include <memory>
 #include <vector>
@@ -35,7 +49,16 @@ struct SolverBody {
 
 struct SolverOptions {
   bool velocities = false;  // also solve the source formulation (fluid velocities, field points)
+  // Use the symmetry planes every body's mesh has (Mesh::symmetry()); planes
+  // not shared by all bodies are not used. false: always the full problem.
+  bool symmetry = true;
 };
+
+// The symmetry planes shared by all bodies (those a solver with
+// SolverOptions::symmetry uses).
+Symmetry common_symmetry(const std::vector<SolverBody>& bodies);
+
+struct SymmetryPlan;  // solver.cpp: fundamental panels, their images, Rankine blocks
 
 class FirstOrderSolver {
  public:
@@ -47,9 +70,13 @@ class FirstOrderSolver {
 
   const BemGeometry& geometry() const { return *geometry_; }
   double rankine_assembly_seconds() const { return rankine_seconds_; }
+  // The planes this solver reduces the problems by (none: the full problem).
+  Symmetry symmetry() const;
 
  private:
   void assemble_rankine();
+  void assemble_rankine_symmetric();
+  FirstOrderSolution solve_symmetric(double omega, const std::vector<double>& headings) const;
   std::shared_ptr<BemGeometry> geometry_;
   Environment environment_;
   std::shared_ptr<GreenFunction> green_;
@@ -58,6 +85,7 @@ class FirstOrderSolver {
   Eigen::MatrixXd rankine_double_;
   Eigen::MatrixXd rankine_normal_gradient_;  // n_i . grad S, for the source formulation
   double rankine_seconds_ = 0.0;
+  std::shared_ptr<SymmetryPlan> symmetry_;  // null: the full problem
 };
 
 // Complex LU factorisation and solve in place (LAPACK zgetrf + zgetrs):

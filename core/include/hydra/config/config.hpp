@@ -40,6 +40,10 @@ struct BodyConfig {
   std::optional<Vec3> reference_point;    // default: the CoG (origin for a fixed body without mass)
   Mat6 external_stiffness = Mat6::Zero();
   Mat6 external_damping = Mat6::Zero();
+  // Vertical symmetry planes of the (full) mesh, `symmetry: [x, y]` or
+  // {x_plane: true, y_plane: true}; added to those of a half mesh's file.
+  Symmetry symmetry;
+  SourceLocation symmetry_where;
   SourceLocation where;
 };
 
