@@ -2,7 +2,9 @@
 // hemisphere mesh: time split into the frequency-independent Rankine part,
 // the per-frequency assembly, the LU factorisation and the rest, with peak
 // memory. One configuration per process, so that peak memory is its own.
-//   bench_first_order PANELS THREADS [REPEAT]
+// SYMMETRY (none, y or xy) solves by the hemisphere's symmetry planes:
+// half- or quarter-size problems, the same results.
+//   bench_first_order PANELS THREADS [REPEAT] [SYMMETRY]
 #include <sys/resource.h>
 
 #include <chrono>
@@ -20,12 +22,17 @@ extern "C" void openblas_set_num_threads(int);
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_first_order PANELS THREADS [REPEAT]\n");
+    std::fprintf(stderr, "usage: bench_first_order PANELS THREADS [REPEAT] [none|y|xy]\n");
     return 2;
   }
   const long long panels = std::atoll(argv[1]);
   const int threads = std::atoi(argv[2]);
   const int repeat = argc > 3 ? std::atoi(argv[3]) : 3;
+  const std::string symmetry = argc > 4 ? argv[4] : "none";
+  if (symmetry != "none" && symmetry != "y" && symmetry != "xy") {
+    std::fprintf(stderr, "bench_first_order: SYMMETRY is none, y or xy, not '%s'\n", symmetry.c_str());
+    return 2;
+  }
   omp_set_num_threads(threads);
   openblas_set_num_threads(threads);
 
@@ -35,10 +42,11 @@ int main(int argc, char** argv) {
   const auto& gen = registry.generator("hemisphere");
   hydra::ParamSet params = hydra::ParamSet::defaults(gen.descriptor.generators[0].params);
   params.set("panels", panels);
-  const hydra::Mesh mesh = registry.create_as<hydra::IoPlugin>(gen, {})->generate_mesh("hemisphere", params);
+  hydra::Mesh mesh = registry.create_as<hydra::IoPlugin>(gen, {})->generate_mesh("hemisphere", params);
   const auto& green_plugin = registry.get("deep_water", hydra::PluginKind::green);
   auto green = registry.create_as<hydra::GreenFunction>(green_plugin,
                                                        hydra::ParamSet::defaults(green_plugin.descriptor.params));
+  mesh.set_symmetry({symmetry == "xy", symmetry != "none"});
   hydra::Environment env;
   env.rho = 1000;
   env.g = 9.81;
@@ -55,11 +63,14 @@ int main(int argc, char** argv) {
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   const double n = static_cast<double>(mesh.size());
-  const double lu_gflops = (8.0 / 3.0) * n * n * n / best.factorization * 1e-9;  // complex LU: 8/3 n^3 real flops
-  const double matrices_mb = 2.0 * 16.0 * n * n / 1e6;  // the two complex n x n matrices held at once
-  std::printf("panels %6.0f threads %d | rankine (once) %7.3f s | per frequency: total %7.3f s = assembly %7.3f + "
+  // complex LU: 8/3 n^3 real flops per matrix of size n
+  const double blocks = symmetry == "xy" ? 4.0 : symmetry == "y" ? 2.0 : 1.0;
+  const double m = n / blocks;  // size of each class's matrix
+  const double lu_gflops = blocks * (8.0 / 3.0) * m * m * m / best.factorization * 1e-9;
+  const double matrices_mb = blocks * 2.0 * 16.0 * m * m / 1e6;  // S and 2 pi I - D of every class
+  std::printf("panels %6.0f threads %d symmetry %-4s | rankine (once) %7.3f s | per frequency: total %7.3f s = assembly %7.3f + "
               "LU %7.3f (%5.1f GFLOP/s) + rest %6.3f | peak RSS %7.1f MB (complex matrices %7.1f MB)\n",
-              n, threads, solver.rankine_assembly_seconds(), best_total, best.assembly, best.factorization, lu_gflops,
+              n, threads, symmetry.c_str(), solver.rankine_assembly_seconds(), best_total, best.assembly, best.factorization, lu_gflops,
               best.solve, usage.ru_maxrss / 1024.0, matrices_mb);
   return 0;
 }
