@@ -6,6 +6,9 @@ environment: {rho: 1000, g: 9.81, depth: infinite}
 bodies:
   - name: hemi
     mesh: {generator: hemisphere, radius: 1.0, panels: 1024}
+    # Symmetric about x = 0 and y = 0: four quarter-size problems per frequency,
+    # the same results as the full solve to round-off (docs/conventions.md).
+    symmetry: [x, y]
     mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
 # Up to ka = 2.35: the first irregular frequency of the hemisphere (ka ~ 2.56,
 # omega ~ 5.0 rad/s) spoils every result there until a lid removes it (issue 6).
