@@ -72,13 +72,21 @@ Eigen::MatrixXcd normal_velocities(const BemGeometry& geometry, double omega, co
 
 // -S q (zgemm: the product of two panels x panels matrices is the costliest
 // step after the LU).
+// `single` may have more rows than columns (the lid's rows below the hull's).
 Eigen::MatrixXcd minus_product(const Eigen::MatrixXcd& single, const Eigen::MatrixXcd& q) {
-  const int n = static_cast<int>(single.rows()), cols = static_cast<int>(q.cols());
+  const int n = static_cast<int>(single.rows()), k = static_cast<int>(single.cols()), cols = static_cast<int>(q.cols());
   Eigen::MatrixXcd rhs(n, cols);
   const std::complex<double> minus_one(-1.0), zero(0.0);
   const char no = 'N';
-  zgemm_(&no, &no, &n, &cols, &n, &minus_one, single.data(), &n, q.data(), &n, &zero, rhs.data(), &n, 1, 1);
+  zgemm_(&no, &no, &n, &cols, &k, &minus_one, single.data(), &n, q.data(), &k, &zero, rhs.data(), &n, 1, 1);
   return rhs;
+}
+
+// Hull panels then every body's lid panels: the list the Green function is prepared with.
+std::vector<Panel> lid_panels(const std::vector<SolverBody>& bodies) {
+  std::vector<Panel> lid;
+  for (const auto& b : bodies) lid.insert(lid.end(), b.lid.panels().begin(), b.lid.panels().end());
+  return lid;
 }
 
 // chi_s(g) of symmetry class s for reflection g (both masks of planes): -1
@@ -211,19 +219,32 @@ void lu_solve(Eigen::MatrixXcd& matrix, Eigen::MatrixXcd& rhs, double* factor_se
 
 FirstOrderSolver::FirstOrderSolver(const std::vector<SolverBody>& bodies, const Environment& environment,
                                    std::shared_ptr<GreenFunction> green, SolverOptions options)
-    : geometry_(make_geometry(bodies)), environment_(environment), green_(std::move(green)), options_(options) {
+    : geometry_(make_geometry(bodies)),
+      environment_(environment),
+      green_(std::move(green)),
+      options_(options),
+      lid_panels_(lid_panels(bodies)) {
   std::string reason;
   if (!green_->supports(environment_, reason)) throw InputError("green function: " + reason);
-  green_->prepare(geometry_->panels, environment_);
+  if (lid_panels_.empty()) {
+    green_->prepare(geometry_->panels, environment_);
+  } else {
+    std::vector<Panel> all = geometry_->panels;
+    all.insert(all.end(), lid_panels_.begin(), lid_panels_.end());
+    green_->prepare(all, environment_);
+  }
   const Symmetry planes = common_symmetry(bodies);
-  if (options_.symmetry && reflection_mask(planes) != 0) symmetry_ = make_symmetry_plan(bodies, planes);
+  // A lid falls back to the full problem (solver.hpp).
+  if (options_.symmetry && reflection_mask(planes) != 0 && lid_panels_.empty())
+    symmetry_ = make_symmetry_plan(bodies, planes);
   assemble_rankine();
 }
 
 void FirstOrderSolver::assemble_rankine() {
   const auto t0 = Clock::now();
-  if (symmetry_) {
-    assemble_rankine_symmetric();
+  if (symmetry_ || !lid_panels_.empty()) {
+    if (symmetry_) assemble_rankine_symmetric();
+    else assemble_rankine_lid();
     rankine_seconds_ = seconds_since(t0);
     return;
   }
@@ -251,6 +272,7 @@ FirstOrderSolution FirstOrderSolver::solve(double omega, const std::vector<doubl
   const bool limit = omega == 0.0 || !std::isfinite(omega);
   const std::vector<double> headings = limit ? std::vector<double>{} : headings_rad;
   if (symmetry_) return solve_symmetric(omega, headings);
+  if (!lid_panels_.empty()) return solve_with_lid(omega, headings);
   const auto& panels = geometry_->panels;
 
   // (2 pi I - D) and S, Rankine parts plus this frequency's wave parts; and
@@ -394,6 +416,87 @@ FirstOrderSolution FirstOrderSolver::solve_symmetric(double omega, const std::ve
       M.source_lhs[c].resize(0, 0);
       plan.recombine(sigma_s, s, sources);
     }
+  }
+  timings.solve = seconds_since(t0) - timings.factorization;
+  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q), timings);
+  if (velocities) solution.set_sources(std::move(sources), green_);
+  return solution;
+}
+
+// ------------------------------------------------------------------- lid
+
+const Vec3& FirstOrderSolver::collocation(int i) const {
+  const int n = geometry_->panel_count();
+  return i < n ? geometry_->panels[i].centroid : lid_panels_[static_cast<std::size_t>(i - n)].centroid;
+}
+
+// Rankine parts of the extended system: S at every collocation point (hull
+// and lid) from every panel (N x N), D from the hull panels (N x n), and
+// n_i . grad S between hull panels for the source formulation.
+void FirstOrderSolver::assemble_rankine_lid() {
+  const int n = geometry_->panel_count();
+  const int N = n + static_cast<int>(lid_panels_.size());
+  rankine_single_.resize(N, N);
+  rankine_double_.resize(N, n);
+  if (options_.velocities) rankine_normal_gradient_.resize(n, n);
+  const auto& panels = geometry_->panels;
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i) {
+      const PanelInfluence f = green_->influence_rankine(j, collocation(i));
+      rankine_single_(i, j) = f.single_layer.real();
+      if (j < n) rankine_double_(i, j) = f.double_layer.real();
+      if (options_.velocities && i < n && j < n)
+        rankine_normal_gradient_(i, j) = f.gradient.real().dot(panels[i].normal);
+    }
+}
+
+// The extended system (solver.hpp) at omega; the hull rows of its solution
+// are the potential. At omega = 0 and infinity there are no irregular
+// frequencies, and at infinity G = 1/r - 1/r' vanishes on z = 0 (the lid
+// columns would be zero): the hull's own system is solved there.
+FirstOrderSolution FirstOrderSolver::solve_with_lid(double omega, const std::vector<double>& headings) const {
+  const bool limit = omega == 0.0 || !std::isfinite(omega);
+  const int n = geometry_->panel_count();
+  const int N = limit ? n : n + static_cast<int>(lid_panels_.size());
+  const bool velocities = options_.velocities;
+  const auto& panels = geometry_->panels;
+  SolveTimings timings;
+
+  auto t0 = Clock::now();
+  Eigen::MatrixXcd lhs(N, N), single(N, n), source_lhs(velocities ? n : 0, velocities ? n : 0);
+#pragma omp parallel for schedule(dynamic, 8)
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i) {
+      const PanelInfluence w = green_->influence_wave(j, collocation(i), omega);
+      const std::complex<double> s = rankine_single_(i, j) + w.single_layer;
+      if (j >= n) {  // lid sources: + S mu on every row
+        lhs(i, j) = s;
+        continue;
+      }
+      single(i, j) = s;
+      lhs(i, j) = -(rankine_double_(i, j) + w.double_layer);
+      if (velocities && i < n)
+        source_lhs(i, j) = rankine_normal_gradient_(i, j) + normal_component(w.gradient, panels[i].normal);
+    }
+  lhs.diagonal().head(n).array() += 2.0 * std::numbers::pi;  // the jump on the hull's rows only
+  if (velocities) source_lhs.diagonal().array() -= 2.0 * std::numbers::pi;
+  timings.assembly = seconds_since(t0);
+
+  t0 = Clock::now();
+  Eigen::MatrixXcd q = normal_velocities(*geometry_, omega, headings, environment_);
+  Eigen::MatrixXcd rhs = minus_product(single, q);
+  single.resize(0, 0);
+  double factor = 0.0;
+  lu_solve(lhs, rhs, &factor);
+  timings.factorization = factor;
+  Eigen::MatrixXcd potential = rhs.topRows(n);  // the lid's sources mu stay here
+  Eigen::MatrixXcd sources;
+  if (velocities) {
+    lhs.resize(0, 0);
+    sources = q;
+    lu_solve(source_lhs, sources, &factor);
+    timings.factorization += factor;
   }
   timings.solve = seconds_since(t0) - timings.factorization;
   FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q), timings);

@@ -12,3 +12,4 @@ hydra_physics_test(test_first_order 900 test_hulme.cpp test_identities.cpp test_
 hydra_physics_test(test_drift 1200 test_drift.cpp)
 hydra_physics_test(test_finite_depth_physics 900 test_finite_depth.cpp)
 hydra_physics_test(test_symmetry 300 test_symmetry.cpp)
+hydra_physics_test(test_irregular 300 test_irregular.cpp)

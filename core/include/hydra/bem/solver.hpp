@@ -31,6 +31,37 @@
 // M_s, and recombined on the full mesh, phi(g P_j) = sum_s chi_s(g) phi_s(j):
 // the solution has the full-mesh layout. Assembly costs N^2 / |G|
 // influences, the LU |G| factorisations of size N / |G| (1/|G|^2 of the work).
+//
+// Irregular frequencies (SolverBody::lid): at the eigenfrequencies of the
+// body's interior Dirichlet problem (zero potential on the hull, the
+// free-surface condition on the waterplane S_i) the equation above is not
+// uniquely solvable and A, B, X spike. The extended boundary-integral
+// equation (Kleinman 1982; Lee, Newman & Zhu 1996, Int. J. Numer. Meth.
+// Fluids 23) adds unknowns on the lid S_i, here sources mu, and equations at
+// the lid's centroids. With
+//   U(x) = ∫_S (phi dG/dn - G q) dS - ∫_Si mu G dS ,
+// which vanishes inside the body for the true phi and mu = 0 (Green's
+// identity), the equations are U = 0 on the interior side of S (2 pi I - D on
+// the hull's rows) and on S_i:
+//   (2 pi I - D_SS) phi + S_SSi mu = -S_SS q     at hull centroids,
+//          - D_SiS  phi + S_SiSi mu = -S_SiS q    at lid centroids.
+// Uniqueness for q = 0: U is harmonic in the interior with U = 0 on all its
+// boundary, so U = 0 there; the lid sources are the only part of U breaking
+// the free-surface condition on S_i (dU/dz - K U = 4 pi mu from below, G
+// satisfying it in x on z = 0 elsewhere), so mu = 0; then dU/dn = 0 on the
+// fluid side of S (the double layer's normal derivative is continuous), U = 0
+// in the fluid by uniqueness of the exterior problem, and phi = jump of U = 0.
+// So the extended system is regular at every frequency, and its exact
+// solution has mu = 0 and the original phi (the lid changes the discrete
+// solution only by the discretisation error away from irregular frequencies).
+// Lid centroids lie on z = 0: the Green-function plugins accept field points
+// there (deep_water's wave part is singular only where both points are on
+// z = 0 and coincide, a logarithm the near-field Gauss rule integrates), so no
+// offset is applied. The lid unknowns stay in the solver: the solution holds
+// the hull panels only. With a lid the symmetry classes are not used (the
+// full problem is solved; symmetry() returns none), and the source
+// formulation for velocities (SolverOptions::velocities) stays the hull's
+// own, without irregular-frequency removal.
 
 #include <memory>
 #include <vector>
@@ -45,6 +76,9 @@ struct SolverBody {
   Mesh mesh;               // full body, normals into the fluid
   Vec3 reference_point = Vec3::Zero();
   bool fixed = false;
+  // Interior free-surface lid (panels on z = 0 inside the waterline,
+  // lid.hpp) for irregular-frequency removal; empty: none.
+  Mesh lid;
 };
 
 struct SolverOptions {
@@ -76,6 +110,9 @@ class FirstOrderSolver {
  private:
   void assemble_rankine();
   void assemble_rankine_symmetric();
+  void assemble_rankine_lid();
+  FirstOrderSolution solve_with_lid(double omega, const std::vector<double>& headings) const;
+  const Vec3& collocation(int i) const;  // centroid of hull panel i, or of lid panel i - hull panels
   FirstOrderSolution solve_symmetric(double omega, const std::vector<double>& headings) const;
   std::shared_ptr<BemGeometry> geometry_;
   Environment environment_;
@@ -85,6 +122,7 @@ class FirstOrderSolver {
   Eigen::MatrixXd rankine_double_;
   Eigen::MatrixXd rankine_normal_gradient_;  // n_i . grad S, for the source formulation
   double rankine_seconds_ = 0.0;
+  std::vector<Panel> lid_panels_;  // all bodies' lids, after the hull panels in the Green function's list
   std::shared_ptr<SymmetryPlan> symmetry_;  // null: the full problem
 };
 
