@@ -69,9 +69,86 @@ TEST(Irregular, NoAutomaticLidWithoutAWaterline) {
   EXPECT_THROW(make_lid(sphere, "sphere"), InputError);
 }
 
+// Deviation at w0 from the straight line through its neighbours w0 -/+ 0.1:
+// the measure of smoothness across the irregular frequency.
+Heave kink(const std::vector<Heave>& v) {  // v at w0 - 0.1, w0, w0 + 0.1
+  return {std::abs(v[1].a - 0.5 * (v[0].a + v[2].a)), std::abs(v[1].b - 0.5 * (v[0].b + v[2].b)),
+          std::abs(v[1].x - 0.5 * (v[0].x + v[2].x))};
+}
+
+// Tolerances in the nondimensional units of Heave: A33 0.006 (1%), B33
+// 0.0002 (0.13% of its peak 0.148 over omega; B33 itself is only 0.002 at
+// w0), |X3| 0.0005 (2% of its value at w0, 0.05% of its static value 1).
+// Measured (800 panels + 336 lid panels against 2500 + 852):
+//   w0 - 0.1: A33 0.56730 / 0.56316, B33 0.00256 / 0.00247, |X3| 0.02586 / 0.02572
+//   w0      : A33 0.56880 / 0.56468, B33 0.00207 / 0.00199, |X3| 0.02288 / 0.02264
+//   w0 + 0.1: A33 0.57019 / 0.56609, B33 0.00168 / 0.00159, |X3| 0.02021 / 0.01989
+// and without the lid at w0: A33 0.55774, B33 -0.01000 (negative damping),
+// |X3| 0.08486 (3.7 times the converged value).
 TEST(Irregular, CylinderSpikeRemovedByTheLid) {
   const double w0 = irregular_omega();
-  const std::vector<double> omegas{w0 - 0.1, w0 - 0.02, w0, w0 + 0.02, w0 + 0.1};
+  EXPECT_NEAR(w0, 4.897, 1e-3);
+  const std::vector<double> omegas{w0 - 0.1, w0, w0 + 0.1};
   const auto plain = heave(800, false, omegas);
   const auto lid = heave(800, true, omegas);
+  const auto fine = heave(2500, true, omegas);
+  // Without the lid: the spike.
+  EXPECT_LT(plain[1].b, 0.0);
+  EXPECT_GT(plain[1].x, 2.0 * fine[1].x);
+  const Heave bent = kink(plain);
+  EXPECT_GT(bent.a, 0.005);
+  EXPECT_GT(bent.b, 0.005);
+  EXPECT_GT(bent.x, 0.03);
+  // With it: the finer mesh's values, and smooth across w0.
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    EXPECT_NEAR(lid[i].a, fine[i].a, 0.006) << omegas[i];
+    EXPECT_NEAR(lid[i].b, fine[i].b, 0.0002) << omegas[i];
+    EXPECT_NEAR(lid[i].x, fine[i].x, 0.0005) << omegas[i];
+  }
+  for (const auto& v : {lid, fine}) {
+    const Heave smooth = kink(v);
+    EXPECT_LT(smooth.a, 0.0005);
+    EXPECT_LT(smooth.b, 0.0001);
+    EXPECT_LT(smooth.x, 0.0005);
+  }
+}
+
+// Away from irregular frequencies the lid changes the solution by the
+// discretisation error only: within 0.5% (A33 of itself, B33 of its peak
+// 0.148, |X3| of its static value). Measured at omega = 3: A33 0.53084 /
+// 0.52999 (0.16%), B33 0.06065 / 0.06024 (0.28% of the peak), |X3| 0.20325 /
+// 0.20469 (0.14%).
+TEST(Irregular, LidChangesNothingAwayFromIrregularFrequencies) {
+  const std::vector<double> omegas{1.0, 2.0, 3.0};
+  const auto plain = heave(800, false, omegas);
+  const auto lid = heave(800, true, omegas);
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    EXPECT_LT(relative(lid[i].a, plain[i].a), 0.005) << omegas[i];
+    EXPECT_NEAR(lid[i].b, plain[i].b, 0.005 * 0.148) << omegas[i];
+    EXPECT_NEAR(lid[i].x, plain[i].x, 0.005) << omegas[i];
+  }
+}
+
+// The lid's sources mu stay in the solver, the infinite-frequency limit
+// (where G vanishes on z = 0) solves the hull alone, and a symmetric body
+// with a lid is solved as a full one: the same results as without symmetry.
+TEST(Irregular, LimitsAndSymmetryWithALid) {
+  SolverBody b = body("cylinder", cylinder(400));
+  b.mesh.set_symmetry({true, true});
+  b.lid = make_lid(b.mesh, b.name);
+  const FirstOrderSolver symmetric({b}, water(), deep_water());
+  EXPECT_FALSE(symmetric.symmetry().x_plane || symmetric.symmetry().y_plane);
+  SolverOptions full_options;
+  full_options.symmetry = false;
+  const FirstOrderSolver full({b}, water(), deep_water(), full_options);
+  const auto s = symmetric.solve(4.0, {0.0});
+  EXPECT_EQ(s.panel_potential().rows(), static_cast<Eigen::Index>(b.mesh.size()));
+  EXPECT_LT((s.added_mass() - full.solve(4.0, {0.0}).added_mass()).norm(), 1e-12 * s.added_mass().norm());
+  SolverBody plain = b;
+  plain.lid = Mesh{};
+  const FirstOrderSolver without({plain}, water(), deep_water(), full_options);
+  for (double w : {0.0, kInfiniteFrequency}) {
+    const auto a = symmetric.solve(w, {}).added_mass(), c = without.solve(w, {}).added_mass();
+    EXPECT_LT((a - c).norm(), 1e-12 * c.norm()) << w;
+  }
 }
