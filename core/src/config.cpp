@@ -366,9 +366,24 @@ Symmetry symmetry_planes(const Node& n) {
   return s;
 }
 
+// `lid: true | false` or `lid: {file: ..., format: ...}` (a lid mesh is read, not generated).
+void lid_choice(const Node& n, const fs::path& base, const PluginRegistry& registry, BodyConfig& b) {
+  b.lid_where = n.where();
+  if (n.is_map()) {
+    if (n.get("generator")) n.fail("a lid mesh is read from a file: lid: {file: ..., format: ...}; lid: true for the automatic one");
+    b.lid = true;
+    b.lid_mesh = mesh_choice(n, base, registry);
+    return;
+  }
+  const std::string s = n.is_scalar() ? n.scalar() : "";
+  if (s == "true" || s == "True" || s == "yes") b.lid = true;
+  else if (s == "false" || s == "False" || s == "no") b.lid = false;
+  else n.fail("expected lid: true (automatic, from the waterline), false, or {file: ..., format: ...}");
+}
+
 BodyConfig body(const Node& n, std::size_t index, const fs::path& base, const PluginRegistry& registry) {
   n.allow_keys({"name", "mesh", "mass", "fixed", "reference_point", "external_stiffness", "external_damping",
-                "symmetry"});
+                "symmetry", "lid"});
   BodyConfig b;
   b.where = n.where();
   b.name = n.get("name") ? n.get("name")->scalar() : fmt::format("body{}", index + 1);
@@ -382,6 +397,7 @@ BodyConfig body(const Node& n, std::size_t index, const fs::path& base, const Pl
   if (auto c = n.get("external_damping")) b.external_damping = c->matrix<6>();
   b.symmetry_where = b.where;
   if (auto s = n.get("symmetry")) b.symmetry = symmetry_planes(*s), b.symmetry_where = s->where();
+  if (auto l = n.get("lid")) lid_choice(*l, base, registry, b);
   return b;
 }
 

@@ -9,6 +9,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include "hydra/bem/lid.hpp"
 #include "hydra/bem/motions.hpp"
 #include "hydra/bem/solver.hpp"
 #include "hydra/drift/drift_method.hpp"
@@ -56,6 +57,23 @@ Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry) {
                                                         body.name, full.source(), symmetry_name(planes), defect));
   }
   return full;
+}
+
+// The body's lid (config `lid`): built from the waterline of the full mesh,
+// or read (a half lid reflected like a half hull) and checked against it.
+Mesh load_lid(const BodyConfig& body, const Mesh& hull, const PluginRegistry& registry) {
+  if (!body.lid) return Mesh{};
+  try {
+    if (body.lid_mesh.file.empty()) return make_lid(hull, body.name);
+    auto io = registry.create_as<IoPlugin>(registry.get(body.lid_mesh.plugin, PluginKind::io), ParamSet{});
+    Mesh lid = io->read_mesh(body.lid_mesh.file, body.lid_mesh.format).reflected();
+    if (lid.source().empty()) lid.set_source(body.lid_mesh.file.string());
+    check_lid(lid, hull, body.name);
+    return lid;
+  } catch (const InputError& e) {
+    if (!e.where().empty() && !body.lid_mesh.file.empty()) throw;
+    throw InputError(body.lid_where, e.what());
+  }
 }
 
 std::string symmetry_name(const Symmetry& s) {
@@ -169,8 +187,15 @@ void log_symmetry(const std::vector<SolverBody>& bodies, const Symmetry& used) {
   if (reflection_mask(used) != 0)
     spdlog::info("symmetry about {}: {} problems of a {} of the size per problem", symmetry_name(used),
                  used.x_plane && used.y_plane ? 4 : 2, used.x_plane && used.y_plane ? "quarter" : "half");
+  bool lid = false;
+  for (const auto& b : bodies) lid = lid || b.lid.size() > 0;
   for (const auto& b : bodies) {
     const Symmetry s = b.mesh.symmetry();
+    if (lid && reflection_mask(s) != 0) {
+      spdlog::info("body '{}' is symmetric about {}, but with a lid the full problem is solved", b.name,
+                   symmetry_name(s));
+      continue;
+    }
     if ((s.x_plane && !used.x_plane) || (s.y_plane && !used.y_plane))
       spdlog::info("body '{}' is symmetric about {}, but not every body is: the full problem is solved for "
                    "that plane", b.name, symmetry_name(s));
@@ -185,7 +210,8 @@ void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
   for (std::size_t b = 0; b < config.bodies.size(); ++b) {
     const auto& body = config.bodies[b];
     const Hydrostatics& h = results.bodies[b].hydrostatics;
-    bodies.push_back(SolverBody{body.name, meshes[b], h.reference_point, body.fixed});
+    bodies.push_back(SolverBody{body.name, meshes[b], h.reference_point, body.fixed, load_lid(body, meshes[b], registry)});
+    if (body.lid) spdlog::info("body '{}': lid of {} panels (irregular-frequency removal)", body.name, bodies.back().lid.size());
     dynamics.push_back(BodyDynamics{h.mass_matrix, h.restoring, body.external_stiffness, body.external_damping, body.fixed});
   }
   std::vector<double> headings;

@@ -214,3 +214,21 @@ TEST(Config, SymmetryPlanesAsListOrMapping) {
   expect_input_error([&] { load("symscalar", head + "    symmetry: x\n"); },
                      {"symscalar.yaml:4", "expected a list of symmetry planes"});
 }
+
+// The irregular-frequency lid of a body: `lid: true` (automatic) or a mesh
+// file; anything else refused at its line.
+TEST(Config, LidTrueFalseOrAFile) {
+  const std::string head = "bodies:\n  - mesh: {generator: cylinder}\n    fixed: true\n";
+  const auto automatic = load("lidtrue", head + "    lid: true\n");
+  EXPECT_TRUE(automatic.bodies[0].lid);
+  EXPECT_TRUE(automatic.bodies[0].lid_mesh.file.empty());
+  EXPECT_EQ(automatic.bodies[0].lid_where.line, 4);
+  EXPECT_FALSE(load("lidfalse", head + "    lid: false\n").bodies[0].lid);
+  EXPECT_FALSE(load("lidnone", head).bodies[0].lid);
+  expect_input_error([&] { load("lidbad", head + "    lid: maybe\n"); }, {"lidbad.yaml:4", "expected lid: true"});
+  expect_input_error([&] { load("lidlist", head + "    lid: [1, 2]\n"); }, {"lidlist.yaml:4", "expected lid: true"});
+  expect_input_error([&] { load("lidgen", head + "    lid: {generator: cylinder}\n"); },
+                     {"lidgen.yaml:4", "read from a file"});
+  expect_input_error([&] { load("lidfile", head + "    lid: {file: nothere.gdf}\n"); },
+                     {"lidfile.yaml:4", "does not exist"});
+}

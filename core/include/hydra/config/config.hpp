@@ -44,6 +44,12 @@ struct BodyConfig {
   // {x_plane: true, y_plane: true}; added to those of a half mesh's file.
   Symmetry symmetry;
   SourceLocation symmetry_where;
+  // Interior free-surface lid for irregular-frequency removal (solver.hpp):
+  // `lid: true` builds it from the waterline (lid.hpp), `lid: {file: ...,
+  // format: ...}` reads it (lid_mesh.file set); `lid: false` or absent: none.
+  bool lid = false;
+  MeshChoice lid_mesh;
+  SourceLocation lid_where;
   SourceLocation where;
 };
 
