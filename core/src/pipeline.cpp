@@ -204,13 +204,13 @@ void log_symmetry(const std::vector<SolverBody>& bodies, const Symmetry& used) {
 
 void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
                        const std::vector<std::shared_ptr<GreenFunction>>& greens, const std::vector<Mesh>& meshes,
-                       RunResults& results) {
+                       const std::vector<Mesh>& lids, RunResults& results) {
   std::vector<SolverBody> bodies;
   std::vector<BodyDynamics> dynamics;
   for (std::size_t b = 0; b < config.bodies.size(); ++b) {
     const auto& body = config.bodies[b];
     const Hydrostatics& h = results.bodies[b].hydrostatics;
-    bodies.push_back(SolverBody{body.name, meshes[b], h.reference_point, body.fixed, load_lid(body, meshes[b], registry)});
+    bodies.push_back(SolverBody{body.name, meshes[b], h.reference_point, body.fixed, lids[b]});
     if (body.lid) spdlog::info("body '{}': lid of {} panels (irregular-frequency removal)", body.name, bodies.back().lid.size());
     dynamics.push_back(BodyDynamics{h.mass_matrix, h.restoring, body.external_stiffness, body.external_damping, body.fixed});
   }
@@ -295,13 +295,14 @@ RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry)
   results.environment = config.environment;
   const auto greens = config.hydrostatics_only() ? std::vector<std::shared_ptr<GreenFunction>>{}
                                                  : checked_greens(config, registry);
-  std::vector<Mesh> meshes;
+  std::vector<Mesh> meshes, lids;
   for (const auto& body : config.bodies) {
     meshes.push_back(load_body_mesh(body, registry));
+    lids.push_back(load_lid(body, meshes.back(), registry));  // its errors too before any work
     check_depth(body, meshes.back(), config.environment);
     results.bodies.push_back(body_hydrostatics(body, meshes.back(), config.environment));
   }
-  if (!config.hydrostatics_only()) solve_frequencies(config, registry, greens, meshes, results);
+  if (!config.hydrostatics_only()) solve_frequencies(config, registry, greens, meshes, lids, results);
   log_green_comparison(results);
   log_drift_comparison(results);
   write_outputs(results, config, registry);

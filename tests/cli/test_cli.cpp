@@ -289,3 +289,38 @@ TEST(Cli, PluginPathFromTheEnvironment) {
   expect_contains(s, "distance (real, m, default 2, range [0, 100]): a length with a range");
   expect_contains(s, "label (string, required)");
 }
+
+// A body's lid from the waterline (lid: true) or from a GDF file; a lid off
+// the free surface is an error at its file's line.
+TEST(Cli, LidAutomaticOrFromAFile) {
+  const fs::path cwd = fs::temp_directory_path() / "hydra_cli_lid";
+  fs::remove_all(cwd);
+  fs::create_directories(cwd);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(cwd / name) << text;
+  };
+  const std::string lid_gdf = "lid of the box\n1.0 9.81\n0 0\n2\n"
+                              "-1 -0.5 0\n0 -0.5 0\n0 0.5 0\n-1 0.5 0\n"
+                              "0 -0.5 0\n1 -0.5 0\n1 0.5 0\n0 0.5 0\n";
+  write("lid.gdf", lid_gdf);
+  std::string off = lid_gdf;
+  off.replace(off.find("1 0.5 0\n0 0.5 0"), 15, "1 0.5 -0.2\n0 0.5 0");
+  write("off.gdf", off);
+  auto config = [&](const std::string& lid) {
+    return "bodies:\n  - mesh: {file: " + data + "/meshes/box.gdf}\n    fixed: true\n    lid: " + lid +
+           "\nfrequencies: {omega: [3.0]}\nheadings: [0]\noutputs: {directory: out, formats: [csv]}\n";
+  };
+  write("auto.yaml", config("true"));
+  write("file.yaml", config("{file: lid.gdf}"));
+  write("off.yaml", config("{file: off.gdf}"));
+  auto r = hydra("run auto.yaml", cwd);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "lid of 4 panels");
+  r = hydra("run file.yaml", cwd);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "lid of 2 panels");
+  r = hydra("run off.yaml", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "off.gdf:");
+  expect_contains(r, "a lid lies on the free surface z = 0");
+}
