@@ -152,3 +152,28 @@ TEST(Irregular, LimitsAndSymmetryWithALid) {
     EXPECT_LT((a - c).norm(), 1e-12 * c.norm()) << w;
   }
 }
+
+// The first irregular frequency of the interior modes in cos theta (those
+// surge excites): K = (j11 / a) coth(j11 T / a), omega = 6.134 rad/s. The
+// spike is narrow (measured without the lid, rho = 1025: A11 = 392 and 672 kg
+// at 6.10 and 6.16 rad/s, 518 and 522 with it), so it shows as a 5-13%
+// deviation even 0.1 rad/s away; with the lid A11 is smooth across.
+TEST(Irregular, SurgeSpikeRemovedByTheLid) {
+  constexpr double kJ11 = 3.831705970207512;
+  const double w1 = std::sqrt(9.81 * kJ11 / std::tanh(kJ11));
+  const std::vector<double> omegas{w1 - 0.1, w1, w1 + 0.1};
+  auto surge = [&](bool with_lid) {
+    SolverBody b = body("cylinder", cylinder(800));
+    if (with_lid) b.lid = make_lid(b.mesh, b.name);
+    const FirstOrderSolver solver({b}, water(), deep_water());
+    std::vector<double> a;
+    for (double w : omegas) a.push_back(solver.solve(w, {}).added_mass()(0, 0) / (1000.0 * std::numbers::pi));
+    std::printf("lid %s: A11 / (rho V) %.5f %.5f %.5f\n", with_lid ? "on" : "off", a[0], a[1], a[2]);
+    return a;
+  };
+  const auto lid = surge(true), plain = surge(false);
+  EXPECT_LT(std::abs(lid[1] - 0.5 * (lid[0] + lid[2])), 0.001);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < omegas.size(); ++i) worst = std::max(worst, relative(plain[i], lid[i]));
+  EXPECT_GT(worst, 0.05);
+}
