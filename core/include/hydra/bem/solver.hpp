@@ -57,7 +57,11 @@
 // Lid centroids lie on z = 0: the Green-function plugins accept field points
 // there (deep_water's wave part is singular only where both points are on
 // z = 0 and coincide, a logarithm the near-field Gauss rule integrates), so no
-// offset is applied. The lid unknowns stay in the solver: the solution holds
+// offset is applied: the on-surface results are the limit of collocation
+// lowered by delta (cylinder a = T = 1, 840 + 336 panels: A33 and B33 at
+// omega = 2, 3 change by at most 5e-6 and 1e-5 relative for delta = 1e-4 m,
+// 2e-5 and 1e-4 for 1e-3 m, 1e-4 and 9e-4 for 1e-2 m: linearly in delta,
+// with no singular behaviour as delta -> 0). finite_depth works alike. The lid unknowns stay in the solver: the solution holds
 // the hull panels only. With a lid the symmetry classes are not used (the
 // full problem is solved; symmetry() returns none), and the source
 // formulation for velocities (SolverOptions::velocities) stays the hull's
