@@ -64,9 +64,21 @@ TEST(Irregular, LidCoversTheWaterplane) {
   EXPECT_NO_THROW(check_lid(lid, hull, "cylinder"));
 }
 
-TEST(Irregular, NoAutomaticLidWithoutAWaterline) {
+// A submerged body has no waterline, two hulls in one mesh have two loops:
+// no automatic lid (an InputError asking for a lid mesh).
+TEST(Irregular, NoAutomaticLidWithoutOneWaterline) {
   const Mesh sphere = generate("sphere", {{"radius", 1.0}, {"centre_z", -3.0}, {"panels", 200}});
   EXPECT_THROW(make_lid(sphere, "sphere"), InputError);
+  std::vector<std::array<Vec3, 4>> quads;
+  for (const Mesh& m : {cylinder(200), cylinder(200).translated(Vec3(5.0, 0.0, 0.0))})
+    for (const auto& p : m.panels())
+      quads.push_back({p.vertices[0], p.vertices[1], p.vertices[2], p.vertices[p.vertex_count - 1]});
+  try {
+    make_lid(Mesh::from_quads(quads), "pair");
+    ADD_FAILURE() << "no error for two waterlines";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("several loops"), std::string::npos) << e.what();
+  }
 }
 
 // Deviation at w0 from the straight line through its neighbours w0 -/+ 0.1:
