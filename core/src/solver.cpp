@@ -294,23 +294,35 @@ FirstOrderSolution FirstOrderSolver::solve(double omega, const std::vector<doubl
   timings.assembly = seconds_since(t0);
 
   // Right-hand sides -S q: radiation (generalised normals) and diffraction (-dphi_I/dn).
-  t0 = Clock::now();
+  return factor_and_solve(lhs, single, source_lhs, omega, headings, timings);
+}
+
+// The common end of solve() and solve_with_lid(): right-hand sides -S q, the
+// LU of the potential system (rows and columns beyond the hull panels are the
+// lid's: their sources stay here) and, with velocities, of the source system.
+FirstOrderSolution FirstOrderSolver::factor_and_solve(Eigen::MatrixXcd& lhs, Eigen::MatrixXcd& single,
+                                                      Eigen::MatrixXcd& source_lhs, double omega,
+                                                      const std::vector<double>& headings,
+                                                      SolveTimings timings) const {
+  const auto t0 = Clock::now();
   Eigen::MatrixXcd q = normal_velocities(*geometry_, omega, headings, environment_);
   Eigen::MatrixXcd rhs = minus_product(single, q);
   single.resize(0, 0);  // release before the factorisation needs its workspace
   double factor = 0.0;
   lu_solve(lhs, rhs, &factor);
   timings.factorization = factor;
+  const int n = geometry_->panel_count();
+  Eigen::MatrixXcd potential = rhs.rows() == n ? std::move(rhs) : Eigen::MatrixXcd(rhs.topRows(n));
   Eigen::MatrixXcd sources;
-  if (velocities) {
+  if (options_.velocities) {
     lhs.resize(0, 0);
     sources = q;
     lu_solve(source_lhs, sources, &factor);
     timings.factorization += factor;
   }
   timings.solve = seconds_since(t0) - timings.factorization;
-  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(rhs), std::move(q), timings);
-  if (velocities) solution.set_sources(std::move(sources), green_);
+  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q), timings);
+  if (options_.velocities) solution.set_sources(std::move(sources), green_);
   return solution;
 }
 
@@ -483,25 +495,7 @@ FirstOrderSolution FirstOrderSolver::solve_with_lid(double omega, const std::vec
   if (velocities) source_lhs.diagonal().array() -= 2.0 * std::numbers::pi;
   timings.assembly = seconds_since(t0);
 
-  t0 = Clock::now();
-  Eigen::MatrixXcd q = normal_velocities(*geometry_, omega, headings, environment_);
-  Eigen::MatrixXcd rhs = minus_product(single, q);
-  single.resize(0, 0);
-  double factor = 0.0;
-  lu_solve(lhs, rhs, &factor);
-  timings.factorization = factor;
-  Eigen::MatrixXcd potential = rhs.topRows(n);  // the lid's sources mu stay here
-  Eigen::MatrixXcd sources;
-  if (velocities) {
-    lhs.resize(0, 0);
-    sources = q;
-    lu_solve(source_lhs, sources, &factor);
-    timings.factorization += factor;
-  }
-  timings.solve = seconds_since(t0) - timings.factorization;
-  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q), timings);
-  if (velocities) solution.set_sources(std::move(sources), green_);
-  return solution;
+  return factor_and_solve(lhs, single, source_lhs, omega, headings, timings);
 }
 
 }  // namespace hydra

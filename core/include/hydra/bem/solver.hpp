@@ -116,6 +116,8 @@ class FirstOrderSolver {
   void assemble_rankine_symmetric();
   void assemble_rankine_lid();
   FirstOrderSolution solve_with_lid(double omega, const std::vector<double>& headings) const;
+  FirstOrderSolution factor_and_solve(Eigen::MatrixXcd& lhs, Eigen::MatrixXcd& single, Eigen::MatrixXcd& source_lhs,
+                                      double omega, const std::vector<double>& headings, SolveTimings timings) const;
   const Vec3& collocation(int i) const;  // centroid of hull panel i, or of lid panel i - hull panels
   FirstOrderSolution solve_symmetric(double omega, const std::vector<double>& headings) const;
   std::shared_ptr<BemGeometry> geometry_;
