@@ -120,10 +120,10 @@ int main(int argc, char** argv) {
   const double matrices_mb = blocks * (1.0 + systems) * 16.0 * m * m / 1e6;  // S, 2 pi I - D (and the source system) of every class
   const double peak_mb = usage.ru_maxrss / 1024.0;  // before the dgemm's own matrices
   const double dgemm = dgemm_gflops(2048);
-  std::printf("panels %6.0f lid %4.0f threads %d symmetry %-4s %-10s | rankine (once) %7.3f s | per frequency: total %7.3f s = "
+  std::printf("panels %6.0f lid %4.0f threads %d (BLAS %d) symmetry %-4s %-10s | rankine (once) %7.3f s | per frequency: total %7.3f s = "
               "assembly %7.3f + LU %7.3f (%5.1f GFLOP/s, %3.0f%% of dgemm %5.1f) + rest %6.3f | peak RSS %7.1f MB "
               "(complex matrices %7.1f MB) | %s %s\n",
-              n, n_lid, threads, symmetry.c_str(), formulation.c_str(), solver.rankine_assembly_seconds(), best_total,
+              n, n_lid, threads, blas_threads, symmetry.c_str(), formulation.c_str(), solver.rankine_assembly_seconds(), best_total,
               best.assembly, best.factorization, lu_gflops, 100.0 * lu_gflops / dgemm, dgemm, best.solve, peak_mb,
               matrices_mb, method.c_str(), hydra::describe(best.linear_solves).c_str());
   return 0;

@@ -392,10 +392,13 @@ double available_memory_bytes() {
   return std::max(available, 0.0);
 }
 
-// The size of one frequency's problem: unknowns of its largest LU and the
-// bytes of the complex matrices it holds (solver.cpp: S and 2 pi I - D, with
-// velocities also the source system, per symmetry class), with a quarter
-// more for the right-hand sides and LAPACK's workspace (docs/performance.md).
+// The size of one frequency's problem: unknowns of its largest system (hull
+// and lid panels, per symmetry class) and the bytes it holds while solved
+// (solver.cpp: per class S and the potential system, with velocities also
+// the source system, N x N complex each at most; linear_solve.hpp: half a
+// system more for mixed precision's single copy or GMRES's bases), with a
+// quarter more for the right-hand sides and LAPACK's workspace
+// (docs/performance.md).
 struct FrequencySize {
   int unknowns = 0;
   double bytes = 0.0;
@@ -403,16 +406,12 @@ struct FrequencySize {
 
 FrequencySize frequency_size(const FirstOrderSolver& solver, const std::vector<SolverBody>& bodies, bool velocities) {
   const double complex_bytes = 16.0, margin = 1.25;
-  const int n = solver.geometry().panel_count();
-  int lid = 0;
-  for (const auto& b : bodies) lid += static_cast<int>(b.lid.size());
+  int unknowns = solver.geometry().panel_count();
+  for (const auto& b : bodies) unknowns += static_cast<int>(b.lid.size());
   const int classes = 1 << std::popcount(static_cast<unsigned>(reflection_mask(solver.symmetry())));
-  if (classes > 1) {  // the lids' fundamental panels join the hulls' in each class
-    const int m = (n + lid + classes - 1) / classes;
-    return {m, margin * complex_bytes * classes * m * m * (velocities ? 3.0 : 2.0)};
-  }
-  const double N = n + lid;
-  return {n + lid, margin * complex_bytes * (N * N + N * n + (velocities ? 1.0 * n * n : 0.0))};
+  const double m = (unknowns + classes - 1) / classes;
+  const double matrices = classes * m * m * (velocities ? 3.0 : 2.0) + 0.5 * m * m;
+  return {static_cast<int>(m), margin * complex_bytes * matrices};
 }
 
 // OpenBLAS's threads in a serial sweep. Its products and LU round
@@ -431,12 +430,12 @@ std::string frequencies_mode_name(ConcurrentFrequencies mode) {
 void log_concurrency(const std::string& green, int workers, int threads, std::size_t frequencies,
                      const FrequencySize& size, ConcurrentFrequencies mode, double available) {
   if (workers > 1) {
-    spdlog::info("{}: {} frequencies at a time, 1 thread each ({} unknowns per LU, {:.0f} MB each of {:.0f} MB "
+    spdlog::info("{}: {} frequencies at a time, 1 thread each ({} unknowns per system, {:.0f} MB each of {:.0f} MB "
                  "available; parallel.frequencies: {})", green, workers, size.unknowns, size.bytes / 1e6,
                  available / 1e6, frequencies_mode_name(mode));
     return;
   }
-  spdlog::info("{}: one frequency at a time on {} thread{}, OpenBLAS on {} ({} unknowns per LU; parallel.frequencies: "
+  spdlog::info("{}: one frequency at a time on {} thread{}, OpenBLAS on {} ({} unknowns per system; parallel.frequencies: "
                "{})", green, threads, threads == 1 ? "" : "s", serial_blas_threads(threads, size.unknowns),
                size.unknowns, frequencies_mode_name(mode));
   if (mode == ConcurrentFrequencies::yes && threads > 1 && frequencies > 1)

@@ -200,13 +200,14 @@ TEST(CliParallelFrequencies, ConcurrentSweepWritesTheSerialFilesBitForBit) {
 }
 
 // Above kConcurrentMaxUnknowns the serial sweep's OpenBLAS runs on all
-// threads, and its products and LU round differently from the one-thread
-// ones of a forced concurrent sweep: the files agree to round-off. Measured
-// (docs/performance.md), relative to each file's largest value: first-order
-// quantities 2.5e-16, drift 4.7e-14 (the near-field terms cancel), Kochin
-// function 3.3e-14; 1e-12 here. drift_comparison.csv holds differences
+// threads, and its products and factorisations round differently from the
+// one-thread ones of a forced concurrent sweep: the files agree to
+// round-off. Measured (docs/performance.md; 1572 unknowns: mixed precision,
+// one refinement step), relative to each file's largest value: first-order
+// quantities 2.2e-15, drift 2.3e-13 (the near-field terms cancel), Kochin
+// function 1.1e-13; 1e-11 here. drift_comparison.csv holds differences
 // between methods: its absolute differences against drift.csv's peak, its
-// relative ones (ratios) measured 1.1e-11 apart, 1e-9 here.
+// relative ones (ratios) measured 1.4e-10 apart, 1e-9 here.
 TEST(CliParallelFrequencies, ForcedConcurrencyAboveTheCrossoverAgreesToRoundOff) {
   Sweep sweep;
   sweep.panels = 1536;  // 1572 unknowns
@@ -219,17 +220,17 @@ TEST(CliParallelFrequencies, ForcedConcurrencyAboveTheCrossoverAgreesToRoundOff)
                        concurrent.dir());
   ASSERT_EQ(s.exit_code, 0) << s.output;
   ASSERT_EQ(c.exit_code, 0) << c.output;
-  expect_contains(s, "deep_water: one frequency at a time on 2 threads, OpenBLAS on 2 (1572 unknowns per LU");
-  expect_contains(c, "deep_water: 2 frequencies at a time, 1 thread each (1572 unknowns per LU");
+  expect_contains(s, "deep_water: one frequency at a time on 2 threads, OpenBLAS on 2 (1572 unknowns per system");
+  expect_contains(c, "deep_water: 2 frequencies at a time, 1 thread each (1572 unknowns per system");
   const auto out_s = serial.dir() / "out", out_c = concurrent.dir() / "out";
   for (const auto& f : csv_files(serial.dir())) {
     SCOPED_TRACE(f);
     const CsvDifference d = csv_difference(out_s / f, out_c / f);
     if (f != "drift_comparison.csv") {
-      EXPECT_LE(d.largest(), 1e-12 * d.peak);
+      EXPECT_LE(d.largest(), 1e-11 * d.peak);
       continue;
     }
-    EXPECT_LE(d.column.at("max_absolute_difference"), 1e-12 * csv_difference(out_s / "drift.csv", out_c / "drift.csv").peak);
+    EXPECT_LE(d.column.at("max_absolute_difference"), 1e-11 * csv_difference(out_s / "drift.csv", out_c / "drift.csv").peak);
     EXPECT_LE(d.column.at("max_relative_difference"), 1e-9);
   }
 }
@@ -283,11 +284,11 @@ outputs: {directory: out, formats: [csv]}
   const auto automatic = dir.write("automatic.yaml", body);
   auto r = hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_contains(r, "deep_water: one frequency at a time on 1 thread, OpenBLAS on 1 (256 unknowns per LU; "
+  expect_contains(r, "deep_water: one frequency at a time on 1 thread, OpenBLAS on 1 (256 unknowns per system; "
                     "parallel.frequencies: automatic)");
   r = hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_contains(r, "deep_water: 3 frequencies at a time, 1 thread each (256 unknowns per LU");
+  expect_contains(r, "deep_water: 3 frequencies at a time, 1 thread each (256 unknowns per system");
   r = hydra("run " + quote(dir.write("two.yaml", body + "parallel: {threads: 2}\n").string()), dir.dir(),
             "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -17,7 +17,7 @@ Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry);
 
 // How many frequencies a sweep solves at once, each on one thread (1: one at
 // a time on all `threads`), for `mode` (config `parallel.frequencies`):
-// automatic chooses several when the largest LU has at most
+// automatic chooses several when the largest linear system has at most
 // kConcurrentMaxUnknowns unknowns, where they were measured faster (above,
 // a threaded LU is as good and the memory doubles); never more than
 // `threads`, than `frequencies`, or than fit in kConcurrentMemoryFraction of
