@@ -9,6 +9,7 @@ add_library(hydra_core SHARED
   src/plugin.cpp
   src/registry.cpp
   src/mesh.cpp
+  src/text.cpp
   src/rankine.cpp
   src/checks.cpp
   src/hydrostatics.cpp

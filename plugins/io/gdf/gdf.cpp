@@ -5,20 +5,17 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <optional>
-#include <sstream>
-#include <string_view>
-#include <system_error>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 
 namespace hydra::gdf {
@@ -32,112 +29,12 @@ constexpr const char* kLayoutHint =
     "a low-order GDF has a title line, then ULEN GRAV, ISX ISY and NPAN lines, then the panels "
     "(WAMIT manual 6.1)";
 
-// ---------------------------------------------------------------------------
-// Lexing. WAMIT reads the GDF with Fortran list-directed READs, so values are
-// separated by blanks, tabs or commas, and 'D' may be the exponent letter.
+using text::is_number;
+using text::parse_integer;
+using text::parse_real;
+using text::Token;
 
-struct Token {
-  std::string text;
-  int column = 0;  // 1-based
-};
-
-bool is_separator(char c) {
-  return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\v' || c == '\f';
-}
-
-std::vector<Token> tokenize(std::string_view line) {
-  std::vector<Token> tokens;
-  std::size_t i = 0;
-  while (i < line.size()) {
-    while (i < line.size() && is_separator(line[i])) ++i;
-    const std::size_t start = i;
-    while (i < line.size() && !is_separator(line[i])) ++i;
-    if (i > start)
-      tokens.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
-  }
-  return tokens;
-}
-
-// The token without the leading '+' that std::from_chars refuses; "" (not a
-// number) if a second sign follows.
-std::string without_plus(std::string_view text) {
-  if (text.starts_with('+')) {
-    text.remove_prefix(1);
-    if (text.starts_with('+') || text.starts_with('-')) return {};
-  }
-  return std::string(text);
-}
-
-// What a number beyond double range stands for: 0 if its exponent is
-// negative (underflow, as Fortran reads it), infinity otherwise.
-double out_of_range_value(const std::string& s) {
-  const std::size_t e = s.find_first_of("eE");
-  const bool underflow = e != std::string::npos && e + 1 < s.size() && s[e + 1] == '-';
-  const double magnitude = underflow ? 0.0 : std::numeric_limits<double>::infinity();
-  return s[0] == '-' ? -magnitude : magnitude;
-}
-
-// A real as Fortran may write it ("-1.5", "2.0E+01", "1.0D+00"). nullopt if
-// not a number; NaN/inf (also out-of-range values) are returned as such so
-// that callers can say "not finite" rather than "not a number".
-std::optional<double> parse_real(std::string_view text) {
-  std::string s = without_plus(text);
-  if (s.empty()) return std::nullopt;
-  for (char& c : s)
-    if (c == 'd' || c == 'D') c = 'e';
-  double value = 0.0;
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, value);
-  if (ptr != end) return std::nullopt;
-  if (ec == std::errc::result_out_of_range) return out_of_range_value(s);
-  if (ec != std::errc()) return std::nullopt;
-  return value;
-}
-
-std::optional<long long> parse_integer(std::string_view text) {
-  const std::string s = without_plus(text);
-  if (s.empty()) return std::nullopt;
-  long long value = 0;
-  const char* end = s.data() + s.size();
-  const auto [ptr, ec] = std::from_chars(s.data(), end, value);
-  if (ec != std::errc() || ptr != end) return std::nullopt;
-  return value;
-}
-
-bool is_number(const Token& t) { return parse_real(t.text).has_value(); }
-
-// ---------------------------------------------------------------------------
-// File access.
-
-std::vector<std::string> split_lines(const std::string& content) {
-  std::vector<std::string> lines;
-  std::size_t start = 0;
-  while (start < content.size()) {
-    std::size_t end = content.find('\n', start);
-    if (end == std::string::npos) end = content.size();
-    std::string line = content.substr(start, end - start);
-    if (!line.empty() && line.back() == '\r') line.pop_back();  // DOS line ends (most WAMIT files)
-    lines.push_back(std::move(line));
-    start = end + 1;
-  }
-  return lines;
-}
-
-std::string read_text(const fs::path& file) {
-  const SourceLocation where{file.string()};
-  std::error_code ec;
-  const fs::file_status status = fs::status(file, ec);
-  if (!fs::exists(status))
-    throw InputError(where, "mesh file not found; check the mesh path and the working directory");
-  if (fs::is_directory(status))
-    throw InputError(where, "is a directory, not a GDF file; give the path of the .gdf file");
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw InputError(where, "mesh file cannot be opened for reading; check its permissions");
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(where, "mesh file could not be read (I/O error)");
-  return text.str();
-}
+std::string read_text(const fs::path& file) { return text::read_file(file, "mesh file"); }
 
 // ---------------------------------------------------------------------------
 // Reader: header lines 1-4, then the panels, then the tail of the file.
@@ -145,9 +42,9 @@ std::string read_text(const fs::path& file) {
 class GdfReader {
  public:
   GdfReader(std::string label, const std::string& content) : label_(std::move(label)) {
-    for (const auto& line : split_lines(content)) {
+    for (const auto& line : text::split_lines(content)) {
       lines_.push_back(line);
-      tokens_.push_back(tokenize(line));
+      tokens_.push_back(text::tokenize(line));
     }
   }
 
