@@ -74,8 +74,8 @@ int cmd_describe(const PluginRegistry& registry, const std::string& name) {
   return 0;
 }
 
-int cmd_check(PluginRegistry& registry, const fs::path& file) {
-  const RunConfig config = load_config(file, registry);
+int cmd_check(PluginRegistry& registry, const fs::path& file, const std::vector<std::string>& overrides) {
+  const RunConfig config = load_config(file, registry, overrides);
   for (const auto& body : config.bodies) {
     const Mesh mesh = load_body_mesh(body, registry);
     fmt::print("body '{}': {} panels from {}\n", body.name, mesh.size(), mesh.source());
@@ -127,8 +127,12 @@ int main(int argc, char** argv) {
   std::string config_file, name, mesh_file, mesh_format;
   auto* run = app.add_subcommand("run", "run a pipeline config");
   run->add_option("config", config_file, "YAML config")->required();
+  std::vector<std::string> overrides;
+  run->add_option("--set", overrides, "KEY=VALUE: set a config value over the file's (KEY a dotted path such as "
+                                      "frequencies.omega or bodies.0.lid, VALUE YAML); repeatable");
   auto* check = app.add_subcommand("check", "validate a config (and its meshes) without solving");
   check->add_option("config", config_file, "YAML config")->required();
+  check->add_option("--set", overrides, "KEY=VALUE: as for run");
   auto* plugins = app.add_subcommand("plugins", "list the plugins found");
   auto* describe = app.add_subcommand("describe", "print a plugin's full descriptor");
   describe->add_option("name", name, "plugin name")->required();
@@ -149,11 +153,11 @@ int main(int argc, char** argv) {
     registry.add_default_search_paths();
     for (const auto& p : plugin_paths) registry.add_search_path(p);
     if (*run) {
-      const RunConfig config = load_config(config_file, registry);
+      const RunConfig config = load_config(config_file, registry, overrides);
       run_pipeline(config, registry);
       return 0;
     }
-    if (*check) return cmd_check(registry, config_file);
+    if (*check) return cmd_check(registry, config_file, overrides);
     registry.load_all();
     if (*plugins) return cmd_plugins(registry);
     if (*describe) return cmd_describe(registry, name);

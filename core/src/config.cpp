@@ -2,10 +2,13 @@
 // line and column of the offending node and says what is expected.
 #include "hydra/config/config.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 #include <Eigen/Eigenvalues>
@@ -23,17 +26,35 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A YAML node with its file and dotted key path, for error messages.
+// Values set on the command line (`--set KEY=VALUE`) by key path: errors in
+// them name the option, not a line of the file.
+using Overrides = std::vector<std::pair<std::string, std::string>>;  // key path, option text
+
 class Node {
  public:
-  Node(YAML::Node node, std::shared_ptr<const std::string> file, std::string path)
-      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+  Node(YAML::Node node, std::shared_ptr<const std::string> file, std::string path,
+       std::shared_ptr<const Overrides> overrides = nullptr)
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), overrides_(std::move(overrides)) {}
 
   const YAML::Node& yaml() const { return node_; }
   const std::string& path() const { return path_; }
   const std::string& file() const { return *file_; }
 
+  // The `--set` option that gave the value at `path`, if one did.
+  std::optional<SourceLocation> override_location(const std::string& path) const {
+    if (overrides_)
+      for (const auto& [key, option] : *overrides_)
+        if (path == key || path.starts_with(key + ".") || path.starts_with(key + "["))
+          return SourceLocation{*file_ + ": --set " + option};
+    return std::nullopt;
+  }
+
   SourceLocation where() const {
+    if (auto o = override_location(path_)) return *o;
     const YAML::Mark m = node_.Mark();
+    if (m.is_null() && overrides_)  // a mapping created to hold an overridden key
+      for (const auto& [key, option] : *overrides_)
+        if (key.starts_with(path_ + ".")) return SourceLocation{*file_ + ": --set " + option};
     if (m.is_null()) return SourceLocation{*file_};
     return SourceLocation{*file_, m.line + 1, m.column + 1};
   }
@@ -56,7 +77,10 @@ class Node {
     for (auto it = node_.begin(); it != node_.end(); ++it) {
       const std::string key = it->first.as<std::string>();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-      Node k(it->first, file_, path_);
+      Node k(it->first, file_, path_, overrides_);
+      if (auto o = override_location(path_.empty() ? key : path_ + "." + key))
+        throw InputError(*o, (path_.empty() ? "" : path_ + ": ") + "unknown key '" + key + "'" +
+                                 suggestion_suffix(key, allowed));
       k.fail("unknown key '" + key + "'" + suggestion_suffix(key, allowed));
     }
   }
@@ -65,7 +89,7 @@ class Node {
     expect_map();
     YAML::Node child = node_[key];
     if (!child.IsDefined() || child.IsNull()) return std::nullopt;
-    return Node(child, file_, path_.empty() ? key : path_ + "." + key);
+    return Node(child, file_, path_.empty() ? key : path_ + "." + key, overrides_);
   }
 
   Node require(const std::string& key) const {
@@ -74,7 +98,7 @@ class Node {
     return *n;
   }
 
-  Node at(std::size_t i) const { return Node(node_[i], file_, fmt::format("{}[{}]", path_, i)); }
+  Node at(std::size_t i) const { return Node(node_[i], file_, fmt::format("{}[{}]", path_, i), overrides_); }
   std::size_t size() const { return node_.size(); }
 
   std::string scalar() const {
@@ -155,6 +179,7 @@ class Node {
   YAML::Node node_;
   std::shared_ptr<const std::string> file_;
   std::string path_;
+  std::shared_ptr<const Overrides> overrides_;
 };
 
 // Smallest positive value accepted where a physical quantity must be > 0.
@@ -518,13 +543,58 @@ YAML::Node parse_yaml(const fs::path& file) {
   }
 }
 
+// Sets `KEY=VALUE` (KEY a dotted path, a list index as a number:
+// bodies.0.lid) in the parsed file; VALUE is YAML ("[1, 2]", "{a: 1}", "true").
+// Returns the key path as error messages spell it ("bodies[0].lid").
+std::string apply_override(YAML::Node& root, const fs::path& file, const std::string& option) {
+  const auto fail = [&](const std::string& what) -> void {
+    throw InputError(SourceLocation{file.string() + ": --set " + option}, what);
+  };
+  const std::size_t eq = option.find('=');
+  if (eq == std::string::npos || eq == 0) fail("expected KEY=VALUE, e.g. --set frequencies.omega=[0.5, 1.0]");
+  YAML::Node value;
+  try {
+    value = YAML::Load(option.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    fail("YAML syntax error in the value: " + e.msg);
+  }
+  std::vector<std::string> keys;
+  std::stringstream path(option.substr(0, eq));
+  for (std::string key; std::getline(path, key, '.');) {
+    if (key.empty()) fail("empty key in '" + option.substr(0, eq) + "'");
+    keys.push_back(key);
+  }
+  std::string spelled;
+  // yaml-cpp nodes are handles: assigning to `node` would rebind, not descend.
+  std::vector<YAML::Node> chain{root};
+  for (std::size_t i = 0; i < keys.size(); ++i) {
+    YAML::Node parent = chain.back();
+    const bool index = !keys[i].empty() && std::all_of(keys[i].begin(), keys[i].end(), ::isdigit);
+    if (index && !parent.IsSequence()) fail("'" + spelled + "' is not a list, it has no element " + keys[i]);
+    if (index && std::stoul(keys[i]) >= parent.size())
+      fail(fmt::format("'{}' has {} elements, no element {}", spelled, parent.size(), keys[i]));
+    if (!index && parent.IsDefined() && !parent.IsNull() && !parent.IsMap())
+      fail("'" + spelled + "' is not a mapping, it has no key '" + keys[i] + "'");
+    spelled += index ? "[" + keys[i] + "]" : (spelled.empty() ? "" : ".") + keys[i];
+    if (i + 1 == keys.size()) {
+      if (index) parent[std::stoul(keys[i])] = value; else parent[keys[i]] = value;
+    } else {
+      chain.push_back(index ? parent[std::stoul(keys[i])] : parent[keys[i]]);
+    }
+  }
+  return spelled;
+}
+
 }  // namespace
 
-RunConfig load_config(const fs::path& file, PluginRegistry& registry) {
+RunConfig load_config(const fs::path& file, PluginRegistry& registry, const std::vector<std::string>& overrides) {
   RunConfig c;
   c.file = fs::absolute(file);
   const fs::path base = c.file.parent_path();
-  const Node root(parse_yaml(file), std::make_shared<std::string>(file.string()), "");
+  YAML::Node yaml = parse_yaml(file);
+  auto set = std::make_shared<Overrides>();
+  for (const auto& option : overrides) set->emplace_back(apply_override(yaml, file, option), option);
+  const Node root(yaml, std::make_shared<std::string>(file.string()), "", set);
   if (!root.is_map()) root.fail("the config must be a mapping of keys (name, environment, bodies, ...)");
   root.allow_keys({"name", "environment", "bodies", "frequencies", "headings", "green", "drift", "outputs", "plugins",
                   "solver", "parallel"});

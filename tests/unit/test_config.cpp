@@ -262,3 +262,44 @@ TEST(Config, LinearSolver) {
   expect_input_error([] { load("solverlist", body + "solver: {method: [lu]}\n"); },
                      {"solverlist.yaml:5", "expected a single value"});
 }
+
+namespace {
+
+hydra::RunConfig load_with(const std::string& name, const std::string& text, const std::vector<std::string>& set) {
+  hydra::PluginRegistry registry;
+  registry.add_search_path(HYDRA_PLUGIN_DIR);
+  return hydra::load_config(write_config(name, text), registry, set);
+}
+
+}  // namespace
+
+// `hydra run CONFIG --set KEY=VALUE`: a value over the file's, validated as
+// if written there; its errors name the option.
+TEST(Config, OverridesReplaceAndAddValues) {
+  const auto c = load_with("set", body + "frequencies: {omega: [1, 2, 3]}\nheadings: [0, 90]\n",
+                           {"frequencies.omega=[0.5]", "headings=45", "bodies.0.lid=true",
+                            "environment.depth=50", "solver={method: lu}"});
+  ASSERT_EQ(c.omegas.size(), 1u);
+  EXPECT_EQ(c.omegas[0], 0.5);
+  EXPECT_EQ(c.headings_deg, std::vector<double>{45.0});
+  EXPECT_TRUE(c.bodies[0].lid);
+  EXPECT_EQ(c.environment.depth, 50.0);
+  // A later setting of the same key wins, as on any command line.
+  EXPECT_EQ(load_with("set2", body, {"headings=10", "headings=20"}).headings_deg, std::vector<double>{20.0});
+}
+
+TEST(Config, OverrideErrorsNameTheOption) {
+  expect_input_error([] { load_with("bad1", body, {"environment.rho=abc"}); },
+                     {"bad1.yaml: --set environment.rho=abc", "environment.rho", "'abc' is not a number"});
+  expect_input_error([] { load_with("bad2", body, {"environment.rh=1"}); },
+                     {"--set environment.rh=1", "unknown key 'rh'", "did you mean 'rho'"});
+  expect_input_error([] { load_with("bad3", body, {"frequencies"}); }, {"--set frequencies", "expected KEY=VALUE"});
+  expect_input_error([] { load_with("bad4", body, {"bodies.3.lid=true"}); }, {"'bodies' has 1 elements, no element 3"});
+  expect_input_error([] { load_with("bad5", body, {"headings=[1,"}); }, {"--set headings=[1,", "YAML syntax error"});
+  expect_input_error([] { load_with("bad6", "name: x\n" + body, {"name.x=1"}); }, {"'name' is not a mapping"});
+  // A mapping the option created names the option too.
+  expect_input_error([] { load_with("bad8", body, {"name.x=1"}); }, {"--set name.x=1", "expected a single value"});
+  // Errors elsewhere in the file still name its line.
+  expect_input_error([] { load_with("bad7", "environment: {rho: abc}\n" + body, {"headings=5"}); },
+                     {"bad7.yaml:1:20", "'abc' is not a number"});
+}

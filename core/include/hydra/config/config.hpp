@@ -91,6 +91,9 @@ struct RunConfig {
 // Reads and validates `file`. Adds the config's plugins.paths to `registry`,
 // loads all plugins, and validates plugin names and parameters against their
 // descriptors. Throws InputError "file:line:col: ..." on the first problem.
-RunConfig load_config(const std::filesystem::path& file, PluginRegistry& registry);
+// `overrides` are "KEY=VALUE" settings applied over the file before
+// validation (hydra run --set): KEY a dotted path (bodies.0.lid), VALUE YAML.
+RunConfig load_config(const std::filesystem::path& file, PluginRegistry& registry,
+                      const std::vector<std::string>& overrides = {});
 
 }  // namespace hydra
