@@ -41,7 +41,39 @@ namespace hydra {
 
 std::string symmetry_name(const Symmetry& s);
 
-Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry) {
+namespace {
+
+// The panels of `mesh` lying in the free surface z = 0 (every vertex within
+// `tolerance`): an interior lid, as WAMIT's low-order GDFs for IRR = 1 carry
+// after the hull (manual 10.3). Returns them; `mesh` keeps the others.
+Mesh split_free_surface_panels(Mesh& mesh, double tolerance) {
+  std::vector<std::array<Vec3, 4>> hull, lid;
+  std::vector<int> hull_lines, lid_lines;
+  for (const Panel& p : mesh.panels()) {
+    bool on_surface = true;
+    for (int k = 0; k < p.vertex_count; ++k) on_surface = on_surface && std::abs(p.vertices[k].z()) <= tolerance;
+    std::array<Vec3, 4> q = p.vertices;
+    for (int k = p.vertex_count; k < 4; ++k) q[k] = p.vertices[p.vertex_count - 1];
+    (on_surface ? lid : hull).push_back(q);
+    (on_surface ? lid_lines : hull_lines).push_back(p.source_line);
+  }
+  const auto part = [&](const std::vector<std::array<Vec3, 4>>& quads, const std::vector<int>& lines) {
+    Mesh m = Mesh::from_quads(quads, lines);
+    m.set_stored_symmetry(mesh.stored_symmetry());
+    m.set_symmetry(mesh.symmetry());
+    m.set_length_scale(mesh.length_scale());
+    m.set_source(mesh.source());
+    return m;
+  };
+  if (lid.empty()) return Mesh{};
+  Mesh lid_mesh = part(lid, lid_lines);
+  mesh = part(hull, hull_lines);
+  return lid_mesh;
+}
+
+}  // namespace
+
+Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid) {
   const LoadedPlugin& plugin = registry.get(body.mesh.plugin, PluginKind::io);
   auto io = registry.create_as<IoPlugin>(plugin, ParamSet{});
   Mesh mesh;
@@ -58,6 +90,23 @@ Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry) {
   }
   if (mesh.source().empty())
     mesh.set_source(body.mesh.generator.empty() ? body.mesh.file.string() : "generator " + body.mesh.generator);
+  // Panels on z = 0 solved as hull panels would give wrong results without a
+  // word: they are the lid if the body asks for one, an error otherwise.
+  Mesh surface = split_free_surface_panels(mesh, 1e-6 * mesh.characteristic_length());
+  if (surface.size() > 0) {
+    const int line = surface.panels()[0].source_line;
+    if (!body.lid || !body.lid_mesh.file.empty())
+      throw InputError(SourceLocation{mesh.source(), line},
+                       fmt::format("body '{}': {} panels lie on the free surface z = 0, an interior lid as WAMIT IRR = 1 "
+                                   "meshes have; set 'lid: true' (without a lid file) to use them as the body's lid, "
+                                   "or remove them from the mesh", body.name, surface.size()));
+    if (mesh.size() == 0)
+      throw InputError(SourceLocation{mesh.source(), line},
+                       fmt::format("body '{}': every panel lies on z = 0; the mesh must describe the wetted hull", body.name));
+    spdlog::info("body '{}': the {} panels of {} on z = 0 are its lid (WAMIT IRR = 1 layout)", body.name,
+                 surface.size(), mesh.source());
+    if (file_lid) *file_lid = surface.reflected();
+  }
   // Checks run on the stored panels so that errors point at lines of the file.
   for (const auto& w : check_mesh(mesh)) spdlog::warn("{}", w);
   Mesh full = mesh.reflected();
@@ -92,9 +141,14 @@ void check_lid_symmetry(const BodyConfig& body, const Mesh& lid, const Mesh& hul
 
 // The body's lid (config `lid`): built from the waterline of the full mesh,
 // or read (a half lid reflected like a half hull) and checked against it.
-Mesh load_lid(const BodyConfig& body, const Mesh& hull, const PluginRegistry& registry) {
+Mesh load_lid(const BodyConfig& body, const Mesh& hull, Mesh file_lid, const PluginRegistry& registry) {
   if (!body.lid) return Mesh{};
   try {
+    if (file_lid.size() > 0) {  // the lid panels of the hull's file
+      check_lid(file_lid, hull, body.name);
+      check_lid_symmetry(body, file_lid, hull);
+      return file_lid;
+    }
     if (body.lid_mesh.file.empty()) return make_lid(hull, body.name);
     auto io = registry.create_as<IoPlugin>(registry.get(body.lid_mesh.plugin, PluginKind::io), ParamSet{});
     Mesh lid = io->read_mesh(body.lid_mesh.file, body.lid_mesh.format).reflected();
@@ -550,8 +604,9 @@ RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry)
                                                  : checked_greens(config, registry);
   std::vector<Mesh> meshes, lids;
   for (const auto& body : config.bodies) {
-    meshes.push_back(load_body_mesh(body, registry));
-    lids.push_back(load_lid(body, meshes.back(), registry));  // its errors too before any work
+    Mesh file_lid;
+    meshes.push_back(load_body_mesh(body, registry, &file_lid));
+    lids.push_back(load_lid(body, meshes.back(), std::move(file_lid), registry));  // its errors too before any work
     check_depth(body, meshes.back(), config.environment);
     results.bodies.push_back(body_hydrostatics(body, meshes.back(), config.environment));
   }

@@ -5,15 +5,18 @@
 //   K = (j01 / a) coth(j01 T / a),  omega = sqrt(g K) = 4.897 rad/s,
 // where without the lid A33, B33 and X3 spike on a coarse mesh.
 #include <cstdio>
+#include <filesystem>
 
 #include "first_order_support.hpp"
 #include "hydra/bem/lid.hpp"
 #include "hydra/bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
+#include "hydra/pipeline.hpp"
 
 using namespace hydra;
 using namespace hydra::test;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -329,4 +332,34 @@ TEST(Irregular, LidLeavesVelocitiesAwayFromIrregularFrequencies) {
   const double coarse = velocity_difference(lid[1], plain[1]), finer = velocity_difference(lid_fine[0], plain_fine[0]);
   std::printf("lid vs no lid at omega = 3: velocities %.4f (800 panels), %.4f (2500)\n", coarse, finer);
   EXPECT_LT(finer, 0.7 * coarse);
+}
+
+// WAMIT's low-order GDFs for IRR = 1 carry the interior lid after the hull
+// (manual 10.3): panels on z = 0. The IEA-15 VolturnUS-S GDF has 2766 panels
+// on the half hull; WAMIT's listing of that run counts 5076 hull panels and
+// 456 free-surface panels in the full body. With `lid: true` they become
+// the lid; without, solving them as hull would be silently wrong: an error.
+TEST(Lid, PanelsOnTheFreeSurfaceOfAGdfAreItsLid) {
+  const fs::path gdf = fs::path(HYDRA_SOURCE_DIR) / ".." / "shared" / "refdata" / "iea15_umaine_semi" /
+                       "wamit_inputs_1stOrder" / "IEA-15-240-RWT.gdf";
+  if (!fs::exists(gdf)) GTEST_SKIP() << gdf << " not found";
+  BodyConfig config;
+  config.name = "semi";
+  config.mesh.file = gdf;
+  config.mesh.format = "gdf";
+  config.mesh.plugin = "gdf";
+  expect_input_error([&] { load_body_mesh(config, shipped_plugins()); },
+                     {"IEA-15-240-RWT.gdf:", "body 'semi': 228 panels lie on the free surface z = 0", "lid: true"});
+  config.lid = true;
+  Mesh lid;
+  const Mesh hull = load_body_mesh(config, shipped_plugins(), &lid);
+  EXPECT_EQ(hull.size(), 5076u);
+  EXPECT_EQ(lid.size(), 456u);
+  EXPECT_TRUE(hull.symmetry().y_plane);
+  for (const auto& p : hull.panels()) EXPECT_LT(p.centroid.z(), 0.0);
+  // The lid covers the columns' waterplanes: its area is the hull's waterplane area.
+  double lid_area = 0.0;
+  for (const auto& p : lid.panels()) lid_area += p.area;
+  const Hydrostatics h = compute_hydrostatics(hull, {}, 1025.0, 9.80665, Vec3::Zero());
+  EXPECT_NEAR(lid_area, h.waterplane_area, 1e-9 * h.waterplane_area);
 }

@@ -13,7 +13,10 @@ namespace hydra {
 
 // Reads or generates the body's mesh, checks it (InputError on failure),
 // reflects a half/quarter mesh into the full body. Warnings go to the log.
-Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry);
+// Panels lying on z = 0 (an interior lid, as in WAMIT IRR = 1 GDFs) are
+// split off: into `*file_lid` (reflected like the hull) if the body has
+// `lid: true` without a lid file, an InputError naming their line otherwise.
+Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid = nullptr);
 
 // How many frequencies a sweep solves at once, each on one thread (1: one at
 // a time on all `threads`), for `mode` (config `parallel.frequencies`):
