@@ -433,6 +433,20 @@ double frequency_value(const Node& n) {
   return n.real(0.0);
 }
 
+// {from, to, count}: `count` values evenly spaced from `from` to `to`, both
+// included (WAMIT's NPER < 0 / NBETA < 0 give first value and step instead).
+std::vector<double> range_values(const Node& n, double min) {
+  n.allow_keys({"from", "to", "count"});
+  const double from = n.require("from").real(min);
+  const double to = n.require("to").real(min);
+  const long long count = n.require("count").integer(1, 100000);
+  if (to < from) n.require("to").fail(fmt::format("'to' ({}) is smaller than 'from' ({})", to, from));
+  if (count == 1 && to != from) n.require("count").fail("a range from != to needs count >= 2");
+  std::vector<double> v;
+  for (long long i = 0; i < count; ++i) v.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
+  return v;
+}
+
 std::vector<double> frequency_values(const Node& n) {
   std::vector<double> v;
   if (n.is_sequence()) {
@@ -440,14 +454,7 @@ std::vector<double> frequency_values(const Node& n) {
     return v;
   }
   if (!n.is_map()) n.fail("expected a list [a, b, ...] or a range {from, to, count}");
-  n.allow_keys({"from", "to", "count"});
-  const double from = n.require("from").real(0.0);
-  const double to = n.require("to").real(0.0);
-  const long long count = n.require("count").integer(1, 100000);
-  if (to < from) n.require("to").fail(fmt::format("'to' ({}) is smaller than 'from' ({})", to, from));
-  if (count == 1 && to != from) n.require("count").fail("a range from != to needs count >= 2");
-  for (long long i = 0; i < count; ++i) v.push_back(count == 1 ? from : from + (to - from) * i / (count - 1));
-  return v;
+  return range_values(n, 0.0);
 }
 
 std::vector<double> frequencies(const Node& n) {
@@ -463,6 +470,7 @@ std::vector<double> frequencies(const Node& n) {
 
 std::vector<double> headings(const Node& n) {
   if (n.is_scalar()) return {n.real()};
+  if (n.is_map()) return range_values(n, -kInf);
   return n.reals();
 }
 

@@ -303,3 +303,13 @@ TEST(Config, OverrideErrorsNameTheOption) {
   expect_input_error([] { load_with("bad7", "environment: {rho: abc}\n" + body, {"headings=5"}); },
                      {"bad7.yaml:1:20", "'abc' is not a number"});
 }
+
+TEST(Config, HeadingsAsARange) {
+  const auto c = load("hrange", body + "headings: {from: -180, to: 180, count: 37}\n");
+  ASSERT_EQ(c.headings_deg.size(), 37u);
+  EXPECT_EQ(c.headings_deg.front(), -180.0);
+  EXPECT_EQ(c.headings_deg[18], 0.0);
+  EXPECT_EQ(c.headings_deg.back(), 180.0);
+  expect_input_error([] { load("hrange2", body + "headings: {from: 90, to: 0, count: 3}\n"); },
+                     {"hrange2.yaml:5", "'to' (0) is smaller than 'from' (90)"});
+}
