@@ -5,8 +5,10 @@
 # (If_remove_irr_freq = 1), depth 200 m, reference point (0, 0, 0), ULEN 1,
 # headings 0 .. 180 step 45. ControlFile.in gives the frequencies as
 # finite-depth wavenumbers k = 0.5, 1.0, 1.5 rad/m (Input_frequency_type = 2),
-# here omega = sqrt(g k tanh(k h)) with g = 9.80665, plus zero and infinite
-# frequency. Hydrostatic.in: mass 1.40179e7 kg with its CoG at the origin and
+# here omega = sqrt(g k tanh(k h)) with g = 9.80665, plus infinite frequency
+# (zero frequency has no finite heave added mass in finite depth: the flux of
+# the heaving body escapes through the depth h and the energy grows as log r;
+# HAMS prints a value by its own convention, not compared). Hydrostatic.in: mass 1.40179e7 kg with its CoG at the origin and
 # the inertia of the mass matrix there (WAMIT_MeshTran), the external
 # restoring of Robertson et al. 2014 (moorings). HAMS takes the hydrostatic
 # restoring of that report instead of computing it from the mesh; HydRA
@@ -31,7 +33,7 @@ bodies:
       - [-1.07e5, 0, 0, 0, 8.73e7, 0]
       - [0, 0, 0, 0, 0, 1.17e8]
 frequencies:
-  omega: [0, 2.2143452756966333, 3.1315571206669692, 3.8353585230066822, infinite]
+  omega: [2.2143452756966333, 3.1315571206669692, 3.8353585230066822, infinite]
 headings: [0, 45, 90, 135, 180]
 green: finite_depth
 outputs: {directory: out/validation/hams_oc4_semi, formats: [csv]}
