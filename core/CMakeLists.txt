@@ -13,6 +13,7 @@ add_library(hydra_core SHARED
   src/checks.cpp
   src/hydrostatics.cpp
   src/results.cpp
+  src/compare.cpp
   src/config.cpp
   src/pipeline.cpp
   src/waves.cpp

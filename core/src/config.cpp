@@ -2,6 +2,7 @@
 // line and column of the offending node and says what is expected.
 #include "hydra/config/config.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -441,6 +442,16 @@ std::vector<double> headings(const Node& n) {
   return n.reals();
 }
 
+// The plugin writing `format`, nullptr if none (the default formats need not
+// all be installed: a missing one fails when the outputs are written).
+const LoadedPlugin* find_writer(const PluginRegistry& registry, const std::string& format) {
+  try {
+    return &registry.result_format(format);
+  } catch (const InputError&) {
+    return nullptr;
+  }
+}
+
 OutputConfig outputs(const std::optional<Node>& n, const std::string& name, const PluginRegistry& registry) {
   OutputConfig o;
   o.directory = fs::path("out") / name;
@@ -451,15 +462,50 @@ OutputConfig outputs(const std::optional<Node>& n, const std::string& name, cons
   if (auto d = n->get("directory")) o.directory = d->scalar();
   if (auto f = n->get("formats")) {
     o.formats.clear();
-    if (f->is_scalar()) o.formats.push_back(f->scalar());
-    for (std::size_t i = 0; f->is_sequence() && i < f->size(); ++i) o.formats.push_back(f->at(i).scalar());
-    for (std::size_t i = 0; i < o.formats.size(); ++i) {
-      try {
-        registry.result_format(o.formats[i]);
-      } catch (const InputError& e) {
-        (f->is_sequence() ? f->at(i) : *f).fail(e.what());
+    std::vector<Node> items;
+    if (f->is_sequence())
+      for (std::size_t i = 0; i < f->size(); ++i) items.push_back(f->at(i));
+    else
+      items.push_back(*f);
+    for (const Node& item : items) {
+      // `{plugin: NAME, ...}`: the I/O plugin NAME with parameters; it writes
+      // the result format of its own name, or its only one.
+      if (item.is_map()) {
+        const Node name = item.require("plugin");
+        const LoadedPlugin* p = registry.find(name.scalar());
+        if (!p || p->descriptor.kind != PluginKind::io || p->descriptor.result_formats.empty()) {
+          try {
+            registry.result_format(name.scalar());
+          } catch (const InputError& e) {
+            name.fail(e.what());
+          }
+          name.fail("'" + name.scalar() + "' is an output format, not an I/O plugin's name: write it alone");
+        }
+        const auto& formats = p->descriptor.result_formats;
+        const bool own = std::find(formats.begin(), formats.end(), p->descriptor.name) != formats.end();
+        if (!own && formats.size() != 1)
+          name.fail(fmt::format("plugin '{}' writes several formats ({}): list them by name", p->descriptor.name,
+                                fmt::join(formats, ", ")));
+        o.formats.push_back(own ? p->descriptor.name : formats.front());
+        o.format_params.push_back(
+            validate_params(item, p->descriptor.params, {"plugin"}, "output plugin '" + p->descriptor.name + "'"));
+        continue;
       }
+      const std::string format = item.scalar();
+      try {
+        const LoadedPlugin& p = registry.result_format(format);
+        o.format_params.push_back(ParamSet::defaults(p.descriptor.params));
+      } catch (const InputError& e) {
+        item.fail(e.what());
+      }
+      o.formats.push_back(format);
     }
+  } else {
+    for (const auto& format : o.formats)
+      if (const LoadedPlugin* p = find_writer(registry, format))
+        o.format_params.push_back(ParamSet::defaults(p->descriptor.params));
+      else
+        o.format_params.emplace_back();
   }
   return o;
 }

@@ -163,9 +163,12 @@ void write_outputs(const RunResults& results, const RunConfig& config, const Plu
   std::error_code ec;
   fs::create_directories(dir, ec);
   if (ec) throw Error(fmt::format("{}: cannot create the output directory ({})", dir.string(), ec.message()));
-  for (const auto& format : config.outputs.formats) {
+  for (std::size_t i = 0; i < config.outputs.formats.size(); ++i) {
+    const std::string& format = config.outputs.formats[i];
     const LoadedPlugin& plugin = registry.result_format(format);
-    registry.create_as<IoPlugin>(plugin, ParamSet{})->write_results(results, dir, format);
+    const ParamSet params = i < config.outputs.format_params.size() ? config.outputs.format_params[i]
+                                                                    : ParamSet::defaults(plugin.descriptor.params);
+    registry.create_as<IoPlugin>(plugin, params)->write_results(results, dir, format);
   }
   spdlog::info("results written to {}", dir.string());
 }
@@ -554,6 +557,7 @@ RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry)
     lids.push_back(load_lid(body, meshes.back(), registry));  // its errors too before any work
     check_depth(body, meshes.back(), config.environment);
     results.bodies.push_back(body_hydrostatics(body, meshes.back(), config.environment));
+    if (meshes.size() == 1) results.length_scale = meshes.back().length_scale();
   }
   if (!config.hydrostatics_only()) solve_frequencies(config, registry, greens, meshes, lids, results);
   log_green_comparison(results);

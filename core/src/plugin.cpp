@@ -28,5 +28,9 @@ void IoPlugin::write_results(const RunResults&, const std::filesystem::path&,
                              const std::string& format) const {
   throw Error("this I/O plugin does not write result format '" + format + "'");
 }
+RunResults IoPlugin::read_results(const std::vector<std::filesystem::path>&, const std::string& format,
+                                  const ParamSet&) const {
+  throw Error("this I/O plugin does not read result format '" + format + "'");
+}
 
 }  // namespace hydra

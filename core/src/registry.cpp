@@ -199,6 +199,16 @@ const LoadedPlugin& PluginRegistry::result_format(const std::string& format) con
       [](const PluginDescriptor& d) { return d.result_formats; });
 }
 
+const LoadedPlugin& PluginRegistry::result_reader(const std::string& format) const {
+  return find_io(
+      plugins_, "the readable result format", format,
+      [&](const PluginDescriptor& d) {
+        return std::find(d.readable_result_formats.begin(), d.readable_result_formats.end(), format) !=
+               d.readable_result_formats.end();
+      },
+      [](const PluginDescriptor& d) { return d.readable_result_formats; });
+}
+
 std::shared_ptr<Plugin> PluginRegistry::create(const LoadedPlugin& plugin, const ParamSet& params) const {
   Plugin* raw = plugin.create(&params);
   if (!raw) throw Error(plugin.library.string() + ": plugin '" + plugin.descriptor.name + "' created no object");

@@ -54,6 +54,9 @@ struct DriftResult {
 struct RunResults {
   std::string name;
   Environment environment;
+  // WAMIT's ULEN, the length non-dimensional output is scaled by (the first
+  // body's Mesh::length_scale(), from its GDF file); not a geometric scale.
+  double length_scale = 1.0;
   std::vector<BodyResults> bodies;
   std::vector<double> headings_deg;
   std::vector<FrequencyResults> frequencies;

@@ -57,6 +57,9 @@ struct BodyConfig {
 struct OutputConfig {
   std::filesystem::path directory;  // relative paths are relative to the working directory
   std::vector<std::string> formats;
+  // The writer's parameters, one per format (its descriptor's defaults for a
+  // plain name, validated values for `{plugin: NAME, PARAM: VALUE, ...}`).
+  std::vector<ParamSet> format_params;
   int kochin_directions = 0;  // > 0: write kochin.csv at this many equally spaced directions (deep water)
 };
 

@@ -1,10 +1,12 @@
 #pragma once
 // Interface of I/O plugins: mesh readers and writers, mesh generators and
 // result writers. A plugin overrides what its descriptor says it provides
-// (mesh_formats, generators, result_formats); the rest throws.
+// (mesh_formats, generators, result_formats, readable_result_formats); the
+// rest throws.
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <boost/config.hpp>
 
@@ -34,6 +36,13 @@ class BOOST_SYMBOL_VISIBLE IoPlugin : public Plugin {
   // Writes the run's results into `directory` (which exists).
   virtual void write_results(const RunResults& results, const std::filesystem::path& directory,
                              const std::string& format) const;
+
+  // Reads results back from `paths` (each a file or a stem naming every file
+  // of the format that exists with it), merged into one RunResults; `params`
+  // were filled from the descriptor's reader_params. Errors are
+  // hydra::InputError naming the file and line.
+  virtual RunResults read_results(const std::vector<std::filesystem::path>& paths, const std::string& format,
+                                  const ParamSet& params) const;
 };
 
 }  // namespace hydra

@@ -60,7 +60,9 @@ struct PluginDescriptor {
 
   // I/O plugins only: what they provide.
   std::vector<MeshFormatSpec> mesh_formats;
-  std::vector<std::string> result_formats;  // config: outputs.formats
+  std::vector<std::string> result_formats;  // config: outputs.formats (written; `params` go to the writer)
+  std::vector<std::string> readable_result_formats;  // read back by IoPlugin::read_results (hydra compare)
+  std::vector<ParamSpec> reader_params;               // parameters of read_results
   std::vector<GeneratorSpec> generators;
 };
 

@@ -63,6 +63,7 @@ class PluginRegistry {
   const LoadedPlugin& mesh_format_for_extension(const std::string& extension) const;
   const LoadedPlugin& generator(const std::string& name) const;
   const LoadedPlugin& result_format(const std::string& format) const;
+  const LoadedPlugin& result_reader(const std::string& format) const;
 
   // Creates the plugin's object. The returned pointer keeps the library loaded.
   std::shared_ptr<Plugin> create(const LoadedPlugin& plugin, const ParamSet& params) const;
