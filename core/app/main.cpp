@@ -1,13 +1,20 @@
 // The hydra command line. The only place that maps errors to exit codes:
 // 0 ok, 1 run-time failure, 2 usage or input error.
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <limits>
+#include <numbers>
+#include <fstream>
 #include <iostream>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "hydra/compare.hpp"
 #include "hydra/config/config.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
@@ -67,6 +74,11 @@ int cmd_describe(const PluginRegistry& registry, const std::string& name) {
     fmt::print("mesh format: {} ({}){}{}\n", f.name, fmt::join(f.extensions, ", "), f.can_read ? ", read" : "",
                f.can_write ? ", write" : "");
   if (!d.result_formats.empty()) fmt::print("output formats: {}\n", fmt::join(d.result_formats, ", "));
+  if (!d.readable_result_formats.empty()) {
+    fmt::print("readable result formats: {} (hydra compare), reader parameters:\n",
+               fmt::join(d.readable_result_formats, ", "));
+    print_params(d.reader_params, "  ");
+  }
   for (const auto& g : d.generators) {
     fmt::print("generator:   {}: {}\n", g.name, g.summary);
     print_params(g.params, "  ");
@@ -111,6 +123,82 @@ int cmd_mesh_info(PluginRegistry& registry, const fs::path& file, std::string fo
   return 0;
 }
 
+struct CompareArgs {
+  std::string result;
+  std::vector<std::string> references;
+  std::string result_column = "period", reference_column = "period";
+  double depth = 0.0;  // 0: the reference's .out, else infinite
+  double g = 9.80665;
+  std::string output;
+  std::optional<double> max_relative;
+};
+
+std::string number_or_blank(double v, const char* format) {
+  return std::isnan(v) ? std::string() : fmt::format(fmt::runtime(format), v);
+}
+
+// hydra compare RESULT REFERENCE...: both sides read by the wamit reader with
+// the same rho, g and ULEN, so that relative differences are those of the
+// non-dimensional files (docs/results.md, "hydra compare").
+int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
+  const LoadedPlugin& plugin = registry.result_reader("wamit");
+  const auto reader = registry.create_as<IoPlugin>(plugin, ParamSet::defaults(plugin.descriptor.params));
+  ParamSet common = ParamSet::defaults(plugin.descriptor.reader_params);
+  common.set("rho", 1025.0);
+  common.set("g", a.g);
+  common.set("ULEN", 1.0);
+  ParamSet result_params = common, reference_params = common;
+  result_params.set("first_column", a.result_column);
+  reference_params.set("first_column", a.reference_column);
+  reference_params.set("depth", a.depth);
+  const RunResults result = reader->read_results({fs::path(a.result)}, "wamit", result_params);
+  const std::vector<fs::path> references(a.references.begin(), a.references.end());
+  const RunResults reference = reader->read_results(references, "wamit", reference_params);
+  const auto rows = compare_results(result, reference);
+  if (rows.empty())
+    throw InputError("nothing to compare: the result and the reference hold no quantity in common");
+
+  fmt::print("{:<20} {:>4} {:>4} {:>7} {:>12} {:>12} {:>12} {:>11} {:>11} {:>8}\n", "quantity", "i", "j", "points",
+             "max_abs", "ref_peak", "max_rel", "omega", "period", "heading");
+  for (const auto& r : rows) {
+    const bool headed = !std::isnan(r.omega) && r.quantity != "added_mass" && r.quantity != "damping";
+    const double period = r.omega == 0.0 ? std::numeric_limits<double>::infinity() : 2.0 * std::numbers::pi / r.omega;
+    fmt::print("{:<20} {:>4} {:>4} {:>7} {:>12.4e} {:>12.4e} {:>12.4e} {:>11} {:>11} {:>8}\n", r.quantity, r.i,
+               r.j > 0 ? std::to_string(r.j) : "", r.points, r.max_absolute, r.reference_peak, r.max_relative,
+               number_or_blank(r.omega, "{:.6g}"), number_or_blank(std::isnan(r.omega) ? r.omega : period, "{:.6g}"),
+               headed ? fmt::format("{:g}", r.heading_deg) : "");
+  }
+  const fs::path where = fs::is_directory(a.result) ? fs::path(a.result) : fs::path(a.result).parent_path();
+  const fs::path csv = a.output.empty() ? where / "comparison.csv" : fs::path(a.output);
+  const Table table = comparison_table(rows);
+  std::ofstream out(csv);
+  if (!out) throw Error(csv.string() + ": cannot open for writing");
+  out << fmt::format("{}\n", fmt::join(table.columns, ","));
+  for (const auto& row : table.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i)
+      out << (i ? "," : "")
+          << std::visit([](const auto& v) { return fmt::format("{}", v); }, row[i]);
+    out << '\n';
+  }
+  out.close();
+  if (!out) throw Error(csv.string() + ": write failed (disk full?)");
+  spdlog::info("comparison written to {}", csv.string());
+
+  if (a.max_relative) {
+    const auto worst = std::max_element(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
+      return x.max_relative < y.max_relative;
+    });
+    const auto above = std::count_if(rows.begin(), rows.end(), [&](const auto& r) { return r.max_relative > *a.max_relative; });
+    if (above > 0) {
+      fmt::print(stderr, "hydra: compare: {} of {} rows above --max-relative {:g} (largest: {} {} {} at {:.4e})\n", above,
+                 rows.size(), *a.max_relative, worst->quantity, worst->i, worst->j > 0 ? std::to_string(worst->j) : "",
+                 worst->max_relative);
+      return 1;
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -136,6 +224,27 @@ int main(int argc, char** argv) {
   mesh_info->add_option("mesh", mesh_file, "mesh file")->required();
   mesh_info->add_option("--format", mesh_format, "mesh format (default: from the extension)");
 
+  CompareArgs compare_args;
+  auto* compare = app.add_subcommand(
+      "compare", "compare a run's WAMIT files with reference WAMIT/HAMS files (writes comparison.csv)");
+  compare->add_option("result", compare_args.result, "HydRA output directory with wamit files, or their stem")
+      ->required();
+  compare->add_option("references", compare_args.references,
+                      "reference stems (every WAMIT file of that stem) or files (.1 .3 .3fk .3sc .4 .hst .7 .8 .9 .out)")
+      ->required();
+  compare->add_option("--reference-first-column", compare_args.reference_column, "first column of the reference files")
+      ->check(CLI::IsMember({"period", "omega", "wavenumber"}));
+  compare->add_option("--result-first-column", compare_args.result_column,
+                      "first column of the result files (the writer's first_column)")
+      ->check(CLI::IsMember({"period", "omega"}));
+  compare->add_option("--depth", compare_args.depth, "water depth [m] for reference wavenumbers (default: the .out's, else infinite)")
+      ->check(CLI::PositiveNumber);
+  compare->add_option("--g", compare_args.g, "gravity [m/s^2] (default 9.80665)")->check(CLI::PositiveNumber);
+  compare->add_option("--output", compare_args.output, "comparison CSV file (default: RESULT's directory/comparison.csv)");
+  compare->add_option("--max-relative", compare_args.max_relative,
+                      "exit 1 if any row's max_relative exceeds this value")
+      ->check(CLI::NonNegativeNumber);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -158,6 +267,7 @@ int main(int argc, char** argv) {
     if (*plugins) return cmd_plugins(registry);
     if (*describe) return cmd_describe(registry, name);
     if (*mesh_info) return cmd_mesh_info(registry, mesh_file, mesh_format);
+    if (*compare) return cmd_compare(registry, compare_args);
   } catch (const InputError& e) {
     fmt::print(stderr, "hydra: error: {}\n", e.what());
     return 2;

@@ -10,7 +10,10 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <tuple>
+#include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include "scratch.hpp"
 
@@ -344,4 +347,128 @@ TEST(Cli, LidAutomaticOrFromAFile) {
   expect_one_line_error(r);
   expect_contains(r, "lopsided.gdf");
   expect_contains(r, "the lid is not symmetric about x = 0 and y = 0 like the hull");
+}
+
+namespace {
+
+std::vector<std::string> read_lines(const fs::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string s; std::getline(in, s);) lines.push_back(s);
+  return lines;
+}
+
+// comparison.csv rows by "quantity i j": max_relative.
+std::map<std::string, double> max_relative_by_row(const fs::path& csv) {
+  std::map<std::string, double> out;
+  const auto lines = read_lines(csv);
+  EXPECT_FALSE(lines.empty()) << csv;
+  if (lines.empty()) return out;
+  EXPECT_EQ(lines[0], "quantity,i,j,points,max_absolute,reference_peak,max_relative,omega,period,heading_deg");
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::vector<std::string> cells;
+    std::stringstream s(lines[k]);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    if (cells.size() < 7) {
+      ADD_FAILURE() << lines[k];
+      continue;
+    }
+    out[cells[0] + " " + cells[1] + " " + cells[2]] = std::stod(cells[6]);
+  }
+  return out;
+}
+
+}  // namespace
+
+// A run writing wamit files, compared with itself (all zeros) and with a copy
+// altered by hand (the reported largest difference is the alteration).
+TEST(Cli, WamitFilesAndCompare) {
+  const fs::path cwd = scratch_directory("hydra_cli_wamit");
+  fs::remove_all(cwd);
+  fs::create_directories(cwd / "ref");
+  std::ofstream(cwd / "hemi.yaml") << R"(name: hemi
+bodies:
+  - mesh: {generator: hemisphere, radius: 1.0, panels: 64}
+    mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
+frequencies: {omega: [0, 1.0, 2.0, infinite]}
+headings: [0, 90]
+drift: [near_field, far_field]
+outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
+)";
+  auto r = hydra("run hemi.yaml", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".4", ".hst", ".8", ".9"})
+    EXPECT_TRUE(fs::exists(cwd / "out" / (std::string("hemi") + ext))) << ext;
+  EXPECT_FALSE(fs::exists(cwd / "out/hemi.7"));  // no middle_field run
+
+  const std::string columns = " --result-first-column omega --reference-first-column omega";
+  r = hydra("compare out out/hemi" + columns + " --max-relative 0", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "added_mass");
+  expect_contains(r, "drift_far_field");
+  const auto self = max_relative_by_row(cwd / "out/comparison.csv");
+  for (const char* row : {"added_mass 3 3", "damping 1 1", "excitation 1 ", "froude_krylov 3 ", "diffraction 3 ",
+                          "rao 5 ", "drift_near_field 1 ", "drift_far_field 2 ", "restoring 3 3"})
+    EXPECT_TRUE(self.count(row)) << row;
+  for (const auto& [row, value] : self) EXPECT_EQ(value, 0.0) << row;
+
+  // A33 at omega = 1 rad/s up by 5 %: relative to A33's reference peak over the frequencies.
+  auto lines = read_lines(cwd / "out/hemi.1");
+  double peak = 0.0, old_value = 0.0, new_value = 0.0;
+  for (auto& line : lines) {
+    std::stringstream s(line);
+    double first, a;
+    int i, j;
+    s >> first >> i >> j >> a;
+    if (i != 3 || j != 3) continue;
+    if (first == 1.0) {
+      old_value = a;
+      new_value = std::stod(fmt::format("{:13.6E}", 1.05 * a));
+      line = line.substr(0, 26) + fmt::format(" {:13.6E}", new_value) + line.substr(40);
+      a = new_value;
+    }
+    peak = std::max(peak, std::abs(a));
+  }
+  ASSERT_NE(old_value, 0.0);
+  {
+    std::ofstream out(cwd / "ref/hemi.1");
+    for (const auto& line : lines) out << line << '\n';
+  }
+  r = hydra("compare out ref/hemi.1 out/hemi.3 --output altered.csv" + columns, cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto altered = max_relative_by_row(cwd / "altered.csv");
+  ASSERT_TRUE(altered.count("added_mass 3 3"));
+  EXPECT_NEAR(altered.at("added_mass 3 3"), std::abs(new_value - old_value) / peak, 1e-9);
+  for (const auto& [row, value] : altered)
+    if (row != "added_mass 3 3") EXPECT_EQ(value, 0.0) << row;
+  EXPECT_EQ(hydra("compare out ref/hemi.1" + columns + " --max-relative 0.01", cwd).exit_code, 1);
+  EXPECT_EQ(hydra("compare out ref/hemi.1" + columns + " --max-relative 0.1", cwd).exit_code, 0);
+
+  // Omegas read as periods: no frequency in common (.3 has no limiting rows).
+  r = hydra("compare out out/hemi.3 --result-first-column omega", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "no frequency of the reference");
+  r = hydra("compare out ref/nothing", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "nothing: no such file");
+}
+
+TEST(Cli, WamitWriterParametersAreValidated) {
+  const fs::path dir = scratch_directory("hydra_cli_wamit_configs");
+  fs::create_directories(dir);
+  const std::string body = "bodies:\n  - mesh: {generator: hemisphere, panels: 64}\n    fixed: true\n";
+  const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> cases = {
+      {"key", body + "outputs: {formats: [csv, {plugin: wamit, first_colum: omega}]}\n",
+       {"key.yaml:4:", "unknown key 'first_colum'", "did you mean 'first_column'"}},
+      {"value", body + "outputs:\n  formats:\n    - {plugin: wamit, first_column: hertz}\n",
+       {"value.yaml:6:", "'hertz' is not allowed"}},
+      {"plugin", body + "outputs: {formats: [{plugin: wamitt}]}\n", {"plugin.yaml:4:", "wamit"}},
+  };
+  for (const auto& [name, text, fragments] : cases) {
+    SCOPED_TRACE(name);
+    std::ofstream(dir / (name + ".yaml")) << text;
+    const auto r = hydra("check " + quote((dir / (name + ".yaml")).string()), dir);
+    expect_one_line_error(r);
+    for (const auto& f : fragments) expect_contains(r, f);
+  }
 }
