@@ -62,7 +62,7 @@ TEST(Cli, VersionHelpAndUsage) {
   expect_contains(r, "hydra 0.1.0");
   r = hydra("--help");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* sub : {"run", "check", "plugins", "describe", "mesh-info"}) expect_contains(r, sub);
+  for (const char* sub : {"run", "check", "plugins", "describe", "mesh-info", "compare"}) expect_contains(r, sub);
   EXPECT_EQ(hydra("").exit_code, 2);
   EXPECT_EQ(hydra("frobnicate").exit_code, 2);
   EXPECT_EQ(hydra("run").exit_code, 2);  // missing CONFIG
@@ -71,7 +71,7 @@ TEST(Cli, VersionHelpAndUsage) {
 TEST(Cli, PluginsListsKindNameVersionSummary) {
   const auto r = hydra("plugins");
   EXPECT_EQ(r.exit_code, 0);
-  for (const char* name : {"gdf", "primitives", "csv", "json"}) expect_contains(r, name);
+  for (const char* name : {"gdf", "primitives", "csv", "json", "wamit"}) expect_contains(r, name);
   expect_contains(r, "io     gdf");
 }
 

@@ -206,6 +206,67 @@ TEST(Wamit, WritesWamitColumnsAndLimitingRows) {
   fs::remove_all(dir);
 }
 
+// The numbers of one row of a written file whose leading columns are `key`.
+std::vector<double> row(const fs::path& file, const std::vector<double>& key) {
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    std::stringstream s(line);
+    std::vector<double> v;
+    for (double x; s >> x;) v.push_back(x);
+    bool match = v.size() >= key.size();
+    for (std::size_t k = 0; match && k < key.size(); ++k) match = std::abs(v[k] - key[k]) <= 1e-6 * std::abs(key[k]);
+    if (match) return v;
+  }
+  ADD_FAILURE() << file << ": no row " << ::testing::PrintToString(key);
+  return std::vector<double>(9, 0.0);
+}
+
+// Each file's normalisation, on the non-dimensional numbers themselves
+// (formulas.md Sec. 6): a power of L wrong in both writer and reader would
+// still read back.
+TEST(Wamit, NormalisationOfEachFile) {
+  const Fixture f;
+  const auto dir = scratch("hydra_test_wamit_norm");
+  const auto in = sample();
+  f.writer("omega")->write_results(in, dir, "wamit");
+  const double rho = 1000.0, g = 9.81, L = 2.5, w = 0.5;
+  const auto& fr = in.frequencies[2];
+  auto v = row(dir / "pair.1", {w, 1, 5});
+  expect_close(v[3], fr.added_mass(0, 4) / (rho * std::pow(L, 4)), kPrint, "A15");
+  expect_close(v[4], fr.damping(0, 4) / (rho * w * std::pow(L, 4)), kPrint, "B15");
+  v = row(dir / "pair.1", {w, 10, 11});  // second body's roll-pitch
+  expect_close(v[3], fr.added_mass(9, 10) / (rho * std::pow(L, 5)), kPrint, "A(10,11)");
+  v = row(dir / "pair.1", {w, 7, 9});
+  expect_close(v[3], fr.added_mass(6, 8) / (rho * std::pow(L, 3)), kPrint, "A(7,9)");
+  v = row(dir / "pair.3", {w, 135, 4});
+  expect_close(v[5], fr.excitation(3, 1).real() / (rho * g * std::pow(L, 3)), kPrint, "X4 re");
+  expect_close(v[6], fr.excitation(3, 1).imag() / (rho * g * std::pow(L, 3)), kPrint, "X4 im");
+  expect_close(v[3], std::abs(fr.excitation(3, 1)) / (rho * g * std::pow(L, 3)), kPrint, "|X4|");
+  expect_close(v[4], std::arg(fr.excitation(3, 1)) * 180.0 / kPi, kPrint, "phase X4");
+  v = row(dir / "pair.3fk", {w, 0, 2});
+  expect_close(v[5], fr.froude_krylov(1, 0).real() / (rho * g * L * L), kPrint, "FK2");
+  v = row(dir / "pair.3sc", {w, 0, 8});
+  expect_close(v[6], fr.diffraction(7, 0).imag() / (rho * g * L * L), kPrint, "SC8");
+  v = row(dir / "pair.4", {w, 0, 5});
+  expect_close(v[5], fr.rao(4, 0).real() * L, kPrint, "RAO5");
+  v = row(dir / "pair.4", {w, 0, 3});
+  expect_close(v[6], fr.rao(2, 0).imag(), kPrint, "RAO3");
+  v = row(dir / "pair.hst", {4, 4});
+  expect_close(v[2], in.bodies[0].hydrostatics.restoring(3, 3) / (rho * g * std::pow(L, 4)), kPrint, "C44");
+  v = row(dir / "pair.hst", {9, 11});
+  expect_close(v[2], in.bodies[1].hydrostatics.restoring(2, 4) / (rho * g * std::pow(L, 3)), kPrint, "C35 body 2");
+  v = row(dir / "pair.hst", {9, 9});
+  expect_close(v[2], in.bodies[1].hydrostatics.restoring(2, 2) / (rho * g * L * L), kPrint, "C33 body 2");
+  for (const auto& [ext, method] : {std::pair{".9", "near_field"}, {".8", "far_field"}, {".7", "middle_field"}})
+    for (const auto& d : in.drift)
+      if (d.method == method && d.omega == w && d.heading_deg == 135.0 && d.body == 1 && (d.dof == 0 || d.dof == 5)) {
+        v = row(dir / ("pair" + std::string(ext)), {w, 135, 135, 7.0 + d.dof});
+        expect_close(v[6], d.value / (rho * g * std::pow(L, d.dof == 5 ? 2 : 1)), kPrint, method);
+        EXPECT_EQ(v[7], 0.0);
+      }
+  fs::remove_all(dir);
+}
+
 TEST(Wamit, MalformedFilesNameFileAndLine) {
   const Fixture f;
   const auto dir = scratch("hydra_test_wamit_bad");
