@@ -471,4 +471,9 @@ TEST(Cli, WamitWriterParametersAreValidated) {
     expect_one_line_error(r);
     for (const auto& f : fragments) expect_contains(r, f);
   }
+  for (const char* formats : {"[csv, wamit]", "wamit", "[{plugin: wamit}, json]"}) {
+    std::ofstream(dir / "good.yaml") << body + "outputs: {formats: " + formats + "}\n";
+    const auto r = hydra("check good.yaml", dir);
+    EXPECT_EQ(r.exit_code, 0) << formats << ": " << r.output;
+  }
 }
