@@ -36,4 +36,4 @@ frequencies:
   omega: [2.2143452756966333, 3.1315571206669692, 3.8353585230066822, infinite]
 headings: [0, 45, 90, 135, 180]
 green: finite_depth
-outputs: {directory: out/validation/hams_oc4_semi, formats: [csv]}
+outputs: {directory: out/validation/hams_oc4_semi, formats: [csv, wamit]}

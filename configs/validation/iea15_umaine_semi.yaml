@@ -28,4 +28,4 @@ frequencies:
           5.05, 5.10]
 headings: {from: -180, to: 180, count: 37}
 green: finite_depth
-outputs: {directory: out/validation/iea15_umaine_semi, formats: [csv]}
+outputs: {directory: out/validation/iea15_umaine_semi, formats: [csv, wamit]}

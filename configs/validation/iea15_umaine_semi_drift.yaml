@@ -38,4 +38,4 @@ frequencies:
 headings: [0]
 green: finite_depth
 drift: [near_field, far_field]
-outputs: {directory: out/validation/iea15_umaine_semi_drift, formats: [csv]}
+outputs: {directory: out/validation/iea15_umaine_semi_drift, formats: [csv, wamit]}

@@ -32,4 +32,4 @@ headings: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 
 green: deep_water
 # fpso.9 (and fpso.out) hold WAMIT's mean drift by pressure integration.
 drift: [near_field, far_field]
-outputs: {directory: out/validation/mss_fpso, formats: [csv]}
+outputs: {directory: out/validation/mss_fpso, formats: [csv, wamit]}

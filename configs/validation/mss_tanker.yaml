@@ -41,4 +41,4 @@ green: deep_water
 # WAMIT's mean drift here is by pressure integration (tanker.out); far_field
 # (momentum) is the independent check of surge, sway and yaw.
 drift: [near_field, far_field]
-outputs: {directory: out/validation/mss_tanker, formats: [csv]}
+outputs: {directory: out/validation/mss_tanker, formats: [csv, wamit]}

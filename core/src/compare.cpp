@@ -72,10 +72,20 @@ class Comparison {
     a.peak = std::max(a.peak, std::abs(reference));
   }
 
+  // A reference value whether or not the result has its frequency: the peak
+  // is the reference's over its whole range, so that a subset of the
+  // frequencies is judged against the same scale as the full sweep.
+  void reference(const std::string& q, int i, int j, Complex value) {
+    if (!std::isfinite(std::abs(value))) return;
+    Accumulator& a = rows_[{q, i, j}];
+    a.peak = std::max(a.peak, std::abs(value));
+  }
+
   std::vector<ComparisonRow> rows(double significance) const {
     std::map<std::pair<std::string, int>, double> largest;
     for (const auto& [key, a] : rows_) {
       const auto& [q, i, j] = key;
+      if (a.points == 0) continue;  // a quantity the result does not have: no scale
       double& m = largest[{q, unit_class(i, j)}];
       m = std::max(m, a.peak);
     }
@@ -114,6 +124,32 @@ std::string omega_range(const std::vector<const FrequencyResults*>& fs) {
   return fmt::format("[{:.6g}, {:.6g}] rad/s", lo, hi);
 }
 
+// Every reference value, frequency by frequency and heading by heading, into
+// the peaks (Comparison::reference).
+void add_reference_peaks(Comparison& c, const RunResults& reference, const std::vector<const FrequencyResults*>& ff) {
+  for (const FrequencyResults* f : ff) {
+    for (auto [name, member] : {std::pair{"added_mass", &FrequencyResults::added_mass},
+                                std::pair{"damping", &FrequencyResults::damping}}) {
+      const Eigen::MatrixXd& b = f->*member;
+      for (Eigen::Index i = 0; i < b.rows(); ++i)
+        for (Eigen::Index j = 0; j < b.cols(); ++j)
+          c.reference(name, static_cast<int>(i + 1), static_cast<int>(j + 1), b(i, j));
+    }
+    for (auto [name, member] : {std::pair{"excitation", &FrequencyResults::excitation},
+                                std::pair{"froude_krylov", &FrequencyResults::froude_krylov},
+                                std::pair{"diffraction", &FrequencyResults::diffraction},
+                                std::pair{"rao", &FrequencyResults::rao}}) {
+      const Eigen::MatrixXcd& b = f->*member;
+      for (Eigen::Index h = 0; h < b.cols(); ++h)
+        for (Eigen::Index i = 0; i < b.rows(); ++i) c.reference(name, static_cast<int>(i + 1), 0, b(i, h));
+    }
+  }
+  const std::string fg = ff.empty() ? "" : ff.front()->green;
+  for (const auto& d : reference.drift)
+    if (d.term == "total" && (ff.empty() || d.green == fg))
+      c.reference("drift_" + d.method, 6 * d.body + d.dof + 1, 0, d.value);
+}
+
 }  // namespace
 
 std::vector<ComparisonRow> compare_results(const RunResults& result, const RunResults& reference,
@@ -129,6 +165,7 @@ std::vector<ComparisonRow> compare_results(const RunResults& result, const RunRe
         break;
       }
 
+  add_reference_peaks(c, reference, ff);
   int matched = 0;
   for (const FrequencyResults* f : ff) {
     const auto r = std::find_if(rf.begin(), rf.end(), [&](const FrequencyResults* x) {

@@ -11,7 +11,9 @@ namespace hydra {
 
 // For one quantity and dof (or matrix entry), the largest difference between
 // result and reference over the matched frequencies (and headings), relative
-// to the reference's peak magnitude for that quantity and dof. Dofs are
+// to the reference's peak magnitude for that quantity and dof over ALL its
+// frequencies and headings (a run of a few frequencies is judged on the
+// scale of the full sweep). Dofs are
 // numbered as WAMIT's I = 6 (body - 1) + dof, 1-based; j = 0 for a vector.
 struct ComparisonRow {
   std::string quantity;  // added_mass, damping, excitation, froude_krylov, diffraction, rao,
@@ -19,7 +21,7 @@ struct ComparisonRow {
   int i = 0, j = 0;
   int points = 0;                 // values compared
   double max_absolute = 0.0;      // SI
-  double reference_peak = 0.0;    // largest reference magnitude over the points compared
+  double reference_peak = 0.0;    // largest reference magnitude over all its frequencies and headings
   double max_relative = 0.0;      // max_absolute / reference_peak
   double omega = 0.0;             // where the largest difference is (rad/s; 0 and infinity: the limits)
   double heading_deg = 0.0;       // idem (0 for quantities without heading)

@@ -453,4 +453,29 @@ TEST(WamitCompare, SelfIsZeroAndAnAlterationIsFoundWhereItIs) {
   fs::remove_all(dir);
 }
 
+// A result with only some of the reference's frequencies is judged against
+// the reference's peak over all of them: the same difference gives the same
+// relative figure in a subset run as in the full sweep.
+TEST(WamitCompare, PeakIsTheReferencesOverAllItsFrequencies) {
+  const Fixture f;
+  const auto dir = scratch("hydra_test_wamit_subset");
+  f.writer("period")->write_results(sample(), dir, "wamit");
+  const auto reference = f.read({dir / "pair"}, reading(f, "period"));
+  auto subset = reference;
+  subset.frequencies.erase(subset.frequencies.begin(), subset.frequencies.begin() + 3);  // limits and the first wave
+  ASSERT_FALSE(subset.frequencies.empty());
+  const double peak = reference.frequencies[0].added_mass(2, 2);  // zero frequency: not in the subset
+  subset.frequencies[0].added_mass(2, 2) += 0.01 * peak;
+  bool found = false;
+  for (const auto& row : hydra::compare_results(subset, reference))
+    if (row.quantity == "added_mass" && row.i == 3 && row.j == 3) {
+      found = true;
+      EXPECT_EQ(row.reference_peak, std::abs(peak));
+      EXPECT_NEAR(row.max_relative, 0.01, 1e-12);
+      EXPECT_EQ(row.points, static_cast<int>(subset.frequencies.size()));
+    }
+  EXPECT_TRUE(found);
+  fs::remove_all(dir);
+}
+
 }  // namespace
