@@ -37,5 +37,9 @@ frequencies:
   omega: {from: 0.25, to: 2.5, count: 46}
 headings: [0]
 green: finite_depth
-drift: [near_field, far_field]
+# WAMIT's drift here is by pressure integration (near_field). far_field is for
+# deep water; middle_field's control surface checks heave, roll and pitch (its
+# horizontal terms need a waterline that a ray from the centre crosses twice,
+# which four columns are not).
+drift: [near_field, middle_field]
 outputs: {directory: out/validation/iea15_umaine_semi_drift, formats: [csv, wamit]}
