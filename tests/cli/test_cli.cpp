@@ -15,37 +15,15 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include "cli_support.hpp"
 #include "scratch.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-// Runs `hydra ARGS` in `cwd` (default: a scratch directory).
-Result hydra(const std::string& args, const fs::path& cwd = fs::temp_directory_path()) {
-  const std::string command = "cd " + quote(cwd.string()) + " && " + quote(HYDRA_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
 const std::string data = HYDRA_TEST_DATA;
 const std::string examples = std::string(HYDRA_SOURCE_DIR) + "/configs/examples";
-
-void expect_contains(const Result& r, const std::string& fragment) {
-  EXPECT_NE(r.output.find(fragment), std::string::npos) << "'" << fragment << "' not in:\n" << r.output;
-}
 
 // One line: a bad input never dumps a stack trace or a wall of text.
 void expect_one_line_error(const Result& r) {

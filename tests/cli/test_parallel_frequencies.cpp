@@ -22,38 +22,17 @@
 
 #include <gtest/gtest.h>
 
+#include "cli_support.hpp"
+#include "scratch.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Result {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-// Runs `ENV hydra ARGS` in `cwd`.
-Result hydra(const std::string& args, const fs::path& cwd, const std::string& env = "") {
-  const std::string command = "cd " + quote(cwd.string()) + " && " + env + " " + quote(HYDRA_EXE) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-void expect_contains(const Result& r, const std::string& fragment) {
-  EXPECT_NE(r.output.find(fragment), std::string::npos) << "'" << fragment << "' not in:\n" << r.output;
-}
-
-// A directory of this process and test only (tests may run concurrently), removed after.
+// A directory of this process and test only (scratch.hpp), emptied first and removed after.
 class Scratch {
  public:
-  explicit Scratch(const std::string& name)
-      : dir_(fs::temp_directory_path() / ("hydra_parallel_" + std::to_string(getpid()) + "_" + name)) {
+  explicit Scratch(const std::string& name) : dir_(scratch_directory("hydra_parallel_" + name)) {
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
