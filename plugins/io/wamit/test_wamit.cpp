@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "hydra/compare.hpp"
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
@@ -191,11 +193,11 @@ TEST(Wamit, WritesWamitColumnsAndLimitingRows) {
   std::ifstream one(dir / "pair.1");
   std::string line;
   std::getline(one, line);
-  // Zero frequency first (as given), -1 in the first column, no damping.
+  // Zero frequency first (as given), omega = 0 in the first column, no damping.
   const double a11 = in.frequencies[0].added_mass(0, 0) / (1000.0 * std::pow(2.5, 3));
-  EXPECT_EQ(line, fmt::format(" -1.000000E+00     1     1 {:13.6E}", a11));
+  EXPECT_EQ(line, fmt::format("  0.000000E+00     1     1 {:13.6E}", a11));
   for (int k = 0; k < 144; ++k) std::getline(one, line);
-  EXPECT_EQ(line.substr(0, 26), "  0.000000E+00     1     1");  // infinite frequency
+  EXPECT_EQ(line.substr(0, 26), " -1.000000E+00     1     1");  // infinite frequency, as HAMS flags it
   EXPECT_EQ(line.size(), 40u);
   for (int k = 0; k < 144; ++k) std::getline(one, line);
   EXPECT_EQ(line.substr(0, 26), "  5.000000E-01     1     1");  // omega, with damping
@@ -385,7 +387,9 @@ TEST(WamitRefdata, IeaSemiFiniteDepthAndSecondOrderListing) {
   p.set("first_column", std::string("omega"));
   const auto as_omega = f.read({dir / "IEA-15-240-RWT-UMaineSemi.1"}, p);
   EXPECT_NEAR(at(as_omega, 1.256637e2).damping(0, 0), 8.817627e-1 * 1025.0 * 1.256637e2, 1e-3);
-  EXPECT_EQ(at(as_omega, 0.0).added_mass(0, 0), at(r, 0.0).added_mass(0, 0));
+  // and reads the limit rows by omega's flags: its 0 row (the period file's
+  // infinite frequency) as zero frequency.
+  EXPECT_EQ(at(as_omega, 0.0).added_mass(0, 0), at(r, kInf).added_mass(0, 0));
   // Second-order run: mean drift by pressure integration at 46 frequencies, beta = 0.
   const auto second = f.read({dir / "IEA-15-240-RWT-UMaineSemi_2ndOrder.out.wamit"}, f.reader_params());
   EXPECT_EQ(second.environment.depth, 200.0);
@@ -410,7 +414,10 @@ TEST(WamitRefdata, HamsBuoyWithFiniteDepthWavenumbers) {
   EXPECT_NEAR(f05.added_mass(0, 0), 5.535496e3 * 1025.0, 1e-3 * 1025.0);
   EXPECT_NEAR(f05.damping(0, 0), 6.156909e2 * 1025.0 * w, 1e-3 * 1025.0 * w);
   EXPECT_NEAR(f05.excitation(0, heading(r, 0.0)).imag(), 6.909926e1 * 1025.0 * g, 1e-3 * 1025.0 * g);
-  EXPECT_NEAR(at(r, 0.0).added_mass(0, 0), 6.397363e3 * 1025.0, 1e-3 * 1025.0);  // the -1 row
+  // k = 0 is zero frequency; the -1 row infinite frequency: its A11 continues
+  // the rise of 5535, 5956, 6067 at k = 0.5, 1, 1.5.
+  EXPECT_NEAR(at(r, 0.0).added_mass(0, 0), 8.560912e3 * 1025.0, 1e-3 * 1025.0);
+  EXPECT_NEAR(at(r, std::numeric_limits<double>::infinity()).added_mass(0, 0), 6.397363e3 * 1025.0, 1e-3 * 1025.0);
   EXPECT_EQ(r.headings_deg.size(), 5u);
 }
 

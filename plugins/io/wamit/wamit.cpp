@@ -9,8 +9,12 @@
 //   .4   PER BETA I |x| pha Re Im xi = xibar A / L^n, n = 0 translations, 1 rotations
 //   .hst I J Cbar                 C = Cbar rho g L^k, k = 2 + rotations in (i, j)
 //   .7/.8/.9 PER BETA1 BETA2 I |F| pha Re Im   F = Fbar rho g A^2 L^m, m = 1 forces, 2 moments
-// PER = -1 is zero frequency (infinite period), PER = 0 infinite frequency,
-// whatever the first column holds otherwise. Dofs of several bodies are
+// The limits are flagged in the first column: with periods (WAMIT's usual
+// IPERIO = 1) PER = -1 is zero frequency (infinite period) and PER = 0
+// infinite frequency (zero period); with omega or a wavenumber 0 is the
+// value itself, zero frequency, and -1 infinite frequency, as HAMS writes them
+// (its OC4 Buoy.1: the -1 row's added mass continues the trend of the rising
+// wavenumbers, the 0 row's is the largest, as A(0) for a floating body). Dofs of several bodies are
 // I = 6 (body - 1) + dof. Time dependence e^{i omega t} and headings (towards,
 // from +x) are HydRA's own: no conversion.
 #include <algorithm>
@@ -50,12 +54,12 @@ Column column_from(const std::string& s) {
 // Whether global dof i (0-based) is a rotation: the power of L depends on it.
 int rot(long i) { return i % 6 >= 3 ? 1 : 0; }
 
-// The first column: -1 for zero frequency and 0 for infinite frequency in
-// either unit (as WAMIT and HAMS write the limits).
+// The first column, with the limits flagged as the file header says.
 double first_column(double omega, Column c) {
-  if (omega == 0.0) return -1.0;
-  if (std::isinf(omega)) return 0.0;
-  return c == Column::period ? 2.0 * kPi / omega : omega;
+  const bool period = c == Column::period;
+  if (omega == 0.0) return period ? -1.0 : 0.0;
+  if (std::isinf(omega)) return period ? 0.0 : -1.0;
+  return period ? 2.0 * kPi / omega : omega;
 }
 
 // ES13.6 with a leading blank: the 14-character columns of WAMIT 7 and HAMS;
@@ -187,8 +191,9 @@ struct Constants {
   Column column = Column::period;
 
   double omega(double first, const Line& line) const {
-    if (first < 0.0) return 0.0;
-    if (first == 0.0) return kInf;
+    const bool period = column == Column::period;
+    if (first < 0.0) return period ? 0.0 : kInf;
+    if (first == 0.0) return period ? kInf : 0.0;
     switch (column) {
       case Column::period: return 2.0 * kPi / first;
       case Column::omega: return first;
@@ -605,7 +610,7 @@ hydra::PluginDescriptor describe() {
   d.readable_result_formats = {"wamit"};
   d.params = {first_column_spec({"period", "omega"},
                                 "first column of the files: wave period [s] or frequency omega [rad/s] "
-                                "(-1: zero frequency, 0: infinite frequency either way)")};
+                                "(limits: period -1 zero frequency, 0 infinite; omega 0 zero frequency, -1 infinite)")};
   d.reader_params = {
       positive("rho", "kg/m^3", "water density for the dimensions (0: the .out's, else 1025)"),
       positive("g", "m/s^2", "gravity for the dimensions and wavenumbers (0: the .out's, else 9.80665)"),
