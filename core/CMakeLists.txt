@@ -15,6 +15,7 @@ add_library(hydra_core SHARED
   src/hydrostatics.cpp
   src/results.cpp
   src/compare.cpp
+  src/svg_plot.cpp
   src/config.cpp
   src/pipeline.cpp
   src/waves.cpp
