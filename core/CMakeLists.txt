@@ -16,6 +16,7 @@ add_library(hydra_core SHARED
   src/results.cpp
   src/compare.cpp
   src/svg_plot.cpp
+  src/comparison_plot.cpp
   src/config.cpp
   src/pipeline.cpp
   src/waves.cpp

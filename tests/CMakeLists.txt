@@ -16,6 +16,7 @@ add_executable(test_core
   unit/test_registry.cpp
   unit/test_config.cpp
   unit/test_results.cpp
+  unit/test_compare.cpp
   unit/test_svg_plot.cpp
   unit/test_linear_solve.cpp
   unit/test_parallel.cpp)

@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -150,7 +151,111 @@ void add_reference_peaks(Comparison& c, const RunResults& reference, const std::
       c.reference("drift_" + d.method, 6 * d.body + d.dof + 1, 0, d.value);
 }
 
+// The quantities by name, as FrequencyResults holds them (nullptr: not that kind).
+const Eigen::MatrixXd FrequencyResults::*real_member(const std::string& q) {
+  if (q == "added_mass") return &FrequencyResults::added_mass;
+  if (q == "damping") return &FrequencyResults::damping;
+  return nullptr;
+}
+
+const Eigen::MatrixXcd FrequencyResults::*complex_member(const std::string& q) {
+  if (q == "excitation") return &FrequencyResults::excitation;
+  if (q == "froude_krylov") return &FrequencyResults::froude_krylov;
+  if (q == "diffraction") return &FrequencyResults::diffraction;
+  if (q == "rao") return &FrequencyResults::rao;
+  return nullptr;
+}
+
+int heading_index(const std::vector<double>& headings, double deg, double tolerance) {
+  for (std::size_t k = 0; k < headings.size(); ++k)
+    if (same_heading(headings[k], deg, tolerance)) return static_cast<int>(k);
+  return -1;
+}
+
+// Row `row`'s value at one frequency (heading column h for vectors); none
+// where that side does not have it (no columns at the limiting frequencies).
+std::optional<Complex> value_at(const FrequencyResults& f, const ComparisonRow& row, int h) {
+  if (const auto m = real_member(row.quantity)) {
+    const Eigen::MatrixXd& a = f.*m;
+    if (row.i > a.rows() || row.j > a.cols()) return std::nullopt;
+    return a(row.i - 1, row.j - 1);
+  }
+  const Eigen::MatrixXcd& a = f.*complex_member(row.quantity);
+  if (h < 0 || h >= a.cols() || row.i > a.rows()) return std::nullopt;
+  return a(row.i - 1, h);
+}
+
+void sort_by_omega(std::vector<double>& omega, std::vector<Complex>& value) {
+  std::vector<std::size_t> order(omega.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return omega[a] < omega[b]; });
+  std::vector<double> o;
+  std::vector<Complex> v;
+  for (std::size_t k : order) {
+    o.push_back(omega[k]);
+    v.push_back(value[k]);
+  }
+  omega = std::move(o);
+  value = std::move(v);
+}
+
+// Drift curves: totals of the row's method, body and dof at its heading; the
+// result's where compare_results pairs them with a reference value.
+void drift_series(ComparisonSeries& s, const RunResults& result, const RunResults& reference,
+                  const ComparisonOptions& options) {
+  const auto rf = first_green(result), ff = first_green(reference);
+  const std::string method = s.quantity.substr(std::string("drift_").size());
+  auto of_row = [&](const DriftResult& d, const std::vector<const FrequencyResults*>& fs) {
+    return d.term == "total" && d.method == method && 6 * d.body + d.dof + 1 == s.i &&
+           (fs.empty() || d.green == fs.front()->green) &&
+           same_heading(d.heading_deg, s.heading_deg, options.heading_tolerance_deg);
+  };
+  for (const auto& d : reference.drift) {
+    if (!of_row(d, ff)) continue;
+    s.reference_omega.push_back(d.omega);
+    s.reference_value.push_back(d.value);
+    for (const auto& r : result.drift)
+      if (of_row(r, rf) && same_omega(r.omega, d.omega, options.omega_tolerance)) {
+        s.result_omega.push_back(r.omega);
+        s.result_value.push_back(r.value);
+        break;
+      }
+  }
+}
+
 }  // namespace
+
+ComparisonSeries comparison_series(const RunResults& result, const RunResults& reference, const ComparisonRow& row,
+                                   const ComparisonOptions& options) {
+  ComparisonSeries s{row.quantity, row.i, row.j, complex_member(row.quantity) != nullptr, 0.0, {}, {}, {}, {}};
+  const bool drift = row.quantity.starts_with("drift_");
+  if (!drift && !s.complex && !real_member(row.quantity)) return s;  // restoring: no frequency
+  if (row.quantity != "added_mass" && row.quantity != "damping") s.heading_deg = row.heading_deg;
+  if (drift) {
+    drift_series(s, result, reference, options);
+  } else {
+    const auto rf = first_green(result), ff = first_green(reference);
+    const int hr = heading_index(result.headings_deg, s.heading_deg, options.heading_tolerance_deg);
+    const int hf = heading_index(reference.headings_deg, s.heading_deg, options.heading_tolerance_deg);
+    for (const FrequencyResults* f : ff) {
+      const auto b = value_at(*f, row, hf);
+      if (!b) continue;
+      s.reference_omega.push_back(f->omega);
+      s.reference_value.push_back(*b);
+      const auto r = std::find_if(rf.begin(), rf.end(), [&](const FrequencyResults* x) {
+        return same_omega(x->omega, f->omega, options.omega_tolerance);
+      });
+      if (r == rf.end()) continue;
+      if (const auto a = value_at(**r, row, hr)) {
+        s.result_omega.push_back((*r)->omega);
+        s.result_value.push_back(*a);
+      }
+    }
+  }
+  sort_by_omega(s.result_omega, s.result_value);
+  sort_by_omega(s.reference_omega, s.reference_value);
+  return s;
+}
 
 std::vector<ComparisonRow> compare_results(const RunResults& result, const RunResults& reference,
                                            const ComparisonOptions& options) {

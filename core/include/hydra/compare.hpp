@@ -2,6 +2,7 @@
 // Comparison of one run's results with a reference (another code's, read back
 // by an I/O plugin): `hydra compare` (docs/results.md).
 
+#include <complex>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,24 @@ struct ComparisonOptions {
 // frequencies and none matches.
 std::vector<ComparisonRow> compare_results(const RunResults& result, const RunResults& reference,
                                            const ComparisonOptions& options = {});
+
+// The curves behind one row (plots of `hydra compare --plots`, reports):
+// result and reference against omega, ordered by omega, limiting frequencies
+// (0, infinity) included. The result only at the frequencies matched with
+// the reference's, the reference at all of its frequencies. Complex
+// quantities and drift at the row's heading (where its largest difference
+// is); real ones (matrices, drift) with zero imaginary parts. Empty for
+// restoring (no frequency). Same matching as compare_results.
+struct ComparisonSeries {
+  std::string quantity;
+  int i = 0, j = 0;
+  bool complex = false;      // excitation, froude_krylov, diffraction, rao: plotted by modulus
+  double heading_deg = 0.0;  // of the values (0 for added mass and damping)
+  std::vector<double> result_omega, reference_omega;
+  std::vector<std::complex<double>> result_value, reference_value;
+};
+ComparisonSeries comparison_series(const RunResults& result, const RunResults& reference, const ComparisonRow& row,
+                                   const ComparisonOptions& options = {});
 
 // comparison.csv: the rows as a table (columns in docs/results.md).
 Table comparison_table(const std::vector<ComparisonRow>& rows);
