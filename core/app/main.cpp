@@ -21,6 +21,7 @@
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/mesh/checks.hpp"
 #include "hydra/pipeline.hpp"
+#include "hydra/plot/comparison_plot.hpp"
 #include "hydra/plugin/registry.hpp"
 #include "hydra/version.hpp"
 
@@ -130,11 +131,29 @@ struct CompareArgs {
   double depth = 0.0;  // 0: the reference's .out, else infinite
   double g = 9.80665;
   std::string output;
+  std::string plots;  // directory of SVG plots, one per row with frequencies (empty: none)
   std::optional<double> max_relative;
 };
 
 std::string number_or_blank(double v, const char* format) {
   return std::isnan(v) ? std::string() : fmt::format(fmt::runtime(format), v);
+}
+
+// --plots DIR: DIR/<quantity>_<i>[_<j>].svg for each row with frequencies,
+// from the same results the rows were computed from.
+void write_comparison_plots(const fs::path& dir, const RunResults& result, const RunResults& reference,
+                            const std::vector<ComparisonRow>& rows) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw Error(dir.string() + ": cannot create the plot directory: " + error.message());
+  int written = 0;
+  for (const auto& row : rows) {
+    const ComparisonSeries series = comparison_series(result, reference, row);
+    if (series.reference_omega.empty()) continue;  // restoring
+    plot::write_svg(plot::comparison_plot(row, series), dir / (plot::comparison_plot_name(row) + ".svg"));
+    ++written;
+  }
+  spdlog::info("{} plots written to {}", written, dir.string());
 }
 
 // hydra compare RESULT REFERENCE...: both sides read by the wamit reader with
@@ -183,6 +202,7 @@ int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
   out.close();
   if (!out) throw Error(csv.string() + ": write failed (disk full?)");
   spdlog::info("comparison written to {}", csv.string());
+  if (!a.plots.empty()) write_comparison_plots(a.plots, result, reference, rows);
 
   if (a.max_relative) {
     const auto worst = std::max_element(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
@@ -245,6 +265,8 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   compare->add_option("--g", compare_args.g, "gravity [m/s^2] (default 9.80665)")->check(CLI::PositiveNumber);
   compare->add_option("--output", compare_args.output, "comparison CSV file (default: RESULT's directory/comparison.csv)");
+  compare->add_option("--plots", compare_args.plots,
+                      "directory (created) of SVG plots of result and reference against omega, one per row");
   compare->add_option("--max-relative", compare_args.max_relative,
                       "exit 1 if any row's max_relative exceeds this value")
       ->check(CLI::NonNegativeNumber);

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
+#include <set>
 #include <numbers>
 #include <sstream>
 #include <tuple>
@@ -17,6 +19,7 @@
 #include <gtest/gtest.h>
 #include "cli_support.hpp"
 #include "scratch.hpp"
+#include "xml_check.hpp"
 
 namespace fs = std::filesystem;
 
@@ -356,6 +359,36 @@ std::map<std::string, double> max_relative_by_row(const fs::path& csv) {
   return out;
 }
 
+std::string read_file(const fs::path& file) {
+  std::ifstream in(file);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// --plots DIR: one well-formed SVG per row of `csv` with frequencies (not
+// restoring), named <quantity>_<i>[_<j>].svg, and nothing else; parsed by name.
+std::map<std::string, XmlElement> expect_plots_of_rows(const fs::path& dir, const fs::path& csv) {
+  std::set<std::string> expected;
+  for (const auto& [row, value] : max_relative_by_row(csv)) {
+    std::string name = row;
+    std::replace(name.begin(), name.end(), ' ', '_');
+    if (name.back() == '_') name.pop_back();
+    if (!row.starts_with("restoring")) expected.insert(name + ".svg");
+  }
+  std::map<std::string, XmlElement> out;
+  for (const auto& entry : fs::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_TRUE(expected.count(name)) << "unexpected " << name;
+    try {
+      out[name] = parse_xml(read_file(entry.path()));
+      EXPECT_EQ(out[name].name, "svg") << name;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << name << " not well formed: " << e.what();
+    }
+  }
+  for (const auto& name : expected) EXPECT_TRUE(out.count(name)) << "no " << name;
+  return out;
+}
+
 }  // namespace
 
 // A run writing wamit files, compared with itself (all zeros) and with a copy
@@ -389,6 +422,12 @@ outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
                           "rao 5 ", "drift_near_field 1 ", "drift_far_field 2 ", "restoring 3 3"})
     EXPECT_TRUE(self.count(row)) << row;
   for (const auto& [row, value] : self) EXPECT_EQ(value, 0.0) << row;
+  r = hydra("compare out out/hemi" + columns + " --output self.csv --plots plots/self", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto self_plots = expect_plots_of_rows(cwd / "plots/self", cwd / "self.csv");
+  for (const char* name : {"added_mass_3_3.svg", "damping_1_1.svg", "excitation_1.svg", "rao_5.svg",
+                           "drift_near_field_1.svg", "drift_far_field_2.svg"})
+    EXPECT_TRUE(self_plots.count(name)) << name;
 
   // A33 at omega = 1 rad/s up by 5 %: relative to A33's reference peak over the frequencies.
   auto lines = read_lines(cwd / "out/hemi.1");
@@ -419,6 +458,28 @@ outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
   EXPECT_NEAR(altered.at("added_mass 3 3"), std::abs(new_value - old_value) / peak, 1e-9);
   for (const auto& [row, value] : altered)
     if (row != "added_mass 3 3") EXPECT_EQ(value, 0.0) << row;
+  // Its plot: result and reference at omega = 1 and 2 (not the limits), the difference in the title.
+  r = hydra("compare out ref/hemi.1 out/hemi.3 --output altered.csv --plots plots/altered" + columns, cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto plots = expect_plots_of_rows(cwd / "plots/altered", cwd / "altered.csv");
+  ASSERT_TRUE(plots.count("added_mass_3_3.svg"));
+  const XmlElement& a33 = plots.at("added_mass_3_3.svg");
+  std::string title;
+  for (const auto* t : a33.all("text"))
+    if (t->attribute("class") == "title") title += t->text + "\n";
+  EXPECT_NE(title.find("added_mass, dofs 3, 3 (heave, heave): A33 [kg]"), std::string::npos) << title;
+  EXPECT_NE(title.find(fmt::format("max difference {:.3g}% of the reference peak (at omega = 1 rad/s)",
+                                   100.0 * altered.at("added_mass 3 3"))),
+            std::string::npos)
+      << title;
+  std::vector<const XmlElement*> series;
+  for (const auto* tag : {"path", "g"})
+    for (const auto* e : a33.all(tag))
+      if (e->attribute("class") == "series") series.push_back(e);
+  ASSERT_EQ(series.size(), 2u);
+  const std::string d = series[0]->attribute("d");
+  EXPECT_EQ(std::count(d.begin(), d.end(), 'M') + std::count(d.begin(), d.end(), 'L'), 2) << d;
+  EXPECT_EQ(series[1]->all("circle").size(), 2u);
   EXPECT_EQ(hydra("compare out ref/hemi.1" + columns + " --max-relative 0.01", cwd).exit_code, 1);
   EXPECT_EQ(hydra("compare out ref/hemi.1" + columns + " --max-relative 0.1", cwd).exit_code, 0);
 
