@@ -31,6 +31,5 @@ frequencies:
 headings: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160, 170, 180]
 green: deep_water
 # fpso.9 (and fpso.out) hold WAMIT's mean drift by pressure integration.
-# far_field's Kochin functions need 4 K r_max + 80 directions: 1900 at T = 1.05 s.
-drift: [near_field, {plugin: far_field, directions: 2000}]
+drift: [near_field, far_field]
 outputs: {directory: out/validation/mss_fpso, formats: [csv, wamit]}

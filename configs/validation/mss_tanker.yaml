@@ -40,6 +40,5 @@ headings: [0, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 
 green: deep_water
 # WAMIT's mean drift here is by pressure integration (tanker.out); far_field
 # (momentum) is the independent check of surge, sway and yaw.
-# far_field's Kochin functions need 4 K r_max + 80 directions: 1900 at T = 1.05 s.
-drift: [near_field, {plugin: far_field, directions: 2000}]
+drift: [near_field, far_field]
 outputs: {directory: out/validation/mss_tanker, formats: [csv, wamit]}

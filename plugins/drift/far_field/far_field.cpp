@@ -54,6 +54,7 @@
 // exponentially beyond |m| ~ K r, so the N-point periodic trapezoidal rule
 // (and the spectral derivative H') is exact to round-off once N > 2 K r + ~40.
 // The plugin checks this from the computed spectrum.
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
@@ -89,21 +90,25 @@ Eigen::VectorXcd total_kochin(const hydra::FirstOrderSolution& s, const Eigen::V
 }
 
 // Fourier coefficients c_m, m = -N/2 .. N/2 - 1 stored at index m + N/2, of
-// H(theta_j) = sum_m c_m e^{i m theta_j} on the uniform grid (plain DFT: N is
-// a few hundred and this runs once per heading).
+// H(theta_j) = sum_m c_m e^{i m theta_j} on the uniform grid: a plain DFT
+// with the N roots of unity tabulated (N is a few hundred to a few thousand,
+// once per heading).
 std::vector<Cd> fourier_coefficients(const Eigen::VectorXcd& H) {
   const int n = static_cast<int>(H.size());
+  std::vector<Cd> root(static_cast<std::size_t>(n));
+  for (int q = 0; q < n; ++q) root[static_cast<std::size_t>(q)] = std::polar(1.0, -2 * kPi * q / n);
   std::vector<Cd> c(static_cast<std::size_t>(n), 0.0);
   for (int k = 0; k < n; ++k) {
-    const int m = k - n / 2;
+    const long long m = k - n / 2;
     Cd sum = 0.0;
-    for (int j = 0; j < n; ++j) sum += H[j] * std::polar(1.0, -2 * kPi * ((static_cast<long long>(m) * j) % n) / n);
+    for (int j = 0; j < n; ++j) sum += H[j] * root[static_cast<std::size_t>(((m * j) % n + n) % n)];
     c[static_cast<std::size_t>(k)] = sum / static_cast<double>(n);
   }
   return c;
 }
 
-void check_resolved(const std::vector<Cd>& c, double K) {
+// Whether the spectrum's energy beyond |m| = N/4 is negligible (the grid resolves H).
+bool resolved(const std::vector<Cd>& c) {
   const int n = static_cast<int>(c.size());
   double all = 0.0, tail = 0.0;
   for (int k = 0; k < n; ++k) {
@@ -111,11 +116,32 @@ void check_resolved(const std::vector<Cd>& c, double K) {
     all += e;
     if (std::abs(k - n / 2) > n / 4) tail += e;
   }
-  if (tail > kSpectralTailTolerance * all)
-    throw hydra::Error("far_field: the Kochin function at K = " + std::to_string(K) +
-                       " rad/m is not resolved by `directions` = " + std::to_string(n) +
-                       " (the body extends too far from the origin in wavelengths); increase `directions` "
-                       "to more than 4 K r_max + 80");
+  return tail <= kSpectralTailTolerance * all;
+}
+
+[[noreturn]] void fail_unresolved(int n, double K) {
+  throw hydra::Error("far_field: the Kochin function at K = " + std::to_string(K) +
+                     " rad/m is not resolved by `directions` = " + std::to_string(n) +
+                     " (the body extends too far from the origin in wavelengths); increase `directions` "
+                     "to more than 4 K r_max + 80, or set it to 0 (automatic)");
+}
+
+// The body's largest horizontal distance from the origin (Kochin functions
+// vary on the angular scale 1 / (K r_max)).
+double horizontal_extent(const hydra::FirstOrderSolution& s) {
+  double r = 0.0;
+  for (const auto& p : s.geometry().panels)
+    for (int k = 0; k < p.vertex_count; ++k) r = std::max(r, std::hypot(p.vertices[k].x(), p.vertices[k].y()));
+  return r;
+}
+
+// Directions for `directions` = 0: the spectrum of H(theta) ends near
+// |m| = K r_max, so 4 K r_max + 80 (a multiple of 8, at least 64) resolves it;
+// doubled while it does not.
+constexpr int kAutomaticDoublings = 4;
+int first_automatic_directions(double K, double r_max) {
+  const double n = std::max(64.0, 4.0 * K * r_max + 80.0);
+  return 8 * static_cast<int>(std::ceil(n / 8.0));
 }
 
 struct FarField {
@@ -163,10 +189,16 @@ class FarFieldDrift final : public hydra::DriftMethod {
     const double K = s.wavenumber(), omega = s.omega(), rho = s.environment().rho;
     const double tanh_kh = s.environment().deep() ? 1.0 : std::tanh(K * s.environment().depth);
     const Eigen::VectorXcd w = s.total_weights(input.rao, heading);
-    const Eigen::VectorXcd H = total_kochin(s, w, uniform_directions(directions_));
+    int n = directions_ > 0 ? directions_ : first_automatic_directions(K, horizontal_extent(s));
+    Eigen::VectorXcd H = total_kochin(s, w, uniform_directions(n));
+    std::vector<Cd> c = fourier_coefficients(H);
+    for (int doubling = 0; directions_ == 0 && !resolved(c) && doubling < kAutomaticDoublings; ++doubling) {
+      n *= 2;
+      H = total_kochin(s, w, uniform_directions(n));
+      c = fourier_coefficients(H);
+    }
+    if (!resolved(c)) fail_unresolved(n, K);
     const Cd H_beta = total_kochin(s, w, {beta})[0];  // exact, not interpolated
-    const std::vector<Cd> c = fourier_coefficients(H);
-    check_resolved(c, K);
     const FarField f = far_field_drift(H, H_beta, c, beta, rho, omega, K, s.kochin_factor(), tanh_kh);
     // About the body's reference point r: M_z(r) = M_z(0) - (x_r F_y - y_r F_x).
     const hydra::Vec3& r = s.geometry().reference_points.at(0);
@@ -192,8 +224,9 @@ hydra::PluginDescriptor describe() {
   d.kind = hydra::PluginKind::drift;
   d.version = "1.0.0";
   d.summary = "mean drift Fx, Fy, Mz from far-field momentum (Maruo 1960, Newman 1967), deep water, one body";
-  d.params = {{"directions", hydra::ParamType::integer, "", 360LL, 16.0, 100000.0, {},
-               "number of wave directions of the periodic trapezoidal rule over theta in [0, 2 pi)"}};
+  d.params = {{"directions", hydra::ParamType::integer, "", 0LL, 0.0, 100000.0, {},
+               "number of wave directions of the periodic trapezoidal rule over theta in [0, 2 pi); 0: automatic, "
+               "4 K r_max + 80 (r_max the body's horizontal extent from the origin), doubled until resolved"}};
   return d;
 }
 

@@ -20,21 +20,24 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kRho = 1000.0, kG = 9.81;
 
-std::shared_ptr<DriftMethod> far_field() {
+// directions = 0: automatic (the default).
+std::shared_ptr<DriftMethod> far_field(long long directions = 0) {
   auto& r = shipped_plugins();
   const auto& p = r.get("far_field", PluginKind::drift);
-  return r.create_as<DriftMethod>(p, ParamSet::defaults(p.descriptor.params));
+  ParamSet params = ParamSet::defaults(p.descriptor.params);
+  params.set("directions", directions);
+  return r.create_as<DriftMethod>(p, params);
 }
 
 struct Drift {
   double fx = 0, fy = 0, mz = 0;
 };
 
-Drift drift(const FirstOrderSolution& s, const Eigen::MatrixXcd& rao, int heading) {
+Drift drift(const FirstOrderSolution& s, const Eigen::MatrixXcd& rao, int heading, long long directions = 0) {
   const std::vector<MassProperties> mass;
   const std::vector<Hydrostatics> statics;
   Drift d;
-  for (const DriftValue& v : far_field()->compute(DriftInput{s, rao, mass, statics}, heading)) {
+  for (const DriftValue& v : far_field(directions)->compute(DriftInput{s, rao, mass, statics}, heading)) {
     EXPECT_EQ(v.term, "total");
     EXPECT_EQ(v.body, 0);
     (v.dof == 0 ? d.fx : v.dof == 1 ? d.fy : d.mz) = v.value;
@@ -300,14 +303,21 @@ TEST(FarField, FiniteDepthFormulasTendToDeepWater) {
   EXPECT_GT(std::abs(a.fx), 1.0);
 }
 
-// A body far from the origin needs more directions than the default: refused
-// with advice instead of a silently aliased quadrature (K r = 4 x 100 > 360/4).
+// A body far from the origin needs more directions than a given count:
+// refused with advice instead of a silently aliased quadrature
+// (K r = 4 x 100 > 360/4). The automatic count resolves it, and agrees with a
+// generous fixed grid (the trapezoidal rule is spectrally accurate: round-off).
 TEST(FarField, RefusesAnUnresolvedKochinFunction) {
   const Mesh m = generate("hemisphere", {{"panels", 128LL}}).translated(Vec3(100, 0, 0));
   const FirstOrderSolver solver({body("a", m, Vec3(100, 0, 0))}, water(), deep_water());
   const auto s = solver.solve(std::sqrt(4 * kG), {0.0});
+  const Drift automatic = drift(s, fixed(s), 0), generous = drift(s, fixed(s), 0, 4096);
+  EXPECT_GT(std::abs(generous.fx), 0.0);
+  EXPECT_NEAR(automatic.fx, generous.fx, 1e-9 * std::abs(generous.fx));
+  EXPECT_NEAR(automatic.fy, generous.fy, 1e-9 * std::abs(generous.fx));
+  EXPECT_NEAR(automatic.mz, generous.mz, 1e-9 * std::abs(generous.fx) * 100.0);
   try {
-    drift(s, fixed(s), 0);
+    drift(s, fixed(s), 0, 360);
     ADD_FAILURE() << "expected hydra::Error";
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("increase `directions`"), std::string::npos) << e.what();
