@@ -133,6 +133,7 @@ struct CompareArgs {
   std::string output;
   std::string plots;  // directory of SVG plots, one per row with frequencies (empty: none)
   std::optional<double> max_relative;
+  double max_omega = std::numeric_limits<double>::infinity();
 };
 
 std::string number_or_blank(double v, const char* format) {
@@ -170,9 +171,9 @@ int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
   result_params.set("first_column", a.result_column);
   reference_params.set("first_column", a.reference_column);
   reference_params.set("depth", a.depth);
-  const RunResults result = reader->read_results({fs::path(a.result)}, "wamit", result_params);
+  const RunResults result = up_to_omega(reader->read_results({fs::path(a.result)}, "wamit", result_params), a.max_omega);
   const std::vector<fs::path> references(a.references.begin(), a.references.end());
-  const RunResults reference = reader->read_results(references, "wamit", reference_params);
+  const RunResults reference = up_to_omega(reader->read_results(references, "wamit", reference_params), a.max_omega);
   const auto rows = compare_results(result, reference);
   if (rows.empty())
     throw InputError("nothing to compare: the result and the reference hold no quantity in common");
@@ -267,6 +268,10 @@ int main(int argc, char** argv) {
   compare->add_option("--output", compare_args.output, "comparison CSV file (default: RESULT's directory/comparison.csv)");
   compare->add_option("--plots", compare_args.plots,
                       "directory (created) of SVG plots of result and reference against omega, one per row");
+  compare->add_option("--max-omega", compare_args.max_omega,
+                      "leave out wave frequencies above this [rad/s] on both sides, e.g. where the mesh no longer "
+                      "resolves the waves (limits 0 and infinity are kept)")
+      ->check(CLI::PositiveNumber);
   compare->add_option("--max-relative", compare_args.max_relative,
                       "exit 1 if any row's max_relative exceeds this value")
       ->check(CLI::NonNegativeNumber);

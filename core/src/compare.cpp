@@ -337,6 +337,13 @@ std::vector<ComparisonRow> compare_results(const RunResults& result, const RunRe
   return c.rows(options.significance);
 }
 
+RunResults up_to_omega(RunResults results, double max_omega) {
+  const auto beyond = [&](double omega) { return std::isfinite(omega) && omega > max_omega; };
+  std::erase_if(results.frequencies, [&](const FrequencyResults& f) { return beyond(f.omega); });
+  std::erase_if(results.drift, [&](const DriftResult& d) { return beyond(d.omega); });
+  return results;
+}
+
 Table comparison_table(const std::vector<ComparisonRow>& rows) {
   Table t{"comparison",
           {"quantity", "i", "j", "points", "max_absolute", "reference_peak", "max_relative", "omega", "period",

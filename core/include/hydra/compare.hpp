@@ -66,6 +66,11 @@ struct ComparisonSeries {
 ComparisonSeries comparison_series(const RunResults& result, const RunResults& reference, const ComparisonRow& row,
                                    const ComparisonOptions& options = {});
 
+// `results` without its wave frequencies above `max_omega` (frequencies and
+// drift; the limits omega = 0 and infinity stay: they have no wavelength to
+// resolve). hydra compare --max-omega applies it to both sides.
+RunResults up_to_omega(RunResults results, double max_omega);
+
 // comparison.csv: the rows as a table (columns in docs/results.md).
 Table comparison_table(const std::vector<ComparisonRow>& rows);
 

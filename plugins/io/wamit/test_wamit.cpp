@@ -486,3 +486,25 @@ TEST(WamitCompare, PeakIsTheReferencesOverAllItsFrequencies) {
 }
 
 }  // namespace
+
+namespace {
+
+// up_to_omega keeps the limits and the waves up to max_omega: the rows and
+// the reference peak then come from that range only.
+TEST(WamitCompare, UpToOmegaLeavesOutShortWavesOnBothSides) {
+  const Fixture f;
+  const auto dir = scratch("hydra_test_wamit_upto");
+  f.writer("period")->write_results(sample(), dir, "wamit");
+  const auto all = f.read({dir / "pair"}, reading(f, "period"));
+  double top = 0.0;
+  for (const auto& fr : all.frequencies)
+    if (std::isfinite(fr.omega)) top = std::max(top, fr.omega);
+  const auto cut = hydra::up_to_omega(all, 0.999 * top);
+  EXPECT_EQ(cut.frequencies.size(), all.frequencies.size() - 1);
+  for (const auto& fr : cut.frequencies) EXPECT_TRUE(fr.omega == 0.0 || std::isinf(fr.omega) || fr.omega < top);
+  for (const auto& d : cut.drift) EXPECT_LT(d.omega, top);
+  EXPECT_LT(cut.drift.size(), all.drift.size());
+  fs::remove_all(dir);
+}
+
+}  // namespace
