@@ -15,3 +15,7 @@ hydra_physics_test(test_finite_depth_physics 900 test_finite_depth.cpp)
 hydra_physics_test(test_symmetry 300 test_symmetry.cpp)
 hydra_physics_test(test_irregular 300 test_irregular.cpp)
 hydra_physics_test(test_linear_solvers 600 test_linear_solvers.cpp)
+# Against real WAMIT and HAMS runs (configs/validation, docs/validation.md):
+# runs the hydra executable on a few frequencies of each case.
+hydra_physics_test(test_validation 900 test_validation.cpp)
+add_dependencies(test_validation hydra)
