@@ -101,7 +101,8 @@ TEST(ComparisonSeries, MatrixEntryAtTheMatchedFrequencies) {
 
 TEST(ComparisonSeries, ComplexQuantityAtTheHeadingOfTheLargestDifference) {
   const Pair p;
-  const auto& row = find(compare_results(p.result, p.reference), "excitation", 1, 0);
+  const auto rows = compare_results(p.result, p.reference);  // find() returns a reference into it
+  const auto& row = find(rows, "excitation", 1, 0);
   EXPECT_EQ(row.heading_deg, 150.0);
   const auto s = comparison_series(p.result, p.reference, row);
   EXPECT_TRUE(s.complex);
