@@ -18,7 +18,6 @@
 // I = 6 (body - 1) + dof. Time dependence e^{i omega t} and headings (towards,
 // from +x) are HydRA's own: no conversion.
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <complex>
 #include <fstream>
@@ -33,6 +32,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/text.hpp"
 #include "hydra/util/log.hpp"
 
 namespace fs = std::filesystem;
@@ -106,13 +106,9 @@ struct Line {
     throw InputError(SourceLocation{file->string(), number}, message);
   }
   double real(std::size_t k) const {
-    std::string_view t = tokens[k];
-    if (!t.empty() && t.front() == '+') t.remove_prefix(1);
-    double v = 0.0;
-    const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-    if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v))
-      fail(fmt::format("'{}' is not a finite number", tokens[k]));
-    return v;
+    const auto v = hydra::text::parse_real(tokens[k]);  // Fortran forms, as every reader takes them
+    if (!v || !std::isfinite(*v)) fail(fmt::format("'{}' is not a finite number", tokens[k]));
+    return *v;
   }
   int dof(std::size_t k) const {
     const double v = real(k);
@@ -135,14 +131,7 @@ std::vector<std::string_view> split(std::string_view s) {
 }
 
 std::vector<std::string> read_lines(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(SourceLocation{file.string()}, "cannot open the file");
-  std::vector<std::string> lines;
-  for (std::string s; std::getline(in, s);) {
-    if (!s.empty() && s.back() == '\r') s.pop_back();  // files written on Windows
-    lines.push_back(std::move(s));
-  }
-  return lines;
+  return hydra::text::split_lines(hydra::text::read_file(file, "WAMIT file"));
 }
 
 struct Frequency {
