@@ -313,7 +313,8 @@ FrequencyOutcome solve_frequency(const Sweep& s, double omega) {
   FrequencyOutcome out{frequency_results(s.green, solution, s.dynamics), {}, solution.timings()};
   if (solution.limiting_frequency()) return out;
   if (s.kochin_directions > 0) out.frequency.kochin = total_kochin(solution, out.frequency.rao, s.kochin_directions);
-  const DriftInput input{solution, out.frequency.rao, s.masses, s.statics};
+  DriftInput input{solution, out.frequency.rao, s.masses, s.statics};
+  for (const BodyDynamics& b : s.dynamics) input.external.push_back({b.external_stiffness, b.external_damping});
   for (const auto& [method, drift] : s.drifts)
     for (int h = 0; h < static_cast<int>(s.headings.size()); ++h)
       for (const DriftValue& v : drift->compute(input, h))

@@ -9,8 +9,9 @@
 namespace hydra {
 
 inline constexpr const char* kVersion = "0.1.0";
-inline constexpr int kAbiVersion = 4;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
+inline constexpr int kAbiVersion = 5;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
                                        // 4: IoPlugin::read_results, RunResults::length_scale,
-                                       //    PluginDescriptor::readable_result_formats/reader_params
+                                       //    PluginDescriptor::readable_result_formats/reader_params;
+                                       // 5: DriftInput::external
 
 }  // namespace hydra

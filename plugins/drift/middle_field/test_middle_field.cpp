@@ -687,3 +687,37 @@ TEST(MiddleField, FloatingVerticalIndependentOfControlSurfaceRadius) {
     EXPECT_NEAR(f2.at(4), f1.at(4), 0.01 * ms) << c.name;
   }
 }
+
+// Oblique seas at the roll resonance: the half-ellipsoid above at k = 1.2 in
+// waves from 110 deg rolls 6.3 rad per m of amplitude (sway 1.07, heave 1.05,
+// pitch 0.43, yaw 0.26), so every product of the rotations (roll x pitch,
+// roll x yaw, roll squared in the second-order rotation) enters Fz, Mx, My.
+// near_field reaches them by Newton's law with the mass matrix, this plugin
+// by the fluid volume's change with the motions only. Measured on 1280 panels
+// (rho g units, S = max(|Fz|, |F_h|) = 7.08, moment scale S a = 17.7): Fz
+// 7.084 against 7.120 (0.5% of S), Mx -0.164 and -0.157, My -0.557 and
+// -0.556 (0.04% and 0.005% of S a), while near_field's rotation terms IV + V
+// give My -0.997 (Mx 0: I_y = I_z and the reference point is the CoG).
+// Claims: Fz within 1.5% of S, Mx and My within 0.5% of S a (0.09: a 9%
+// error in near_field's rotation terms of My fails).
+TEST(MiddleField, FloatingEllipsoidAtRollResonanceAgreesWithNearField) {
+  MassProperties mp;
+  mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * kEllA * kEllB * kEllC;
+  mp.cog = Vec3(0, 0, -0.15);
+  mp.inertia = mp.mass / 5 *
+               Vec3(kEllB * kEllB + kEllC * kEllC, kEllA * kEllA + kEllC * kEllC, kEllA * kEllA + kEllB * kEllB).asDiagonal();
+  const double beta = 110.0 * std::numbers::pi / 180;
+  const FixedCase c = floating_case(half_ellipsoid(kEllA, kEllB, kEllC, 64, 20), mp, mp.cog, std::sqrt(kG * 1.2), {beta});
+  ASSERT_GT(std::abs(c.rao(3, 0)), 5.0) << "the ellipsoid must be at its roll resonance";
+  const Pair p = both(c, 0);
+  print_floating("oblique ellipsoid", panels_of(c), 1.2, c, p);
+  const double s = std::max(std::abs(p.near.at(2)), p.horizontal());
+  std::map<int, double> rotation;  // near_field's terms IV + V
+  for (const auto& v : near_field()->compute(c.input(), 0))
+    if (v.term == "rotation_inertia" || v.term == "second_order_rotation") rotation[v.dof] += v.value / (kRho * kG);
+  std::printf("  Mx %.5f (near %.5f); near_field IV + V: Mx %.3f, My %.3f [rho g]\n", p.middle.at(3) / (kRho * kG),
+              p.near.at(3) / (kRho * kG), rotation[3], rotation[4]);
+  EXPECT_NEAR(p.middle.at(2), p.near.at(2), 0.015 * s);
+  EXPECT_NEAR(p.middle.at(3), p.near.at(3), 0.005 * s * kEllA);
+  EXPECT_NEAR(p.middle.at(4), p.near.at(4), 0.005 * s * kEllA);
+}

@@ -52,10 +52,12 @@
 // do not depend on it (test_near_field.cpp, test 7).
 // Complex cross products use hydra::complex_cross (bem/harmonic.hpp), never
 // Eigen's cross(), which conjugates its result for complex scalars.
-// Fixed bodies (zero RAO) keep only I and II. The first-order fluid force
-// equals the inertia force only without external (mooring) forces: with
-// external stiffness or damping terms IV and V miss alpha x F_ext, which the
-// drift input does not carry.
+//   VI  external forces: with moorings or a power take-off, F_ext = -(K_ext +
+//       i omega B_ext) xi_6 (about r_b), Newton's law gives the first-order
+//       fluid force as F1p = F1 - alpha x F0 - F_ext, so the rotated fluid
+//       force of IV gains -<alpha x F_ext>, its moment -<xi x F_ext> -
+//       <alpha x M_ext> (Pinkster 1980 eq. 3.32 has no external forces).
+// Fixed bodies (zero RAO) keep only I and II.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -81,9 +83,18 @@ using Cd = std::complex<double>;
 using hydra::CVec3;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
 
-enum Term { kWaterline, kVelocitySquared, kMotionPressureGradient, kRotationInertia, kSecondOrderRotation, kTermCount };
-const std::array<const char*, kTermCount> kTermNames = {"waterline", "velocity_squared", "motion_pressure_gradient",
-                                                      "rotation_inertia", "second_order_rotation"};
+enum Term {
+  kWaterline,
+  kVelocitySquared,
+  kMotionPressureGradient,
+  kRotationInertia,
+  kSecondOrderRotation,
+  kRotationExternal,
+  kTermCount
+};
+const std::array<const char*, kTermCount> kTermNames = {"waterline",          "velocity_squared",
+                                                      "motion_pressure_gradient", "rotation_inertia",
+                                                      "second_order_rotation",    "rotation_external"};
 
 // Complex amplitudes: hydra/bem/harmonic.hpp (complex_cross, never Eigen's
 // cross(), which conjugates for complex scalars; that bug once gave a rotating
@@ -265,6 +276,21 @@ Vec6 rotation_inertia_term(const BodyContext& c, const hydra::MassProperties& ma
   return out;
 }
 
+// Term VI: -<alpha x F_ext> and -<xi x F_ext> - <alpha x M_ext> with
+// (F_ext, M_ext) = -(K_ext + i omega B_ext) xi_6, the first-order external
+// force and moment about the reference point, which the fluid force of term IV
+// does not contain (F1p = F1 - alpha x F0 - F_ext).
+Vec6 rotation_external_term(const BodyContext& c, const hydra::ExternalForces& external) {
+  Eigen::Matrix<Cd, 6, 1> xi6;
+  xi6 << c.motion.xi, c.motion.alpha;
+  const Eigen::Matrix<Cd, 6, 1> minus_external =
+      (external.stiffness.cast<Cd>() + Cd(0.0, c.omega) * external.damping.cast<Cd>()) * xi6;
+  const CVec3 F = minus_external.head<3>(), M = minus_external.tail<3>();
+  Vec6 out;
+  out << mean_cross(c.motion.alpha, F), mean_cross(c.motion.xi, F) + mean_cross(c.motion.alpha, M);
+  return out;
+}
+
 // Term V: the hydrostatic (and, for moments, gravity) products left once the
 // first-order fluid force and moment on S0 are replaced by the inertia ones.
 // With p0 = -rho g z (z absolute), F0 = -∫ p0 n dS, M0 = -∫ p0 x x n dS, the
@@ -334,6 +360,9 @@ class NearField final : public hydra::DriftMethod {
       surface_terms(c, total, terms[kVelocitySquared], terms[kMotionPressureGradient]);
       terms[kRotationInertia] = rotation_inertia_term(c, mass);
       terms[kSecondOrderRotation] = second_order_rotation_term(c, mass);
+      terms[kRotationExternal] = b < static_cast<int>(input.external.size())
+                                     ? rotation_external_term(c, input.external[static_cast<std::size_t>(b)])
+                                     : Vec6::Zero();
       append(out, b, terms);
     }
     return out;

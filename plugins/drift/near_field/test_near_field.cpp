@@ -337,6 +337,70 @@ TEST(NearField, FreelyFloatingHemisphereMatchesFarField) {
   }
 }
 
+// A moored hemisphere: the hemisphere above on a horizontal spring k = 2e4
+// N/m attached 0.5 a below its CoG (K11 = k, K15 = K51 = -0.5 k, K55 =
+// 0.25 k about the CoG) with dampers in surge, heave and pitch (B11 = 3e3,
+// B33 = 5e3 N s/m, B55 = 500 N m s): the external forces are as large as the
+// hydrodynamic ones (at ka 0.9, omega B33 = 1.5e4 N/m against rho g A_wp =
+// 3.1e4), and the dampers absorb power, which dominates the drift (4255 N/m^2
+// at ka 0.5 against 2.6 for the free body). Newton's law gives the fluid
+// force as the inertia force minus the external one, which term VI
+// (rotation_external) books; the far-field surge drift knows nothing of the
+// mass or the moorings, only of the motions, and middle_field's Fz and My
+// only of the motions and the fluid volume. Measured on 800 panels (ka 0.5,
+// 0.9, 1.5): near - far = +1.4%, +2.6%, +2.5% of |far| (without term VI,
+// -1571, -292, +262 N/m^2, it would be +38%, +8.9%, -2.5%); near - middle:
+// Fz 2.0, 3.0, 2.4% of S = max(|Fz|, |F_h|), My 0.9, 1.0, 2.2% of max(|My|,
+// S a) (term VI: Fz -6245, -2078, -760, My 7026, 2789, 547). Tolerance 4%
+// of those scales: the free hemisphere's at ka 0.9 on this mesh (its
+// near - middle differences on 1500 panels, <= 1.7%, grow like h).
+// Another drift plugin's "total" values by dof, heading 0.
+std::map<int, double> drift_of(const char* name, const DriftInput& input) {
+  auto& r = shipped_plugins();
+  const auto& p = r.get(name, PluginKind::drift);
+  const auto method = r.create_as<DriftMethod>(p, ParamSet::defaults(p.descriptor.params));
+  std::map<int, double> out;
+  for (const DriftValue& v : method->compute(input, 0))
+    if (v.term == "total") out[v.dof] = v.value;
+  return out;
+}
+
+TEST(NearField, MooredHemisphereAgreesWithFarAndMiddleField) {
+  const Floating f = hemisphere(800);
+  const FirstOrderSolver solver({body("hemi", f.mesh, f.mass.cog)}, water(), deep_water(), SolverOptions{true});
+  const double k = 2e4, zp = -0.5;
+  ExternalForces moorings;
+  moorings.stiffness(0, 0) = k;
+  moorings.stiffness(0, 4) = moorings.stiffness(4, 0) = k * zp;
+  moorings.stiffness(4, 4) = k * zp * zp;
+  moorings.damping.diagonal() << 3e3, 0, 5e3, 0, 500, 0;
+  for (double ka : {0.5, 0.9, 1.5}) {
+    const double omega = std::sqrt(ka * kG);
+    const auto sol = solver.solve(omega, {0.0});
+    const auto rao = solve_motions(
+        omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, moorings.stiffness, moorings.damping, false}},
+        sol.added_mass(), sol.damping(), sol.excitation());
+    const DriftTable t = tabulate(near_field()->compute(DriftInput{sol, rao, {f.mass}, {f.statics}, {moorings}}, 0));
+    // far_field keeps the interference term (Re H(beta)), unlike maruo_fx: it
+    // holds when the dampers absorb power.
+    const DriftInput input{sol, rao, {f.mass}, {f.statics}, {moorings}};
+    const double far = drift_of("far_field", input).at(0), near = t.at({"total", 0});
+    const auto middle = drift_of("middle_field", input);
+    std::printf("  Fz near %.2f middle %.2f, My near %.2f middle %.2f; rotation_external Fz %.2f My %.2f\n",
+                t.at({"total", 2}), middle.at(2), t.at({"total", 4}), middle.at(4), t.at({"rotation_external", 2}),
+                t.at({"rotation_external", 4}));
+    std::printf("moored hemisphere ka %.1f: surge %.3f heave %.3f pitch %.3f, near %.2f, far %.2f N/m^2, "
+                "error %+.2f%%, rotation_external %.2f\n",
+                ka, std::abs(rao(0, 0)), std::abs(rao(2, 0)), std::abs(rao(4, 0)), near, far,
+                100 * (near - far) / std::abs(far), t.at({"rotation_external", 0}));
+    EXPECT_LT(std::abs(near - far), 0.04 * std::abs(far)) << "ka " << ka;
+    const double force_scale = std::max(std::abs(t.at({"total", 2})), std::hypot(near, t.at({"total", 1})));
+    const double moment_scale = std::max(std::abs(t.at({"total", 4})), force_scale * 1.0);  // a = 1
+    EXPECT_NEAR(t.at({"total", 2}), middle.at(2), 0.04 * force_scale) << "ka " << ka;
+    EXPECT_NEAR(t.at({"total", 4}), middle.at(4), 0.04 * moment_scale) << "ka " << ka;
+  }
+}
+
 // 7. The reference point only fixes the mean position. The same first-order
 // motion described about the CoG r and about r' = (0.3, 0, 0) (xi' = xi +
 // alpha x (r' - r), same alpha; the radiation potentials about r' are exact

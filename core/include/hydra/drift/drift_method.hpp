@@ -24,12 +24,21 @@
 
 namespace hydra {
 
+// Linear external forces on one body (moorings, power take-off: the config's
+// external_stiffness and external_damping), about its reference point: the
+// first-order external force and moment are F_ext = -(stiffness + i omega damping) xi_6.
+struct ExternalForces {
+  Mat6 stiffness = Mat6::Zero();
+  Mat6 damping = Mat6::Zero();
+};
+
 // Everything a drift method may use at one frequency.
 struct DriftInput {
   const FirstOrderSolution& solution;          // solved with velocities
   const Eigen::MatrixXcd& rao;                 // 6B x headings; zero rows for fixed bodies
   const std::vector<MassProperties>& mass;     // per body (zero mass for a fixed body without one)
   const std::vector<Hydrostatics>& hydrostatics;  // per body, about its reference point
+  std::vector<ExternalForces> external = {};   // per body; empty (or shorter): none
 };
 
 // One mean drift value: body, degree of freedom (0..5: surge..yaw) and a term
