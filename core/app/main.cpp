@@ -1,6 +1,7 @@
 // The hydra command line. The only place that maps errors to exit codes:
 // 0 ok, 1 run-time failure, 2 usage or input error.
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -8,6 +9,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <utility>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -98,17 +100,36 @@ int cmd_check(PluginRegistry& registry, const fs::path& file, const std::vector<
   return 0;
 }
 
+// The plugin and format name for a mesh file: `format` if given, else the
+// format whose extension the file has (case-insensitive: CAD writes ".STL").
+std::pair<const LoadedPlugin*, std::string> mesh_format_of(const PluginRegistry& registry, const fs::path& file,
+                                                          std::string format) {
+  if (!format.empty()) return {&registry.mesh_format(format), format};
+  std::string ext = file.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  const LoadedPlugin& p = registry.mesh_format_for_extension(ext);
+  for (const auto& f : p.descriptor.mesh_formats)
+    for (const auto& e : f.extensions)
+      if (e == ext) return {&p, f.name};
+  return {&p, format};
+}
+
+// Reads a mesh file through its plugin and runs the mesh checks on the stored
+// panels (errors name the file's lines), logging their warnings.
+Mesh read_checked_mesh(PluginRegistry& registry, const fs::path& file, const std::string& format_option,
+                       std::string* format_used = nullptr) {
+  if (!fs::is_regular_file(file)) throw InputError(SourceLocation{file.string()}, "mesh file not found");
+  const auto [plugin, format] = mesh_format_of(registry, file, format_option);
+  Mesh mesh = registry.create_as<IoPlugin>(*plugin, ParamSet{})->read_mesh(file, format);
+  if (mesh.source().empty()) mesh.set_source(file.string());
+  for (const auto& w : check_mesh(mesh)) spdlog::warn("{}", w);
+  if (format_used) *format_used = format;
+  return mesh;
+}
+
 int cmd_mesh_info(PluginRegistry& registry, const fs::path& file, std::string format) {
   registry.load_all();
-  if (!fs::is_regular_file(file)) throw InputError(SourceLocation{file.string()}, "mesh file not found");
-  const LoadedPlugin& p = format.empty() ? registry.mesh_format_for_extension(file.extension().string())
-                                         : registry.mesh_format(format);
-  if (format.empty())
-    for (const auto& f : p.descriptor.mesh_formats)
-      for (const auto& e : f.extensions)
-        if (e == file.extension().string()) format = f.name;
-  const Mesh stored = registry.create_as<IoPlugin>(p, ParamSet{})->read_mesh(file, format);
-  for (const auto& w : check_mesh(stored)) spdlog::warn("{}", w);
+  const Mesh stored = read_checked_mesh(registry, file, format, &format);
   const Mesh mesh = stored.reflected();
   const Hydrostatics h = compute_hydrostatics(mesh, MassProperties{}, 1.0, 1.0, Vec3::Zero());
   double waterline = 0.0;
@@ -121,6 +142,22 @@ int cmd_mesh_info(PluginRegistry& registry, const fs::path& file, std::string fo
              h.volume_estimates.y(), h.volume_estimates.z());
   fmt::print("centre of buoyancy [m]: ({:.6g}, {:.6g}, {:.6g})\n", h.cob.x(), h.cob.y(), h.cob.z());
   fmt::print("waterplane area [m^2]:  {:.8g}\nwaterline length [m]:   {:.8g}\n", h.waterplane_area, waterline);
+  return 0;
+}
+
+// hydra mesh-convert IN OUT: read and check IN, write OUT; formats from the
+// extensions unless given. Formats without symmetry flags get the full body.
+int cmd_mesh_convert(PluginRegistry& registry, const fs::path& in, const fs::path& out, const std::string& in_format,
+                     const std::string& out_format_option) {
+  std::string read_format;
+  const Mesh mesh = read_checked_mesh(registry, in, in_format, &read_format);
+  const auto [writer, out_format] = mesh_format_of(registry, out, out_format_option);
+  for (const auto& f : writer->descriptor.mesh_formats)
+    if (f.name == out_format && !f.can_write)
+      throw InputError(SourceLocation{out.string()}, "plugin '" + writer->descriptor.name + "' cannot write mesh format '" +
+                                                         out_format + "'");
+  registry.create_as<IoPlugin>(*writer, ParamSet{})->write_mesh(mesh, out, out_format);
+  fmt::print("{} ({}, {} panels) -> {} ({})\n", in.string(), read_format, mesh.size(), out.string(), out_format);
   return 0;
 }
 
@@ -249,6 +286,15 @@ int main(int argc, char** argv) {
   mesh_info->add_option("mesh", mesh_file, "mesh file")->required();
   mesh_info->add_option("--format", mesh_format, "mesh format (default: from the extension)");
 
+  std::string convert_in, convert_out, convert_in_format, convert_out_format;
+  auto* mesh_convert = app.add_subcommand("mesh-convert", "read a mesh file, check it and write it in another format");
+  mesh_convert->add_option("in", convert_in, "mesh file to read")->required();
+  mesh_convert->add_option("out", convert_out, "mesh file to write")->required();
+  mesh_convert->add_option("--in-format", convert_in_format,
+                           "format of IN (default: from its extension: .gdf .pnl .dat .stl .msh)");
+  mesh_convert->add_option("--out-format", convert_out_format,
+                           "format of OUT (default: from its extension; stl_ascii for an ASCII STL)");
+
   CompareArgs compare_args;
   auto* compare = app.add_subcommand(
       "compare", "compare a run's WAMIT files with reference WAMIT/HAMS files (writes comparison.csv)");
@@ -298,6 +344,7 @@ int main(int argc, char** argv) {
     if (*plugins) return cmd_plugins(registry);
     if (*describe) return cmd_describe(registry, name);
     if (*mesh_info) return cmd_mesh_info(registry, mesh_file, mesh_format);
+    if (*mesh_convert) return cmd_mesh_convert(registry, convert_in, convert_out, convert_in_format, convert_out_format);
     if (*compare) return cmd_compare(registry, compare_args);
   } catch (const InputError& e) {
     fmt::print(stderr, "hydra: error: {}\n", e.what());

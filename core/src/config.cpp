@@ -316,7 +316,8 @@ MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry
         m.format = f->scalar();
         m.plugin = registry.mesh_format(m.format).descriptor.name;
       } else {
-        const std::string ext = m.file.extension().string();
+        std::string ext = m.file.extension().string();  // ".STL" as ".stl": CAD tools write either
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
         const auto& p = registry.mesh_format_for_extension(ext);
         m.plugin = p.descriptor.name;
         for (const auto& spec : p.descriptor.mesh_formats)

@@ -1,0 +1,1 @@
+hydra_add_plugin(io gmsh SOURCES gmsh.cpp TESTS test_gmsh.cpp)

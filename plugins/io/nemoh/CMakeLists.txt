@@ -1,0 +1,1 @@
+hydra_add_plugin(io nemoh SOURCES nemoh.cpp TESTS test_nemoh.cpp)

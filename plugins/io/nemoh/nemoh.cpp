@@ -1,0 +1,225 @@
+// NEMOH mesh (.dat): reader and writer, the "nemoh" I/O plugin.
+//
+// Format (NEMOH v2/v3 user manual, "Mesh file"; the same as Capytaine's
+// "nemoh"/"mar" loader):
+//   line 1    2 ISYM            (2, then 1 if the plane y = 0 (xOz) is a plane of
+//                                symmetry and only the half y >= 0 is given, else 0)
+//   nodes     id x y z          one per line, ended by the line "0 0. 0. 0."
+//   panels    n1 n2 n3 n4       node ids, one panel per line (a triangle repeats a
+//                                node), ended by the line "0 0 0 0"
+// Vertices are ordered as in WAMIT's GDF (normal into the fluid), which the
+// mesh checks verify when the mesh is used. NEMOH has no x = 0 symmetry flag
+// and no length scale (1).
+
+#include <array>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <string>
+#include <tuple>
+#include <unordered_map>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "hydra/error.hpp"
+#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/text.hpp"
+#include "hydra/plugin/plugin.hpp"
+#include "hydra/util/log.hpp"
+
+namespace hydra::nemoh {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kFormat = "nemoh";
+constexpr const char* kLayoutHint =
+    "a NEMOH mesh is the line '2 ISYM', node lines 'id x y z' ended by '0 0. 0. 0.', then panel lines of 4 "
+    "node ids ended by '0 0 0 0'";
+
+using text::Token;
+
+class DatReader {
+ public:
+  DatReader(std::string label, const std::string& content) : label_(std::move(label)) {
+    for (const auto& line : text::split_lines(content)) tokens_.push_back(text::tokenize(line));
+  }
+
+  Mesh read() {
+    read_header();
+    read_nodes();
+    std::vector<std::array<Vec3, 4>> quads;
+    std::vector<int> lines;
+    read_panels(quads, lines);
+    Mesh mesh = Mesh::from_quads(quads, lines);
+    mesh.set_stored_symmetry(Symmetry{false, isym_});
+    mesh.set_source(label_);
+    return mesh;
+  }
+
+ private:
+  [[noreturn]] void fail(std::size_t line, int column, const std::string& message) const {
+    throw InputError(SourceLocation{label_, static_cast<int>(line), column}, message);
+  }
+
+  std::size_t next_data(std::size_t i) const {
+    while (i < tokens_.size() && tokens_[i].empty()) ++i;
+    return i;
+  }
+
+  long long integer(std::size_t i, std::size_t k, const char* name) const {
+    const auto& t = tokens_[i];
+    if (k >= t.size()) fail(i + 1, 0, fmt::format("{} is missing; {}", name, kLayoutHint));
+    const auto v = text::parse_integer(t[k].text);
+    if (!v) fail(i + 1, t[k].column, fmt::format("{} is '{}', not an integer; {}", name, t[k].text, kLayoutHint));
+    return *v;
+  }
+
+  void read_header() {
+    const std::size_t i = next_data(0);
+    if (i >= tokens_.size()) fail(1, 0, std::string("file is empty; ") + kLayoutHint);
+    if (integer(i, 0, "the first number") != 2 || tokens_[i].size() < 2)
+      fail(i + 1, tokens_[i][0].column,
+           std::string("the first line must be '2 ISYM' (ISYM 0 or 1)") + "; " + kLayoutHint);
+    const long long isym = integer(i, 1, "ISYM");
+    if (isym != 0 && isym != 1)
+      fail(i + 1, tokens_[i][1].column,
+           fmt::format("ISYM is {}, expected 0 (no symmetry) or 1 (y = 0 is a plane of symmetry, the half y >= 0 given)",
+                       isym));
+    isym_ = isym == 1;
+    next_ = i + 1;
+  }
+
+  void read_nodes() {
+    for (;; ++next_) {
+      next_ = next_data(next_);
+      if (next_ >= tokens_.size())
+        fail(tokens_.size(), 0, "file ends in the node list, before its end line '0 0. 0. 0.'; " + std::string(kLayoutHint));
+      const std::size_t i = next_;
+      const long long id = integer(i, 0, "the node id");
+      if (tokens_[i].size() < 4) fail(i + 1, 0, fmt::format("a node line is 'id x y z'; {} values found", tokens_[i].size()));
+      if (id == 0) break;
+      if (id < 0) fail(i + 1, tokens_[i][0].column, fmt::format("node id {} is negative", id));
+      Vec3 x;
+      for (int k = 0; k < 3; ++k) x[k] = coordinate(i, k + 1);
+      if (!nodes_.emplace(id, x).second) fail(i + 1, tokens_[i][0].column, fmt::format("node {} is defined twice", id));
+    }
+    if (nodes_.size() < 3) fail(next_ + 1, 0, fmt::format("{} nodes before the end of the node list; a mesh needs at least 3", nodes_.size()));
+    ++next_;
+  }
+
+  double coordinate(std::size_t i, std::size_t k) const {
+    const Token& tok = tokens_[i][k];
+    const auto v = text::parse_real(tok.text);
+    const char axis = "xyz"[k - 1];
+    if (!v) fail(i + 1, tok.column, fmt::format("{} is '{}', not a number", axis, tok.text));
+    if (!std::isfinite(*v)) fail(i + 1, tok.column, fmt::format("{} is '{}', not finite; fix the node", axis, tok.text));
+    return *v;
+  }
+
+  void read_panels(std::vector<std::array<Vec3, 4>>& quads, std::vector<int>& lines) {
+    for (;; ++next_) {
+      next_ = next_data(next_);
+      if (next_ >= tokens_.size())
+        fail(tokens_.size(), 0,
+             fmt::format("file ends after {} panels, before the end line '0 0 0 0' of the panel list", quads.size()));
+      const std::size_t i = next_;
+      if (tokens_[i].size() < 4) fail(i + 1, 0, fmt::format("a panel line is 4 node ids; {} values found", tokens_[i].size()));
+      if (integer(i, 0, "a node id") == 0) break;
+      std::array<Vec3, 4> q;
+      for (int k = 0; k < 4; ++k) q[k] = node(i, k);
+      quads.push_back(q);
+      lines.push_back(static_cast<int>(i + 1));
+    }
+    if (quads.empty()) fail(next_ + 1, 0, "the panel list is empty");
+    const std::size_t after = next_data(next_ + 1);
+    if (after < tokens_.size())
+      fail(after + 1, tokens_[after][0].column,
+           fmt::format("data '{}' after the end line '0 0 0 0' of the panels (line {}); a NEMOH mesh file ends there",
+                       tokens_[after][0].text, next_ + 1));
+  }
+
+  Vec3 node(std::size_t i, std::size_t k) const {
+    const long long id = integer(i, k, "a node id");
+    const auto it = nodes_.find(id);
+    if (it == nodes_.end())
+      fail(i + 1, tokens_[i][k].column, fmt::format("node {} is not in the node list", id));
+    return it->second;
+  }
+
+  std::string label_;
+  std::vector<std::vector<Token>> tokens_;
+  std::size_t next_ = 0;
+  bool isym_ = false;
+  std::unordered_map<long long, Vec3> nodes_;
+};
+
+// Shared vertices are written once (NEMOH's own meshes are connected); the
+// shortest decimal of each coordinate reads back as the same double.
+std::string dat_text(const Mesh& mesh) {
+  fmt::memory_buffer out;
+  std::map<std::tuple<double, double, double>, std::size_t> ids;
+  std::vector<std::array<std::size_t, 4>> panels;
+  fmt::format_to(std::back_inserter(out), "2 {}\n", mesh.stored_symmetry().y_plane ? 1 : 0);
+  for (const Panel& p : mesh.panels()) {
+    std::array<std::size_t, 4> q{};
+    for (int k = 0; k < 4; ++k) {
+      const Vec3& v = p.vertices[std::min(k, p.vertex_count - 1)];  // a triangle repeats its last node
+      const auto [it, added] = ids.emplace(std::make_tuple(v.x(), v.y(), v.z()), ids.size() + 1);
+      if (added) fmt::format_to(std::back_inserter(out), "{:>8} {:>24} {:>24} {:>24}\n", it->second, v.x(), v.y(), v.z());
+      q[k] = it->second;
+    }
+    panels.push_back(q);
+  }
+  fmt::format_to(std::back_inserter(out), "       0 0. 0. 0.\n");
+  for (const auto& q : panels) fmt::format_to(std::back_inserter(out), "{:>8} {:>8} {:>8} {:>8}\n", q[0], q[1], q[2], q[3]);
+  fmt::format_to(std::back_inserter(out), "       0        0        0        0\n");
+  return fmt::to_string(out);
+}
+
+void require_nemoh(const std::string& format, const fs::path& file) {
+  if (format != kFormat)
+    throw Error(file.string() + ": the nemoh plugin was asked for mesh format '" + format + "'; it handles only 'nemoh'");
+}
+
+class NemohPlugin final : public IoPlugin {
+ public:
+  Mesh read_mesh(const fs::path& file, const std::string& format) const override {
+    require_nemoh(format, file);
+    return DatReader(file.string(), text::read_file(file, "mesh file")).read();
+  }
+
+  void write_mesh(const Mesh& mesh, const fs::path& file, const std::string& format) const override {
+    require_nemoh(format, file);
+    if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
+    // NEMOH knows only the y = 0 plane: a mesh halved about x = 0 is written whole.
+    const bool whole = mesh.stored_symmetry().x_plane;
+    if (whole) log::info(fmt::format("{}: NEMOH has no x = 0 symmetry flag; the full mesh is written", file.string()));
+    const std::string content = dat_text(whole ? mesh.reflected() : mesh);
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(SourceLocation{file.string()}, "cannot be opened for writing; check its directory");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.close();
+    if (!out) throw Error(file.string() + ": writing the mesh failed (disk full?)");
+  }
+};
+
+}  // namespace
+
+PluginDescriptor describe() {
+  PluginDescriptor d;
+  d.name = "nemoh";
+  d.kind = PluginKind::io;
+  d.version = "1.0.0";
+  d.summary = "NEMOH v2/v3 panel meshes (.dat, as Capytaine's 'nemoh'): read and write, half meshes via ISYM (y = 0)";
+  d.mesh_formats = {MeshFormatSpec{kFormat, {".dat"}, true, true}};
+  return d;
+}
+
+Plugin* create(const ParamSet&) { return new NemohPlugin(); }
+
+}  // namespace hydra::nemoh
+
+HYDRA_PLUGIN(hydra::nemoh::describe, hydra::nemoh::create)

@@ -1,0 +1,1 @@
+hydra_add_plugin(io stl SOURCES stl.cpp TESTS test_stl.cpp)

@@ -1,0 +1,469 @@
+// STL (ASCII and binary): reader and writer, the "stl" I/O plugin.
+//
+// STL (3D Systems' StereoLithography Interface Specification, 1989) is a bag
+// of triangles: ASCII "solid ... facet normal n / outer loop / vertex x y z
+// (x3) / endloop / endfacet ... endsolid", or binary: an 80-byte header, a
+// uint32 count N, then N records of 12 float32 (normal, 3 vertices) and a
+// uint16, little-endian (file size 84 + 50 N, which is how binary is told
+// from ASCII: some binary headers also start with "solid").
+//
+// CAD exports a closed solid, usually not cut at the waterline, so reading
+//   1. welds vertices closer than 1e-6 of the mesh size (STL repeats every
+//      vertex in each triangle) and drops triangles that collapse;
+//   2. checks that neighbouring triangles are oriented alike (each shared edge
+//      run in opposite directions), else refuses naming both triangles;
+//   3. clips at z = 0: vertices within 1e-3 of the median edge of z = 0 are
+//      put on it (no slivers), triangles above are dropped, those across are
+//      cut exactly at z = 0 (a triangle or a planar quadrilateral below), so
+//      the cut edges are the waterline that Mesh::waterline() finds, as for a
+//      GDF hull whose panels end at z = 0; triangles lying on z = 0 (the deck
+//      of a hull cut at the waterline) are dropped: `lid: true` builds the
+//      interior lid from the waterline;
+//   4. orientation: the vertex order (right-hand rule, normal out of the
+//      solid) is what counts, as the format defines and as CAD tools and
+//      Capytaine use it; facet normals disagreeing with it are reported. A
+//      surface whose normals point into the body is refused (as a GDF is),
+//      not silently flipped: the file is wrong and other tools would misread it.
+// Source lines of panels: the line of "facet" (ASCII) or the triangle's
+// number, from 1 (binary), so that the mesh checks name them.
+
+#include <algorithm>
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "hydra/error.hpp"
+#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/text.hpp"
+#include "hydra/plugin/plugin.hpp"
+#include "hydra/util/log.hpp"
+
+namespace hydra::stl {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "the binary STL reader assumes a little-endian machine");
+
+constexpr const char* kBinary = "stl";        // writes binary
+constexpr const char* kAscii = "stl_ascii";   // writes ASCII
+constexpr double kWeld = 1e-6;                // of the bounding-box diagonal
+constexpr double kSnap = 1e-3;                // of the median edge length
+
+struct Facet {
+  std::array<Vec3, 3> v;
+  Vec3 normal = Vec3::Zero();  // as written in the file
+  int source = 0;              // line (ASCII) or triangle number (binary)
+};
+
+struct Soup {
+  std::string label;
+  bool binary = false;
+  std::vector<Facet> facets;
+  std::string where(int source) const {
+    return binary ? fmt::format("triangle {}", source) : fmt::format("the facet on line {}", source);
+  }
+  SourceLocation at(int source) const { return SourceLocation{label, source, 0}; }
+};
+
+// ---------------------------------------------------------------------------
+// Parsing.
+
+bool looks_binary(const std::string& bytes) {
+  if (bytes.size() < 84) return false;
+  std::uint32_t n = 0;
+  std::memcpy(&n, bytes.data() + 80, 4);
+  return bytes.size() == 84 + 50 * static_cast<std::uint64_t>(n);
+}
+
+Soup parse_binary(const std::string& label, const std::string& bytes) {
+  Soup soup{label, true, {}};
+  std::uint32_t n = 0;
+  std::memcpy(&n, bytes.data() + 80, 4);
+  soup.facets.reserve(n);
+  for (std::uint32_t t = 0; t < n; ++t) {
+    float f[12];
+    std::memcpy(f, bytes.data() + 84 + 50 * static_cast<std::size_t>(t), sizeof f);
+    Facet facet;
+    facet.source = static_cast<int>(t + 1);
+    facet.normal = Vec3(f[0], f[1], f[2]);
+    for (int k = 0; k < 3; ++k) {
+      facet.v[k] = Vec3(f[3 + 3 * k], f[4 + 3 * k], f[5 + 3 * k]);
+      if (!facet.v[k].allFinite())
+        throw InputError(SourceLocation{label}, fmt::format("triangle {} (binary STL) has a non-finite vertex {}; fix the file", t + 1, k + 1));
+    }
+    soup.facets.push_back(facet);
+  }
+  return soup;
+}
+
+class AsciiParser {
+ public:
+  AsciiParser(std::string label, const std::string& content) : label_(std::move(label)) {
+    for (const auto& line : text::split_lines(content)) tokens_.push_back(text::tokenize(line));
+  }
+
+  Soup parse() {
+    Soup soup{label_, false, {}};
+    for (i_ = 0; i_ < tokens_.size(); ++i_) {
+      const auto& t = tokens_[i_];
+      if (t.empty()) continue;
+      const std::string& key = t[0].text;
+      if (key == "solid" || key == "endsolid") continue;
+      if (key != "facet") fail(i_, t[0].column, fmt::format("'{}' where 'facet' (or 'endsolid') was expected", key));
+      soup.facets.push_back(facet());
+    }
+    if (soup.facets.empty()) fail(tokens_.size() ? tokens_.size() - 1 : 0, 0, "no facets in the ASCII STL");
+    return soup;
+  }
+
+ private:
+  [[noreturn]] void fail(std::size_t i, int column, const std::string& message) const {
+    throw InputError(SourceLocation{label_, static_cast<int>(i + 1), column}, message);
+  }
+
+  // The next non-blank line, which must start with `word`.
+  const std::vector<text::Token>& expect(const char* word) {
+    do ++i_;
+    while (i_ < tokens_.size() && tokens_[i_].empty());
+    if (i_ >= tokens_.size()) fail(tokens_.size() - 1, 0, fmt::format("file ends inside a facet, before '{}'", word));
+    const auto& t = tokens_[i_];
+    if (t[0].text != word) fail(i_, t[0].column, fmt::format("'{}' where '{}' was expected", t[0].text, word));
+    return t;
+  }
+
+  Vec3 triple(const std::vector<text::Token>& t, std::size_t first, const char* what) const {
+    if (t.size() != first + 3) fail(i_, 0, fmt::format("{} needs 3 numbers, {} given", what, t.size() - first));
+    Vec3 x;
+    for (int k = 0; k < 3; ++k) {
+      const auto v = text::parse_real(t[first + k].text);
+      if (!v) fail(i_, t[first + k].column, fmt::format("{} '{}' is not a number", what, t[first + k].text));
+      if (!std::isfinite(*v)) fail(i_, t[first + k].column, fmt::format("{} '{}' is not finite; fix the file", what, t[first + k].text));
+      x[k] = *v;
+    }
+    return x;
+  }
+
+  Facet facet() {
+    Facet f;
+    f.source = static_cast<int>(i_ + 1);
+    const auto& head = tokens_[i_];
+    if (head.size() < 2 || head[1].text != "normal") fail(i_, 0, "a facet line is 'facet normal nx ny nz'");
+    f.normal = triple(head, 2, "the facet normal");
+    expect("outer");
+    for (int k = 0; k < 3; ++k) f.v[k] = triple(expect("vertex"), 1, "a vertex");
+    const auto& end = expect("endloop");
+    (void)end;
+    expect("endfacet");
+    return f;
+  }
+
+  std::string label_;
+  std::vector<std::vector<text::Token>> tokens_;
+  std::size_t i_ = 0;
+};
+
+Soup parse(const fs::path& file) {
+  const std::string bytes = text::read_file(file, "mesh file");
+  if (looks_binary(bytes)) return parse_binary(file.string(), bytes);
+  const auto first = bytes.find_first_not_of(" \t\r\n");
+  // NUL bytes: binary, whatever the header says (some start with "solid").
+  const bool text_like = bytes.find('\0') == std::string::npos;
+  if (text_like && first != std::string::npos && bytes.compare(first, 5, "solid") == 0)
+    return AsciiParser(file.string(), bytes).parse();
+  if (!text_like && bytes.size() >= 84) {
+    std::uint32_t n = 0;
+    std::memcpy(&n, bytes.data() + 80, 4);
+    throw InputError(SourceLocation{file.string()},
+                     fmt::format("binary STL of {} bytes, but its header counts {} triangles (84 + 50 x {} = {} bytes): "
+                                 "the file is truncated or corrupt; export it again", bytes.size(), n, n,
+                                 84 + 50 * static_cast<std::uint64_t>(n)));
+  }
+  throw InputError(SourceLocation{file.string()},
+                   fmt::format("neither ASCII STL (starting with 'solid') nor binary STL (84 + 50 x N bytes for N "
+                               "triangles; this file has {} bytes): a truncated or foreign file", bytes.size()));
+}
+
+// ---------------------------------------------------------------------------
+// Welding and topology.
+
+struct Indexed {
+  std::vector<Vec3> points;
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> facet;  // index into soup.facets of each triangle
+};
+
+// Vertices within `tol` are one (a hash grid of cell `tol`: a point's twin
+// is in its cell or a neighbouring one).
+Indexed weld(const Soup& soup, double tol) {
+  Indexed out;
+  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  auto cell = [&](double x) { return static_cast<std::int64_t>(std::floor(x / tol)); };
+  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) { return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791); };
+  auto index_of = [&](const Vec3& p) {
+    const std::int64_t ci = cell(p.x()), cj = cell(p.y()), ck = cell(p.z());
+    for (std::int64_t a = -1; a <= 1; ++a)
+      for (std::int64_t b = -1; b <= 1; ++b)
+        for (std::int64_t c = -1; c <= 1; ++c) {
+          const auto it = grid.find(key(ci + a, cj + b, ck + c));
+          if (it == grid.end()) continue;
+          for (int q : it->second)
+            if ((out.points[q] - p).norm() <= tol) return q;
+        }
+    out.points.push_back(p);
+    grid[key(ci, cj, ck)].push_back(static_cast<int>(out.points.size() - 1));
+    return static_cast<int>(out.points.size() - 1);
+  };
+  int collapsed = 0;
+  for (std::size_t f = 0; f < soup.facets.size(); ++f) {
+    std::array<int, 3> t;
+    for (int k = 0; k < 3; ++k) t[k] = index_of(soup.facets[f].v[k]);
+    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+      ++collapsed;
+      continue;
+    }
+    out.triangles.push_back(t);
+    out.facet.push_back(static_cast<int>(f));
+  }
+  if (collapsed > 0)
+    log::info(fmt::format("{}: {} degenerate triangles (two vertices in one) dropped", soup.label, collapsed));
+  return out;
+}
+
+// Refuses a surface whose neighbouring triangles are oriented oppositely;
+// returns whether it is closed (every edge shared by exactly two triangles).
+bool check_orientation(const Soup& soup, const Indexed& m) {
+  std::map<std::pair<int, int>, std::vector<int>> directed;  // edge a->b: triangles running it so
+  for (std::size_t t = 0; t < m.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) directed[{m.triangles[t][k], m.triangles[t][(k + 1) % 3]}].push_back(static_cast<int>(t));
+  bool closed = true;
+  for (const auto& [edge, users] : directed) {
+    if (users.size() > 1) {
+      const int a = m.facet[users[0]], b = m.facet[users[1]];
+      throw InputError(soup.at(soup.facets[b].source),
+                       fmt::format("{} and {} share an edge run in the same direction: their normals point to opposite "
+                                   "sides (or the surface folds onto itself); orient all triangles alike (e.g. "
+                                   "'recalculate normals outside' in the CAD tool)",
+                                   soup.where(soup.facets[a].source), soup.where(soup.facets[b].source)));
+    }
+    if (!directed.count({edge.second, edge.first})) closed = false;
+  }
+  return closed;
+}
+
+double median_edge(const Indexed& m) {
+  std::vector<double> lengths;
+  for (const auto& t : m.triangles)
+    for (int k = 0; k < 3; ++k) lengths.push_back((m.points[t[k]] - m.points[t[(k + 1) % 3]]).norm());
+  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+  return lengths[lengths.size() / 2];
+}
+
+// ---------------------------------------------------------------------------
+// Clipping at z = 0.
+
+struct Clipped {
+  std::vector<std::array<Vec3, 4>> quads;
+  std::vector<int> lines;
+  int kept = 0, cut = 0, above = 0, deck = 0;
+};
+
+// The point where edge a-b crosses z = 0, from the lower index first so that
+// both triangles sharing the edge get the same bits.
+Vec3 crossing(const Indexed& m, int a, int b) {
+  if (a > b) std::swap(a, b);
+  const Vec3& p = m.points[a];
+  const Vec3& q = m.points[b];
+  const double s = p.z() / (p.z() - q.z());
+  return Vec3(p.x() + s * (q.x() - p.x()), p.y() + s * (q.y() - p.y()), 0.0);
+}
+
+Clipped clip(const Soup& soup, const Indexed& m) {
+  Clipped out;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& tri = m.triangles[t];
+    int below = 0, over = 0;
+    for (int k : tri) {
+      if (m.points[k].z() < 0.0) ++below;
+      if (m.points[k].z() > 0.0) ++over;
+    }
+    const int source = soup.facets[m.facet[t]].source;
+    if (below == 0) {
+      (over == 0 ? out.deck : out.above)++;
+      continue;
+    }
+    std::array<Vec3, 4> q;
+    int n = 0;
+    for (int k = 0; k < 3; ++k) {
+      const int a = tri[k], b = tri[(k + 1) % 3];
+      const double za = m.points[a].z(), zb = m.points[b].z();
+      if (za <= 0.0) q[n++] = m.points[a];
+      if ((za < 0.0 && zb > 0.0) || (za > 0.0 && zb < 0.0)) q[n++] = crossing(m, a, b);
+    }
+    if (n == 3) q[3] = q[2];
+    (over == 0 ? out.kept : out.cut)++;
+    out.quads.push_back(q);
+    out.lines.push_back(source);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+
+double signed_volume(const Mesh& mesh) {
+  double v = 0.0;
+  for (const auto& p : mesh.panels()) v += p.centroid.z() * p.normal.z() * p.area;
+  return v;
+}
+
+// Facet normals that point against the vertex order's (zero normals, which
+// many exporters write, say nothing).
+int disagreeing_normals(const Soup& soup) {
+  int n = 0;
+  for (const auto& f : soup.facets) {
+    const Vec3 by_order = (f.v[1] - f.v[0]).cross(f.v[2] - f.v[0]);
+    if (f.normal.norm() > 0.0 && by_order.dot(f.normal) < 0.0) ++n;
+  }
+  return n;
+}
+
+Mesh read_stl(const fs::path& file) {
+  const Soup soup = parse(file);
+  if (soup.facets.empty()) throw InputError(SourceLocation{soup.label}, "the STL has no triangles");
+  Vec3 lo = soup.facets[0].v[0], hi = lo;
+  for (const auto& f : soup.facets)
+    for (const auto& v : f.v) lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+  const double size = (hi - lo).norm();
+  Indexed m = weld(soup, kWeld * size);
+  if (m.triangles.empty()) throw InputError(SourceLocation{soup.label}, "every triangle of the STL is degenerate");
+  const bool closed = check_orientation(soup, m);
+  const double snap = kSnap * median_edge(m);
+  for (auto& p : m.points)
+    if (std::abs(p.z()) <= snap) p.z() = 0.0;
+  const Clipped c = clip(soup, m);
+  if (c.quads.empty())
+    throw InputError(SourceLocation{soup.label}, "no part of the STL lies below z = 0; place the body in the water (z up, free surface z = 0)");
+  Mesh mesh = Mesh::from_quads(c.quads, c.lines);
+  mesh.set_source(soup.label);
+  const int wrong = disagreeing_normals(soup);
+  if (wrong > 0)
+    log::warning(fmt::format("{}: {} of {} facet normals disagree with their vertex order; the vertex order "
+                             "(right-hand rule) is used, as the STL format defines", soup.label, wrong, soup.facets.size()));
+  const double volume = signed_volume(mesh);
+  if (volume < 0.0)
+    throw InputError(SourceLocation{soup.label},
+                     fmt::format("the triangles' vertex order makes the normals point into the body (enclosed volume "
+                                 "{:.6g} m^3 is negative){}; STL lists vertices anticlockwise seen from outside: flip the "
+                                 "normals (reverse the vertex order) in the CAD tool", volume,
+                                 wrong * 2 > static_cast<int>(soup.facets.size())
+                                     ? " although the facet normals point out (the exporter wrote clockwise loops)"
+                                     : ""));
+  if (c.cut + c.above + c.deck > 0)
+    log::info(fmt::format("{}: {} surface of {} triangles clipped at z = 0: {} kept, {} cut at the waterline, {} above "
+                          "dropped, {} on z = 0 (a deck) dropped", soup.label, closed ? "closed" : "open",
+                          m.triangles.size(), c.kept, c.cut, c.above, c.deck));
+  return mesh;
+}
+
+// ---------------------------------------------------------------------------
+// Writing: the full body (STL has no symmetry flags), each quadrilateral as
+// the triangles (0,1,2) and (0,2,3), facet normals from the vertex order.
+
+std::vector<std::array<Vec3, 3>> triangles_of(const Mesh& mesh) {
+  std::vector<std::array<Vec3, 3>> out;
+  for (const Panel& p : mesh.panels()) {
+    out.push_back({p.vertices[0], p.vertices[1], p.vertices[2]});
+    if (p.vertex_count == 4) out.push_back({p.vertices[0], p.vertices[2], p.vertices[3]});
+  }
+  return out;
+}
+
+Vec3 unit_normal(const std::array<Vec3, 3>& t) {
+  const Vec3 n = (t[1] - t[0]).cross(t[2] - t[0]);
+  return n.norm() > 0.0 ? Vec3(n.normalized()) : Vec3::Zero();
+}
+
+std::string binary_bytes(const std::vector<std::array<Vec3, 3>>& tris, const std::string& name) {
+  std::string out(84 + 50 * tris.size(), '\0');
+  const std::string header = ("HydRA binary STL " + name).substr(0, 80);
+  std::memcpy(out.data(), header.data(), header.size());  // never starts with "solid"
+  const auto n = static_cast<std::uint32_t>(tris.size());
+  std::memcpy(out.data() + 80, &n, 4);
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    float f[12];
+    const Vec3 normal = unit_normal(tris[t]);
+    for (int k = 0; k < 3; ++k) f[k] = static_cast<float>(normal[k]);
+    for (int v = 0; v < 3; ++v)
+      for (int k = 0; k < 3; ++k) f[3 + 3 * v + k] = static_cast<float>(tris[t][v][k]);
+    std::memcpy(out.data() + 84 + 50 * t, f, sizeof f);
+  }
+  return out;
+}
+
+std::string ascii_text(const std::vector<std::array<Vec3, 3>>& tris) {
+  fmt::memory_buffer out;
+  fmt::format_to(std::back_inserter(out), "solid hydra\n");
+  for (const auto& t : tris) {
+    const Vec3 n = unit_normal(t);
+    fmt::format_to(std::back_inserter(out), "  facet normal {} {} {}\n    outer loop\n", n.x(), n.y(), n.z());
+    for (const auto& v : t) fmt::format_to(std::back_inserter(out), "      vertex {} {} {}\n", v.x(), v.y(), v.z());
+    fmt::format_to(std::back_inserter(out), "    endloop\n  endfacet\n");
+  }
+  fmt::format_to(std::back_inserter(out), "endsolid hydra\n");
+  return fmt::to_string(out);
+}
+
+class StlPlugin final : public IoPlugin {
+ public:
+  Mesh read_mesh(const fs::path& file, const std::string& format) const override {
+    require(format, file);
+    return read_stl(file);  // either kind, whichever the format name
+  }
+
+  void write_mesh(const Mesh& mesh, const fs::path& file, const std::string& format) const override {
+    require(format, file);
+    if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
+    const auto tris = triangles_of(mesh.reflected());
+    const std::string content = format == kAscii ? ascii_text(tris) : binary_bytes(tris, mesh.source());
+    std::ofstream out(file, std::ios::binary | std::ios::trunc);
+    if (!out) throw InputError(SourceLocation{file.string()}, "cannot be opened for writing; check its directory");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.close();
+    if (!out) throw Error(file.string() + ": writing the mesh failed (disk full?)");
+  }
+
+ private:
+  static void require(const std::string& format, const fs::path& file) {
+    if (format != kBinary && format != kAscii)
+      throw Error(file.string() + ": the stl plugin was asked for mesh format '" + format + "'; it handles 'stl' and 'stl_ascii'");
+  }
+};
+
+}  // namespace
+
+PluginDescriptor describe() {
+  PluginDescriptor d;
+  d.name = "stl";
+  d.kind = PluginKind::io;
+  d.version = "1.0.0";
+  d.summary = "STL triangle meshes (.stl, ASCII or binary, detected): read, welded and clipped at z = 0; written "
+              "binary ('stl') or ASCII ('stl_ascii')";
+  d.mesh_formats = {MeshFormatSpec{kBinary, {".stl"}, true, true}, MeshFormatSpec{kAscii, {}, true, true}};
+  return d;
+}
+
+Plugin* create(const ParamSet&) { return new StlPlugin(); }
+
+}  // namespace hydra::stl
+
+HYDRA_PLUGIN(hydra::stl::describe, hydra::stl::create)
