@@ -516,3 +516,87 @@ TEST(Cli, WamitWriterParametersAreValidated) {
     EXPECT_EQ(r.exit_code, 0) << formats << ": " << r.output;
   }
 }
+
+// hydra mesh-convert: GDF -> STL -> GDF keeps the volume and waterplane (each
+// quadrilateral becomes two triangles); NEMOH, Gmsh and ASCII STL on the way.
+TEST(Cli, MeshConvertRoundTripsThroughEveryFormat) {
+  const fs::path cwd = scratch_directory("hydra_cli_convert");
+  fs::remove_all(cwd);
+  fs::create_directories(cwd);
+  const std::string box = quote(data + "/meshes/box.gdf");
+  auto r = hydra("mesh-convert " + box + " box.stl", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "(gdf, 5 panels) -> box.stl (stl)");
+  r = hydra("mesh-convert box.stl again.gdf", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = hydra("mesh-info again.gdf", cwd);
+  expect_contains(r, "panels (full):     10");
+  expect_contains(r, "volume [m^3]:      1 ");
+  expect_contains(r, "waterplane area [m^2]:  2\n");
+  expect_contains(r, "waterline length [m]:   6\n");
+  for (const char* step : {"again.gdf box.dat", "box.dat box.msh", "box.msh box.pnl", "box.pnl BOX.STL --out-format stl_ascii"}) {
+    r = hydra(std::string("mesh-convert ") + step, cwd);
+    EXPECT_EQ(r.exit_code, 0) << step << ": " << r.output;
+  }
+  std::ifstream ascii(cwd / "BOX.STL");
+  std::string first;
+  std::getline(ascii, first);
+  EXPECT_EQ(first, "solid hydra");
+  r = hydra("mesh-info BOX.STL", cwd);
+  expect_contains(r, "format:            stl\n");
+  expect_contains(r, "volume [m^3]:      1 ");
+  // The mesh checks run before writing; errors name the file and line.
+  r = hydra("mesh-convert " + quote(data + "/meshes/bad_above.gdf") + " x.stl", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "bad_above.gdf:9");
+  EXPECT_FALSE(fs::exists(cwd / "x.stl"));
+  r = hydra("mesh-convert box.stl box.obj", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "'.obj'; valid:");
+}
+
+// A closed STL box 2 x 1 x 1 centred on the waterline, clipped by the reader,
+// gives the hydrostatics of the generated barge 2 x 1 x 0.5 through the run.
+TEST(Cli, ClosedStlHullHasTheHydrostaticsOfTheGeneratedBox) {
+  const fs::path cwd = scratch_directory("hydra_cli_stl_run");
+  fs::remove_all(cwd);
+  fs::create_directories(cwd);
+  const double x[2] = {-1.0, 1.0}, y[2] = {-0.5, 0.5}, z[2] = {-0.5, 0.5};
+  auto p = [&](int i) { return fmt::format("{} {} {}", x[(i & 1) ^ ((i >> 1) & 1)], y[(i >> 1) & 1], z[i >> 2]); };
+  // Corners 0-3 anticlockwise at the bottom, 4-7 above them; faces outward.
+  const int faces[6][4] = {{0, 3, 2, 1}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}, {4, 5, 6, 7}};
+  std::string stl = "solid box\n";
+  for (const auto& f : faces)
+    for (const auto& t : {std::array<int, 3>{f[0], f[1], f[2]}, std::array<int, 3>{f[0], f[2], f[3]}})
+      stl += fmt::format("facet normal 0 0 0\nouter loop\nvertex {}\nvertex {}\nvertex {}\nendloop\nendfacet\n", p(t[0]),
+                         p(t[1]), p(t[2]));
+  std::ofstream(cwd / "box.stl") << stl + "endsolid box\n";
+  auto config = [](const std::string& mesh) {
+    return "bodies:\n  - name: b\n    mesh: " + mesh + "\n    fixed: true\n"
+           "frequencies: {omega: [1.0]}\nheadings: [0]\noutputs: {directory: out, formats: [csv]}\n";
+  };
+  std::ofstream(cwd / "stl.yaml") << config("{file: box.stl}");
+  std::ofstream(cwd / "barge.yaml") << config("{generator: barge, length: 2, beam: 1, draft: 0.5}");
+  auto hydrostatics = [&](const std::string& yaml) {
+    fs::remove_all(cwd / "out");
+    const auto r = hydra("run " + yaml, cwd);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::map<std::string, double> values;
+    std::ifstream csv(cwd / "out" / "hydrostatics.csv");
+    std::string line;
+    std::getline(csv, line);
+    while (std::getline(csv, line)) {
+      const auto a = line.find(','), b = line.rfind(',');
+      values[line.substr(a + 1, b - a - 1)] = std::stod(line.substr(b + 1));
+    }
+    return values;
+  };
+  const auto from_stl = hydrostatics("stl.yaml");
+  const auto generated = hydrostatics("barge.yaml");
+  ASSERT_FALSE(generated.empty());
+  EXPECT_NEAR(from_stl.at("volume"), 1.0, 1e-12);
+  for (const auto& [quantity, value] : generated) {
+    ASSERT_TRUE(from_stl.count(quantity)) << quantity;
+    EXPECT_NEAR(from_stl.at(quantity), value, 1e-9 * (1.0 + std::abs(value))) << quantity;
+  }
+}
