@@ -162,8 +162,7 @@ class AsciiParser {
     f.normal = triple(head, 2, "the facet normal");
     expect("outer");
     for (int k = 0; k < 3; ++k) f.v[k] = triple(expect("vertex"), 1, "a vertex");
-    const auto& end = expect("endloop");
-    (void)end;
+    expect("endloop");  // a loop of more than 3 vertices (not STL) fails here
     expect("endfacet");
     return f;
   }
