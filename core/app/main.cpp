@@ -75,6 +75,8 @@ int cmd_describe(const PluginRegistry& registry, const std::string& name) {
     fmt::print("mesh format: {} ({}){}{}\n", f.name, fmt::join(f.extensions, ", "), f.can_read ? ", read" : "",
                f.can_write ? ", write" : "");
   if (!d.result_formats.empty()) fmt::print("output formats: {}\n", fmt::join(d.result_formats, ", "));
+  if (d.needs_panel_fields)
+    fmt::print("panel fields: needed (the run keeps every panel's pressure per frequency for this writer)\n");
   if (!d.readable_result_formats.empty()) {
     fmt::print("readable result formats: {} (hydra compare), reader parameters:\n",
                fmt::join(d.readable_result_formats, ", "));

@@ -241,6 +241,29 @@ FrequencyResults frequency_results(const std::string& green, const FirstOrderSol
   return f;
 }
 
+// The panel pressures of PanelPressures: radiation per unit motion amplitude
+// (i omega times the pressure per unit velocity), diffraction with the
+// incident wave added.
+PanelPressures panel_pressures(const std::string& green, const FirstOrderSolution& solution) {
+  const Eigen::MatrixXcd per_problem = solution.panel_pressure();
+  const std::complex<double> i_omega(0.0, solution.omega());
+  const std::complex<double> incident_factor(0.0, -solution.omega() * solution.environment().rho);
+  PanelPressures p;
+  p.green = green;
+  p.omega = solution.omega();
+  p.radiation = i_omega * per_problem.leftCols(solution.radiation_count());
+  p.diffraction = per_problem.rightCols(static_cast<Eigen::Index>(solution.headings().size())) +
+                  incident_factor * solution.incident_potential();
+  return p;
+}
+
+// Whether a writer chosen in outputs.formats reads RunResults::panel_fields.
+bool writers_need_panel_fields(const RunConfig& config, const PluginRegistry& registry) {
+  for (const auto& format : config.outputs.formats)
+    if (registry.result_format(format).descriptor.needs_panel_fields) return true;
+  return false;
+}
+
 // Kochin function of the total disturbance at `directions` equally spaced
 // angles, for every heading (directions x headings).
 Eigen::MatrixXcd total_kochin(const FirstOrderSolution& solution, const Eigen::MatrixXcd& rao, int directions) {
@@ -298,6 +321,7 @@ struct Sweep {
   const std::vector<MassProperties>& masses;
   const std::vector<Hydrostatics>& statics;
   int kochin_directions;
+  bool panel_pressures;  // RunResults::panel_fields wanted by a writer
 };
 
 // One frequency's results, kept apart until the sweep ends so that the
@@ -306,12 +330,14 @@ struct FrequencyOutcome {
   FrequencyResults frequency;
   std::vector<DriftResult> drift;
   SolveTimings timings;
+  std::optional<PanelPressures> pressures;
 };
 
 FrequencyOutcome solve_frequency(const Sweep& s, double omega) {
   const FirstOrderSolution solution = s.solver.solve(omega, s.headings);
-  FrequencyOutcome out{frequency_results(s.green, solution, s.dynamics), {}, solution.timings()};
+  FrequencyOutcome out{frequency_results(s.green, solution, s.dynamics), {}, solution.timings(), std::nullopt};
   if (solution.limiting_frequency()) return out;
+  if (s.panel_pressures) out.pressures = panel_pressures(s.green, solution);
   if (s.kochin_directions > 0) out.frequency.kochin = total_kochin(solution, out.frequency.rao, s.kochin_directions);
   DriftInput input{solution, out.frequency.rao, s.masses, s.statics};
   for (const BodyDynamics& b : s.dynamics) input.external.push_back({b.external_stiffness, b.external_damping});
@@ -549,7 +575,7 @@ void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
                  solver.geometry().panel_count(), solver.rankine_assembly_seconds());
     log_symmetry(bodies, solver.symmetry());
     const Sweep sweep{choice.plugin, solver, headings, config.headings_deg, dynamics, drifts, masses, statics,
-                      config.outputs.kochin_directions};
+                      config.outputs.kochin_directions, writers_need_panel_fields(config, registry)};
     const FrequencySize size = frequency_size(solver, bodies, options.velocities);
     const int workers = sweep_workers(config, choice.plugin, threads, size);
     const ThreadCounts blas(threads, serial_blas_threads(threads, size.unknowns));
@@ -558,6 +584,7 @@ void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
     for (auto& o : outcomes) {
       results.frequencies.push_back(std::move(o.frequency));
       results.drift.insert(results.drift.end(), o.drift.begin(), o.drift.end());
+      if (o.pressures) results.panel_fields.frequencies.push_back(std::move(*o.pressures));
     }
   }
 }
@@ -614,6 +641,8 @@ RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry)
     check_depth(body, meshes.back(), config.environment);
     results.bodies.push_back(body_hydrostatics(body, meshes.back(), config.environment));
     if (meshes.size() == 1) results.length_scale = meshes.back().length_scale();
+    if (writers_need_panel_fields(config, registry))
+      results.panel_fields.bodies.push_back(BodyPanels{body.name, meshes.back().panels()});
   }
   if (!config.hydrostatics_only()) solve_frequencies(config, registry, greens, meshes, lids, results);
   log_green_comparison(results);

@@ -51,6 +51,44 @@ struct DriftResult {
   double value = 0.0;
 };
 
+// ---- Panel fields (for writers with PluginDescriptor::needs_panel_fields) ----
+// Kept apart from the rest: they grow as panels x problems x frequencies and
+// are filled only when a writer asks for them.
+
+// One body's hull panels as solved: the full mesh after symmetry reflection,
+// without the irregular-frequency lid; vertices, centroids, normals (into the
+// fluid) and areas as the solver used them.
+struct BodyPanels {
+  std::string body;
+  std::vector<Panel> panels;
+};
+
+// Complex pressure amplitudes at the panel centroids of every body (rows: the
+// panels of PanelFields::bodies one body after another), time dependence
+// e^{i omega t}, phase reference the incident elevation at x = y = 0.
+struct PanelPressures {
+  std::string green;
+  double omega = 0.0;  // rad/s, a regular frequency (none at omega = 0 or infinity)
+  // panels x 6B: radiation pressure per unit motion amplitude (m, or rad) of
+  // body dof j, p = -rho dPhi/dt = rho omega^2 phi_j with phi_j the potential
+  // per unit velocity (as WAMIT's .5p), so that -∫ p n_i dS = omega^2 A_ij - i omega B_ij.
+  Eigen::MatrixXcd radiation;
+  // panels x headings: total pressure of the incident and diffracted waves
+  // per unit wave amplitude (body held fixed), -∫ p n_i dS = the excitation force.
+  Eigen::MatrixXcd diffraction;
+};
+
+struct PanelFields {
+  std::vector<BodyPanels> bodies;
+  std::vector<PanelPressures> frequencies;  // in RunResults::frequencies order, limiting frequencies left out
+  // The first row of body b's panels in the pressure matrices.
+  Eigen::Index first_row(std::size_t body) const {
+    Eigen::Index row = 0;
+    for (std::size_t b = 0; b < body; ++b) row += static_cast<Eigen::Index>(bodies[b].panels.size());
+    return row;
+  }
+};
+
 struct RunResults {
   std::string name;
   Environment environment;
@@ -61,6 +99,7 @@ struct RunResults {
   std::vector<double> headings_deg;
   std::vector<FrequencyResults> frequencies;
   std::vector<DriftResult> drift;
+  PanelFields panel_fields;  // empty unless a writer needs it (above)
 };
 
 // For each Green function, body, dof and pair of drift methods, the largest

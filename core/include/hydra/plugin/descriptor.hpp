@@ -63,6 +63,10 @@ struct PluginDescriptor {
   std::vector<std::string> result_formats;  // config: outputs.formats (written; `params` go to the writer)
   std::vector<std::string> readable_result_formats;  // read back by IoPlugin::read_results (hydra compare)
   std::vector<ParamSpec> reader_params;               // parameters of read_results
+  // A result writer that reads RunResults::panel_fields (per-panel geometry
+  // and pressures, large): the pipeline fills them only when a writer chosen
+  // in outputs.formats says so.
+  bool needs_panel_fields = false;
   std::vector<GeneratorSpec> generators;
 };
 
