@@ -12,6 +12,7 @@
 
 #include "hydra/bem/solver.hpp"
 #include "hydra/config/config.hpp"
+#include "hydra/io/io_plugin.hpp"
 #include "hydra/pipeline.hpp"
 #include "xml_check.hpp"
 
@@ -179,6 +180,44 @@ TEST_F(VtkWriter, PressuresIntegrateToTheRunsForces) {
   const cd surge = f.excitation(0, 0), heave = f.excitation(2, 1);
   EXPECT_NEAR(std::abs(force("pressure_diffraction_beta_0", 0) - surge), 0.0, 1e-9 * std::abs(surge));
   EXPECT_NEAR(std::abs(force("pressure_diffraction_beta_90", 2) - heave), 0.0, 1e-9 * std::abs(heave));
+}
+
+// Two bodies by hand: each file has its own body's rows of the pressure
+// matrices, and the modes of both bodies (they all press on every panel).
+TEST(VtkTwoBodies, EachFileHasItsOwnPanelsAndEveryBodysModes) {
+  hydra::RunResults r;
+  r.name = "pair";
+  r.headings_deg = {22.5};
+  const auto square = [](double x) {
+    return hydra::make_panel({hydra::Vec3(x, 0, -1), hydra::Vec3(x + 1, 0, -1), hydra::Vec3(x + 1, 1, -1),
+                              hydra::Vec3(x, 1, -1)}, 4);
+  };
+  r.panel_fields.bodies = {{"a", {square(0)}}, {"b", {square(5), square(6)}}};
+  hydra::PanelPressures p;
+  p.green = "deep_water";
+  p.omega = 0.75;
+  p.radiation = Eigen::MatrixXcd::Zero(3, 12);
+  p.diffraction = Eigen::MatrixXcd::Zero(3, 1);
+  p.radiation(2, 8) = cd(0, -3);   // body b's second panel, b's heave
+  p.diffraction(1, 0) = cd(2, 0);  // body b's first panel
+  r.panel_fields.frequencies = {p};
+  hydra::PluginRegistry registry;
+  registry.add_search_path(HYDRA_PLUGIN_DIR);
+  registry.load_all();
+  const fs::path dir = fs::temp_directory_path() / "hydra_test_vtk_pair";
+  fs::create_directories(dir);
+  registry.create_as<hydra::IoPlugin>(registry.result_format("vtk"), hydra::ParamSet{})->write_results(r, dir, "vtk");
+  const XmlElement a = XmlParser(read_text(dir / "pair_a/000.vtp")).document();
+  const XmlElement b = XmlParser(read_text(dir / "pair_b/000.vtp")).document();
+  EXPECT_EQ(a.all("Piece").at(0)->attribute("NumberOfPolys"), "1");
+  EXPECT_EQ(b.all("Piece").at(0)->attribute("NumberOfPolys"), "2");
+  EXPECT_EQ(b.all("Piece").at(0)->attribute("NumberOfPoints"), "6");  // the shared edge once
+  EXPECT_EQ(array(b, "pressure_radiation_b_heave_abs"), (std::vector<double>{0.0, 3.0}));
+  EXPECT_EQ(array(b, "pressure_radiation_b_heave_phase_deg"), (std::vector<double>{0.0, -90.0}));
+  EXPECT_EQ(array(a, "pressure_radiation_b_heave_abs"), std::vector<double>{0.0});
+  EXPECT_EQ(array(b, "pressure_diffraction_beta_22.5_abs"), (std::vector<double>{2.0, 0.0}));
+  EXPECT_EQ(array(b, "Points").at(3 * 5), 7.0);  // x of b's last new vertex
+  fs::remove_all(dir);
 }
 
 TEST(VtkPipeline, PanelFieldsAreKeptOnlyWhenAWriterNeedsThem) {
