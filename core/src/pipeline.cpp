@@ -257,10 +257,15 @@ PanelPressures panel_pressures(const std::string& green, const FirstOrderSolutio
   return p;
 }
 
-// Whether a writer chosen in outputs.formats reads RunResults::panel_fields.
+// Whether a writer chosen in outputs.formats reads RunResults::panel_fields
+// (a default format whose plugin is missing fails when the outputs are written).
 bool writers_need_panel_fields(const RunConfig& config, const PluginRegistry& registry) {
-  for (const auto& format : config.outputs.formats)
-    if (registry.result_format(format).descriptor.needs_panel_fields) return true;
+  for (const auto& format : config.outputs.formats) {
+    try {
+      if (registry.result_format(format).descriptor.needs_panel_fields) return true;
+    } catch (const InputError&) {
+    }
+  }
   return false;
 }
 
