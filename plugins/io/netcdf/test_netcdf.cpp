@@ -13,6 +13,7 @@
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/plugin/registry.hpp"
+#include "scratch.hpp"
 
 namespace {
 
@@ -135,11 +136,9 @@ class NetcdfWriter : public ::testing::Test {
   void SetUp() override {
     std::srand(7);  // Eigen's Random: the same numbers every run
     results = two_bodies();
-    dir = fs::temp_directory_path() / "hydra_test_netcdf";
-    fs::create_directories(dir);
+    dir = scratch_directory("hydra_test_netcdf");  // this process's: ctest -j runs the tests at once
     writer()->write_results(results, dir, "netcdf");
   }
-  void TearDown() override { fs::remove_all(dir); }
   hydra::RunResults results;
   fs::path dir;
 };

@@ -14,6 +14,7 @@
 #include "hydra/config/config.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/pipeline.hpp"
+#include "scratch.hpp"
 #include "xml_check.hpp"
 
 namespace {
@@ -46,11 +47,9 @@ struct RunOutcome {
   hydra::RunResults results;
 };
 
-// Runs kConfig with `outputs` into a fresh directory.
+// Runs kConfig with `outputs` into this process's scratch directory `name`.
 std::unique_ptr<RunOutcome> run(const std::string& name, const std::string& outputs) {
-  const fs::path dir = fs::temp_directory_path() / ("hydra_test_vtk_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = scratch_directory("hydra_test_vtk_" + name);
   std::ofstream(dir / "run.yaml") << kConfig << "outputs: {directory: " << (dir / "out").string() << ", " << outputs
                                   << "}\n";
   auto r = std::make_unique<RunOutcome>();
@@ -75,18 +74,18 @@ std::vector<double> array(const XmlElement& root, const std::string& name) {
   return {};
 }
 
+// The run every VtkWriter test reads, made by the first that asks (made in
+// a test body, its failure fails that test: SetUpTestSuite's would skip them).
 class VtkWriter : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { run_all = run("all", "formats: [csv, wamit, netcdf, vtk]").release(); }
-  static void TearDownTestSuite() {
-    fs::remove_all(fs::temp_directory_path() / "hydra_test_vtk_all");
-    delete run_all;
+  void SetUp() override {
+    static RunOutcome* shared = run("all", "formats: [csv, wamit, netcdf, vtk]").release();  // lives for the process
+    run_all = shared;
   }
-  static fs::path out() { return run_all->config.outputs.directory; }
-  static XmlElement vtp(const std::string& file) { return XmlParser(read_text(out() / file)).document(); }
-  static RunOutcome* run_all;
+  fs::path out() const { return run_all->config.outputs.directory; }
+  XmlElement vtp(const std::string& file) const { return XmlParser(read_text(out() / file)).document(); }
+  RunOutcome* run_all = nullptr;
 };
-RunOutcome* VtkWriter::run_all = nullptr;
 
 TEST_F(VtkWriter, EveryFormatOfTheRunIsWritten) {
   EXPECT_TRUE(fs::exists(out() / "added_mass.csv"));
@@ -204,8 +203,7 @@ TEST(VtkTwoBodies, EachFileHasItsOwnPanelsAndEveryBodysModes) {
   hydra::PluginRegistry registry;
   registry.add_search_path(HYDRA_PLUGIN_DIR);
   registry.load_all();
-  const fs::path dir = fs::temp_directory_path() / "hydra_test_vtk_pair";
-  fs::create_directories(dir);
+  const fs::path dir = scratch_directory("hydra_test_vtk_pair");
   registry.create_as<hydra::IoPlugin>(registry.result_format("vtk"), hydra::ParamSet{})->write_results(r, dir, "vtk");
   const XmlElement a = XmlParser(read_text(dir / "pair_a/000.vtp")).document();
   const XmlElement b = XmlParser(read_text(dir / "pair_b/000.vtp")).document();
@@ -217,14 +215,12 @@ TEST(VtkTwoBodies, EachFileHasItsOwnPanelsAndEveryBodysModes) {
   EXPECT_EQ(array(a, "pressure_radiation_b_heave_abs"), std::vector<double>{0.0});
   EXPECT_EQ(array(b, "pressure_diffraction_beta_22.5_abs"), (std::vector<double>{2.0, 0.0}));
   EXPECT_EQ(array(b, "Points").at(3 * 5), 7.0);  // x of b's last new vertex
-  fs::remove_all(dir);
 }
 
 TEST(VtkPipeline, PanelFieldsAreKeptOnlyWhenAWriterNeedsThem) {
   const auto csv = run("csv", "formats: [csv]");
   EXPECT_TRUE(csv->results.panel_fields.bodies.empty());
   EXPECT_TRUE(csv->results.panel_fields.frequencies.empty());
-  fs::remove_all(fs::temp_directory_path() / "hydra_test_vtk_csv");
 }
 
 }  // namespace
