@@ -33,13 +33,16 @@ struct Axis {
 
 bool usable(double x, double y, bool log_x) { return std::isfinite(x) && std::isfinite(y) && (!log_x || x > 0.0); }
 
-// lo == hi (one point, or constant data): a range around it, so it is drawn
-// in the middle rather than dividing by zero.
+// lo == hi (one point, or constant data), or a range of round-off about a
+// value (|polar(1, x)| over x: 1 +- 1e-16): a range around it, so it is
+// drawn in the middle rather than dividing by zero, or stepping ticks of
+// 1e-13 over a value of 1e3 (which never reaches the end in doubles).
 void pad(double& lo, double& hi) {
-  if (hi > lo) return;
-  const double d = lo == 0.0 ? 1.0 : 0.1 * std::abs(lo);
-  lo -= d;
-  hi += d;
+  if (hi - lo > 1e-9 * std::max(std::abs(lo), std::abs(hi))) return;
+  const double mid = 0.5 * (lo + hi);
+  const double d = mid == 0.0 ? 1.0 : 0.1 * std::abs(mid);
+  lo = mid - d;
+  hi = mid + d;
 }
 
 Axis linear_axis(double lo, double hi) {

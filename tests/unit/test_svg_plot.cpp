@@ -182,7 +182,8 @@ TEST(SvgPlot, TicksAreNiceAndSpanTheData) {
   EXPECT_GE(y.back(), 1.5e6);
 
   for (const auto& [lo, hi] : std::vector<Point>{{0, 1}, {-3.7, 12.2}, {1e5, 3e6}, {0.0012, 0.0013}, {-2e-7, 5e-8},
-                                                 {5, 5}, {-2, -2}, {0, 0}, {0.1, 0.7}}) {
+                                                 {5, 5}, {-2, -2}, {0, 0}, {0.1, 0.7},
+                                                 {2000.0 - 4.5e-13, 2000.0}}) {  // round-off: padded like 5, 5
     SCOPED_TRACE(std::to_string(lo) + " " + std::to_string(hi));
     const auto t = nice_ticks(lo, hi);
     expect_nice(t);
@@ -190,7 +191,7 @@ TEST(SvgPlot, TicksAreNiceAndSpanTheData) {
     EXPECT_LE(t.size(), 12u);
     EXPECT_LE(t.front(), lo + 1e-9 * std::abs(t[1] - t[0]));
     EXPECT_GE(t.back(), hi - 1e-9 * std::abs(t[1] - t[0]));
-    if (lo == hi) {
+    if (hi - lo < 1e-9 * std::abs(hi)) {
       EXPECT_LT(t.front(), lo);  // padded: the value is not on the frame
     }
   }

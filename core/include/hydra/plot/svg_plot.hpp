@@ -37,7 +37,7 @@ void write_svg(const Plot& plot, const std::filesystem::path& file, int width = 
 
 // Ticks of a linear axis: multiples of a step 1, 2 or 5 x 10^n, about
 // `target` of them, the first <= lo and the last >= hi (so they span the
-// data). lo == hi is padded first.
+// data). lo == hi (or equal to round-off, 1e-9 relative) is padded first.
 std::vector<double> nice_ticks(double lo, double hi, int target = 5);
 
 // A tick value in the short format of every label: "%g" (0.5, 150000, 1e+06).
