@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -49,6 +50,14 @@ void print_params(const std::vector<ParamSpec>& params, const std::string& inden
     if (!p.choices.empty()) line += fmt::format(", one of {}", fmt::join(p.choices, "|"));
     fmt::print("{}): {}\n", line, p.doc);
   }
+}
+
+// The config as given, for the run's metadata (load_config has read it already).
+std::string read_text(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
 }
 
 int cmd_plugins(const PluginRegistry& registry) {
@@ -290,7 +299,11 @@ int main(int argc, char** argv) {
     for (const auto& p : plugin_paths) registry.add_search_path(p);
     if (*run) {
       const RunConfig config = load_config(config_file, registry, overrides);
-      run_pipeline(config, registry);
+      RunMetadata metadata;
+      metadata.config_file = config_file;
+      metadata.config_text = read_text(config_file);
+      metadata.overrides = overrides;
+      run_pipeline(config, registry, std::move(metadata));
       return 0;
     }
     if (*check) return cmd_check(registry, config_file, overrides);

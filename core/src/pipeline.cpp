@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 #include <exception>
 #include <fstream>
 #include <map>
@@ -28,6 +30,7 @@
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/mesh/checks.hpp"
+#include "hydra/version.hpp"
 
 namespace fs = std::filesystem;
 
@@ -547,6 +550,7 @@ void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
     const FirstOrderSolver solver(bodies, config.environment, greens[g], options);
     spdlog::info("{}: {} panels, frequency-independent influence in {:.2f} s", choice.plugin,
                  solver.geometry().panel_count(), solver.rankine_assembly_seconds());
+    results.metadata.rankine_assembly.emplace_back(choice.plugin, solver.rankine_assembly_seconds());
     log_symmetry(bodies, solver.symmetry());
     const Sweep sweep{choice.plugin, solver, headings, config.headings_deg, dynamics, drifts, masses, statics,
                       config.outputs.kochin_directions};
@@ -556,6 +560,8 @@ void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
     auto outcomes = workers > 1 ? sweep_concurrently(sweep, config.omegas, workers, progress)
                                 : sweep_serially(sweep, config.omegas, progress);
     for (auto& o : outcomes) {
+      results.metadata.timings.push_back({choice.plugin, o.frequency.omega, o.timings.assembly,
+                                          o.timings.factorization, o.timings.solve});
       results.frequencies.push_back(std::move(o.frequency));
       results.drift.insert(results.drift.end(), o.drift.begin(), o.drift.end());
     }
@@ -589,6 +595,41 @@ void log_green_comparison(const RunResults& results) {
                  100.0 * c->max_relative, results.bodies[c->body].name, dofs[c->dof]);
 }
 
+
+// ---- the run's metadata (RunMetadata) ------------------------------------------
+
+std::string local_time_iso8601(std::time_t t) {
+  std::tm tm{};
+  localtime_r(&t, &tm);
+  char text[40];
+  return std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%S%z", &tm) ? text : "";
+}
+
+std::string host_name() {
+  char name[256] = {};
+  return gethostname(name, sizeof name - 1) == 0 ? name : "";
+}
+
+// Each plugin the run uses, once per role, in the order the run uses them.
+std::vector<RunMetadata::PluginUse> plugins_used(const RunConfig& config, const PluginRegistry& registry) {
+  std::vector<RunMetadata::PluginUse> out;
+  auto add = [&](const std::string& role, const LoadedPlugin& p) {
+    const auto same = [&](const RunMetadata::PluginUse& u) { return u.role == role && u.name == p.descriptor.name; };
+    if (std::none_of(out.begin(), out.end(), same))
+      out.push_back({role, p.descriptor.name, to_string(p.descriptor.kind), p.descriptor.version});
+  };
+  for (const auto& body : config.bodies) {
+    add("mesh", registry.get(body.mesh.plugin, PluginKind::io));
+    if (body.lid && !body.lid_mesh.file.empty()) add("mesh", registry.get(body.lid_mesh.plugin, PluginKind::io));
+  }
+  if (!config.hydrostatics_only()) {
+    for (const auto& g : config.greens) add("green", registry.get(g.plugin, PluginKind::green));
+    for (const auto& d : config.drifts) add("drift", registry.get(d.plugin, PluginKind::drift));
+  }
+  for (const auto& format : config.outputs.formats) add("output", registry.result_format(format));
+  return out;
+}
+
 }  // namespace
 
 int concurrent_frequencies(ConcurrentFrequencies mode, int threads, std::size_t frequencies, int unknowns,
@@ -600,8 +641,17 @@ int concurrent_frequencies(ConcurrentFrequencies mode, int threads, std::size_t 
   return std::max(1, static_cast<int>(workers));
 }
 
-RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry) {
+RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry, RunMetadata metadata) {
+  const auto start = std::chrono::steady_clock::now();
   RunResults results;
+  results.metadata = std::move(metadata);
+  RunMetadata& m = results.metadata;
+  if (m.config_file.empty()) m.config_file = config.file.string();
+  m.hydra_version = kVersion;
+  m.started = local_time_iso8601(std::time(nullptr));
+  m.host = host_name();
+  m.threads = run_threads(config.parallel);
+  m.plugins = plugins_used(config, registry);
   results.name = config.name;
   results.environment = config.environment;
   const auto greens = config.hydrostatics_only() ? std::vector<std::shared_ptr<GreenFunction>>{}
@@ -614,10 +664,12 @@ RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry)
     check_depth(body, meshes.back(), config.environment);
     results.bodies.push_back(body_hydrostatics(body, meshes.back(), config.environment));
     if (meshes.size() == 1) results.length_scale = meshes.back().length_scale();
+    m.panels.push_back({body.name, static_cast<int>(meshes.back().size()), static_cast<int>(lids.back().size())});
   }
   if (!config.hydrostatics_only()) solve_frequencies(config, registry, greens, meshes, lids, results);
   log_green_comparison(results);
   log_drift_comparison(results);
+  m.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_outputs(results, config, registry);
   return results;
 }

@@ -32,6 +32,8 @@ int concurrent_frequencies(ConcurrentFrequencies mode, int threads, std::size_t 
                            double bytes_per_frequency, double available_bytes);
 
 // Runs `config` and writes every output format into config.outputs.directory.
-RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry);
+// `metadata` brings what only the caller knows (the config text as given and
+// the --set overrides); the rest of RunResults::metadata is filled here.
+RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry, RunMetadata metadata = {});
 
 }  // namespace hydra

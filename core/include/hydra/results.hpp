@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -51,6 +52,37 @@ struct DriftResult {
   double value = 0.0;
 };
 
+// How a run was made, for reports (the html writer) and provenance: filled by
+// run_pipeline (and the app: the config as given). Writers of data tables may
+// ignore it. Times in seconds of wall time.
+struct RunMetadata {
+  std::string config_file;             // as given on the command line
+  std::string config_text;             // the YAML as read, before overrides
+  std::vector<std::string> overrides;  // hydra run --set KEY=VALUE, in order
+  std::string hydra_version;
+  std::string started;                 // local time, ISO 8601 ("2025-01-31T14:05:00+0100")
+  std::string host;
+  int threads = 0;                     // the run's threads (parallel.threads, else OpenMP's default)
+  struct PluginUse {
+    std::string role;  // "mesh", "green", "drift", "output"
+    std::string name, kind, version;
+  };
+  std::vector<PluginUse> plugins;  // each plugin once per role
+  struct BodyPanels {
+    std::string body;
+    int hull = 0, lid = 0;  // panels of the full (reflected) body
+  };
+  std::vector<BodyPanels> panels;
+  struct FrequencyTiming {
+    std::string green;
+    double omega = 0.0;
+    double assembly = 0.0, factorization = 0.0, solve = 0.0;  // SolveTimings
+  };
+  std::vector<FrequencyTiming> timings;  // in the order of RunResults::frequencies
+  std::vector<std::pair<std::string, double>> rankine_assembly;  // per Green function: frequency-independent part
+  double wall_seconds = 0.0;  // from the start to the results, before the writers
+};
+
 struct RunResults {
   std::string name;
   Environment environment;
@@ -61,6 +93,7 @@ struct RunResults {
   std::vector<double> headings_deg;
   std::vector<FrequencyResults> frequencies;
   std::vector<DriftResult> drift;
+  RunMetadata metadata;
 };
 
 // For each Green function, body, dof and pair of drift methods, the largest
