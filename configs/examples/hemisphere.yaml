@@ -21,4 +21,5 @@ green: deep_water
 # (4% far vs middle), the largest differences at the pitch resonance near
 # 3.4 rad/s; heave, roll, pitch within 1% (docs/drift.md).
 drift: [near_field, far_field, middle_field]
-outputs: {directory: out/hemisphere, formats: [csv, json]}
+# report.html: the run at a glance, to open in a browser (docs/results.md).
+outputs: {directory: out/hemisphere, formats: [csv, json, html]}

@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <numbers>
+#include <regex>
 #include <sstream>
 #include <tuple>
 #include <vector>
@@ -66,12 +67,63 @@ TEST(Cli, DescribePrintsParametersWithUnitsAndDefaults) {
   expect_contains(r, "did you mean 'primitives'");
 }
 
+// report.html of the hemisphere example (plugins/io/html; its plots are
+// tested there): the run's metadata as run_pipeline and the app filled it.
+// (The version as `hydra --version` prints it: this file's hydra() hides the namespace.)
+std::string hydra_version() {
+  std::string v = hydra("--version").output;
+  while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
+  return v.substr(v.find(' ') + 1);
+}
+
+void expect_report_metadata(const fs::path& file, const std::string& config, const std::string& panels) {
+  std::ifstream in(file);
+  ASSERT_TRUE(in) << "no " << file;
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string html = text.str();
+  const XmlElement page = parse_xml(html.substr(html.find('\n') + 1));  // after <!DOCTYPE html>
+  std::vector<std::vector<std::string>> rows;  // of every table
+  for (const auto* tr : page.all("tr")) {
+    rows.emplace_back();
+    for (const auto& td : tr->children) rows.back().push_back(td.text);
+  }
+  const auto row = [&](const std::vector<std::string>& first) {  // the row starting with `first`
+    for (const auto& r : rows)
+      if (r.size() >= first.size() && std::equal(first.begin(), first.end(), r.begin())) return r;
+    ADD_FAILURE() << "no row " << fmt::format("{}", fmt::join(first, " | "));
+    return std::vector<std::string>(first.size() + 1);
+  };
+  EXPECT_EQ(row({"config file"}).at(1), config);
+  EXPECT_EQ(row({"hydra version"}).at(1), hydra_version());
+  EXPECT_EQ(row({"hemi"}), (std::vector<std::string>{"hemi", panels, "0"}));  // hull and lid panels
+  EXPECT_EQ(row({"deep_water", "40"}).size(), 6u);                           // 40 frequencies timed
+  EXPECT_GT(std::stod(row({"wall time [s]"}).at(1)), 0.0);
+  EXPECT_EQ(row({"started"}).at(1).size(), 24u);  // 2025-01-31T14:05:00+0100
+  // Every plugin the run used, by role, with its kind and a version.
+  for (const auto& [role, name, kind] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"mesh", "primitives", "io"}, {"green", "deep_water", "green"}, {"drift", "near_field", "drift"},
+           {"drift", "far_field", "drift"}, {"drift", "middle_field", "drift"}, {"output", "csv", "io"},
+           {"output", "json", "io"}, {"output", "html", "io"}})
+    EXPECT_FALSE(row({role, name, kind}).at(3).empty()) << name;
+  const auto pre = page.all("pre");
+  ASSERT_FALSE(pre.empty());
+  EXPECT_NE(pre[0]->text.find("radii_of_gyration: [0.5093, 0.5093, 0.6325]"), std::string::npos);  // as in the file
+  EXPECT_NE(html.find("override (--set): headings=[0, 90]"), std::string::npos);
+  EXPECT_EQ(page.all("h2").size(), 6u);  // run, hydrostatics, radiation, excitation, rao, drift
+}
+
 TEST(Cli, RunTheHemisphereExampleWritesHydrostatics) {
   const fs::path cwd = scratch_directory("hydra_cli_run");
   fs::remove_all(cwd);
   fs::create_directories(cwd);
-  const auto r = hydra("run " + quote(examples + "/hemisphere.yaml"), cwd);
+  // The override sets what the file has: it shows in the report's metadata, the results unchanged.
+  const auto r = hydra("run " + quote(examples + "/hemisphere.yaml") + " --set 'headings=[0, 90]'", cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // The panels the run logs (the generator's nearest to the 1024 asked for).
+  std::smatch panels;
+  ASSERT_TRUE(std::regex_search(r.output, panels, std::regex("body 'hemi': ([0-9]+) panels"))) << r.output;
+  expect_report_metadata(cwd / "out/hemisphere/report.html", examples + "/hemisphere.yaml", panels[1]);
   std::ifstream csv(cwd / "out/hemisphere/hydrostatics.csv");
   ASSERT_TRUE(csv) << "no hydrostatics.csv";
   std::string line;
@@ -83,6 +135,11 @@ TEST(Cli, RunTheHemisphereExampleWritesHydrostatics) {
   // The gate: within 0.5% of 2/3 pi a^3 on the example's 1024 panels.
   EXPECT_NEAR(volume, 2.0 / 3.0 * std::numbers::pi, 0.005 * 2.0 / 3.0 * std::numbers::pi);
   EXPECT_TRUE(fs::exists(cwd / "out/hemisphere/hydrostatics.json"));
+  std::stringstream metadata;
+  metadata << std::ifstream(cwd / "out/hemisphere/metadata.json").rdbuf();
+  EXPECT_NE(metadata.str().find(fmt::format("\"hydra_version\": \"{}\"", hydra_version())), std::string::npos)
+      << metadata.str().substr(0, 400);
+  EXPECT_NE(metadata.str().find("\"hull\": " + panels[1].str()), std::string::npos);
   const std::vector<std::pair<std::string, std::string>> headers = {
       {"added_mass.csv", "green,omega,body_i,dof_i,body_j,dof_j,value"},
       {"damping.csv", "green,omega,body_i,dof_i,body_j,dof_j,value"},

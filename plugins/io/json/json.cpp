@@ -1,5 +1,7 @@
 // Result writer: one JSON file per tidy table, an array of row objects
-// ({"body": "hemi", "quantity": "volume", "value": 2.0943}), SI units.
+// ({"body": "hemi", "quantity": "volume", "value": 2.0943}), SI units; and
+// metadata.json, the run's RunMetadata as one object.
+#include <cmath>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
@@ -20,17 +22,35 @@ nlohmann::json to_json(const hydra::Table& table) {
   return rows;
 }
 
+// RunMetadata as one object, its fields by name (times in seconds).
+nlohmann::json to_json(const hydra::RunMetadata& m) {
+  nlohmann::json plugins = nlohmann::json::array(), panels = nlohmann::json::array(),
+                 timings = nlohmann::json::array(), rankine = nlohmann::json::object();
+  for (const auto& p : m.plugins) plugins.push_back({{"role", p.role}, {"name", p.name}, {"kind", p.kind}, {"version", p.version}});
+  for (const auto& b : m.panels) panels.push_back({{"body", b.body}, {"hull", b.hull}, {"lid", b.lid}});
+  for (const auto& t : m.timings)  // omega infinity as a string: JSON has no infinity
+    timings.push_back({{"green", t.green}, {"omega", std::isfinite(t.omega) ? nlohmann::json(t.omega) : "inf"},
+                       {"assembly", t.assembly}, {"factorization", t.factorization}, {"solve", t.solve}});
+  for (const auto& [green, seconds] : m.rankine_assembly) rankine[green] = seconds;
+  return {{"config_file", m.config_file}, {"config_text", m.config_text}, {"overrides", m.overrides},
+          {"hydra_version", m.hydra_version}, {"started", m.started}, {"host", m.host}, {"threads", m.threads},
+          {"plugins", plugins}, {"panels", panels}, {"timings", timings}, {"rankine_assembly", rankine},
+          {"wall_seconds", m.wall_seconds}};
+}
+
+void write_json(const nlohmann::json& value, const std::filesystem::path& file) {
+  std::ofstream out(file);
+  if (!out) throw hydra::Error(file.string() + ": cannot open for writing");
+  out << value.dump(1) << '\n';
+  if (!out) throw hydra::Error(file.string() + ": write failed (disk full?)");
+}
+
 class JsonWriter final : public hydra::IoPlugin {
  public:
   void write_results(const hydra::RunResults& results, const std::filesystem::path& directory,
                      const std::string&) const override {
-    for (const auto& table : hydra::tidy_tables(results)) {
-      const auto file = directory / (table.name + ".json");
-      std::ofstream out(file);
-      if (!out) throw hydra::Error(file.string() + ": cannot open for writing");
-      out << to_json(table).dump(1) << '\n';
-      if (!out) throw hydra::Error(file.string() + ": write failed (disk full?)");
-    }
+    for (const auto& table : hydra::tidy_tables(results)) write_json(to_json(table), directory / (table.name + ".json"));
+    write_json(to_json(results.metadata), directory / "metadata.json");
   }
 };
 
@@ -39,7 +59,7 @@ hydra::PluginDescriptor describe() {
   d.name = "json";
   d.kind = hydra::PluginKind::io;
   d.version = "1.0.0";
-  d.summary = "JSON result files: each tidy table as an array of row objects, SI units";
+  d.summary = "JSON result files: each tidy table as an array of row objects, SI units; metadata.json";
   d.result_formats = {"json"};
   return d;
 }
