@@ -13,6 +13,7 @@ inline constexpr int kAbiVersion = 6;  // 2: GreenFunction::supports_frequency; 
                                        // 4: IoPlugin::read_results, RunResults::length_scale,
                                        //    PluginDescriptor::readable_result_formats/reader_params;
                                        // 5: DriftInput::external
-                                       // 6: RunResults::panel_fields, PluginDescriptor::needs_panel_fields
+                                       // 6: RunResults::panel_fields, PluginDescriptor::needs_panel_fields,
+                                       //    RunResults::metadata (RunMetadata)
 
 }  // namespace hydra
