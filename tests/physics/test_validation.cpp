@@ -157,14 +157,15 @@ TEST(Validation, Oc4SemiAgainstHams) {
 // (the same GDF and lid panels; measured over 12 frequencies: 1.2%), mean
 // drift against the pressure integration of WAMIT 6.1S's second-order run
 // (higher order, same hull) with its mass, damping and moorings: surge and
-// heave within the target (5.2% and 1.8% over 0.25 to 2.5 rad/s); the pitch
-// moment misses it (docs/validation.md) and is compared, not bounded.
+// heave within the target (5.2% and 2.3% over 0.25 to 2.5 rad/s). The pitch
+// moment misses it (docs/validation.md: 15.9% over the sweep, 5.8% at 0.45
+// rad/s, where it was 24% before near_field's term VI, the rotation of the
+// external forces): bounded by the measured 5.8%.
 TEST(Validation, Iea15SemiAgainstWamit) {
   if (!have_refdata()) GTEST_SKIP() << "../shared/refdata not found";
   const std::string s = "iea15_umaine_semi/IEA-15-240-RWT-UMaineSemi";
   const auto rows = validate("iea15_umaine_semi_drift", {"frequencies.omega=[0.45, 1.0]", "drift=[near_field]"},
                              {s + ".1", s + ".3", s + "_2ndOrder.out.wamit"}, "--depth 200");
-  const double unbounded = std::numeric_limits<double>::infinity();
   expect_within(rows, {{"added_mass", 0.02}, {"damping", 0.02}, {"excitation", 0.02}, {"drift_near_field", 0.05}},
-                {"added_mass", "damping", "excitation", "drift_near_field"}, {{"drift_near_field", 5, 0, unbounded}});
+                {"added_mass", "damping", "excitation", "drift_near_field"}, {{"drift_near_field", 5, 0, 0.06}});
 }
