@@ -1,5 +1,5 @@
 // The vtk result writer in a real run of a generated hemisphere, written with
-// csv, wamit and netcdf in the same run: the .vtp files parsed back (XML),
+// csv, wamit, netcdf and html in the same run: the .vtp files parsed back (XML),
 // their panels against the mesh, their pressures against an independent
 // solve of the same body and integrated into the run's forces.
 #include <cmath>
@@ -79,7 +79,7 @@ std::vector<double> array(const XmlElement& root, const std::string& name) {
 class VtkWriter : public ::testing::Test {
  protected:
   void SetUp() override {
-    static RunOutcome* shared = run("all", "formats: [csv, wamit, netcdf, vtk]").release();  // lives for the process
+    static RunOutcome* shared = run("all", "formats: [csv, wamit, netcdf, vtk, html]").release();  // lives for the process
     run_all = shared;
   }
   fs::path out() const { return run_all->config.outputs.directory; }
@@ -93,6 +93,7 @@ TEST_F(VtkWriter, EveryFormatOfTheRunIsWritten) {
   EXPECT_EQ(read_text(out() / "hemisphere.nc").substr(0, 4), "\x89HDF");  // NetCDF-4 is HDF5
   EXPECT_TRUE(fs::exists(out() / "hemisphere_hemi.vtp"));
   EXPECT_TRUE(fs::exists(out() / "hemisphere_hemi/001.vtp"));
+  EXPECT_NE(read_text(out() / "report.html").find("<svg"), std::string::npos);  // every writer in one run
   EXPECT_FALSE(fs::exists(out() / "hemisphere_hemi/002.vtp"));  // omega = 0 and infinity have no pressures
 }
 
