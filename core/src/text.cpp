@@ -106,4 +106,14 @@ std::string read_file(const fs::path& file, const std::string& what) {
   return content.str();
 }
 
+void write_file(const fs::path& file, const std::string& content, const std::string& what) {
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  if (!out)
+    throw InputError(SourceLocation{file.string()},
+                     "cannot be opened for writing; check that its directory exists and is writable");
+  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.close();
+  if (!out) throw Error(file.string() + ": writing the " + what + " failed (disk full?)");
+}
+
 }  // namespace hydra::text

@@ -340,13 +340,7 @@ void write_gdf(const Mesh& mesh, const fs::path& file, double ulen, double gravi
   check_writable(mesh, where, ulen, gravity);
   if (header.empty()) header = "HydRA mesh: " + (mesh.source().empty() ? std::string("(unnamed)") : mesh.source());
   const std::string text = gdf_text(mesh, ulen, gravity, header);
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);  // '\n' line ends on every platform
-  if (!out)
-    throw InputError(SourceLocation{where},
-                     "cannot be opened for writing; check that its directory exists and is writable");
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.close();
-  if (!out) throw Error(where + ": writing the GDF failed (disk full?)");
+  text::write_file(file, text, "GDF");
 }
 
 PluginDescriptor describe() {

@@ -242,11 +242,7 @@ class GmshPlugin final : public IoPlugin {
     if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
     // .msh has no symmetry flags: a half mesh is written whole.
     const std::string content = msh_text(mesh.reflected());
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(SourceLocation{file.string()}, "cannot be opened for writing; check its directory");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) throw Error(file.string() + ": writing the mesh failed (disk full?)");
+    text::write_file(file, content, "mesh");
   }
 };
 

@@ -220,11 +220,7 @@ class HamsPlugin final : public IoPlugin {
     require_pnl(format, file);
     if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
     const std::string content = pnl_text(mesh);
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(SourceLocation{file.string()}, "cannot be opened for writing; check its directory");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) throw Error(file.string() + ": writing the mesh failed (disk full?)");
+    text::write_file(file, content, "mesh");
   }
 };
 

@@ -198,11 +198,7 @@ class NemohPlugin final : public IoPlugin {
     const bool whole = mesh.stored_symmetry().x_plane;
     if (whole) log::info(fmt::format("{}: NEMOH has no x = 0 symmetry flag; the full mesh is written", file.string()));
     const std::string content = dat_text(whole ? mesh.reflected() : mesh);
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(SourceLocation{file.string()}, "cannot be opened for writing; check its directory");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) throw Error(file.string() + ": writing the mesh failed (disk full?)");
+    text::write_file(file, content, "mesh");
   }
 };
 

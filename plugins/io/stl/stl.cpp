@@ -434,11 +434,7 @@ class StlPlugin final : public IoPlugin {
     if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
     const auto tris = triangles_of(mesh.reflected());
     const std::string content = format == kAscii ? ascii_text(tris) : binary_bytes(tris, mesh.source());
-    std::ofstream out(file, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(SourceLocation{file.string()}, "cannot be opened for writing; check its directory");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.close();
-    if (!out) throw Error(file.string() + ": writing the mesh failed (disk full?)");
+    text::write_file(file, content, "mesh");
   }
 
  private:

@@ -35,4 +35,9 @@ inline bool is_number(const Token& t) { return parse_real(t.text).has_value(); }
 // directory or unreadable. `what` names the file's role ("mesh file").
 std::string read_file(const std::filesystem::path& file, const std::string& what);
 
+// Writes `content` byte for byte ('\n' line ends on every platform):
+// hydra::InputError naming the file if it cannot be opened, hydra::Error if
+// writing fails. `what` names the content ("mesh").
+void write_file(const std::filesystem::path& file, const std::string& content, const std::string& what);
+
 }  // namespace hydra::text
