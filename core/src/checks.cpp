@@ -1,6 +1,8 @@
 #include "hydra/mesh/checks.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include <fmt/format.h>
 
@@ -26,16 +28,26 @@ double enclosed_volume(const Mesh& mesh) {
 
 }  // namespace
 
-std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& options) {
-  const std::string& source = mesh.source();
-  if (mesh.size() == 0) throw InputError(SourceLocation{source}, "the mesh has no panels");
+void check_coordinates(const Mesh& mesh, const MeshCheckOptions& options) {
   const auto& panels = mesh.panels();
   for (std::size_t i = 0; i < panels.size(); ++i)
     for (int k = 0; k < panels[i].vertex_count; ++k)
       if (!panels[i].vertices[k].allFinite())
         throw InputError(where(mesh, panels[i]),
                          panel_name(i) + " has a non-finite (NaN or infinite) vertex coordinate; fix the mesh file");
+      else if (panels[i].vertices[k].cwiseAbs().maxCoeff() > options.max_coordinate)
+        throw InputError(where(mesh, panels[i]),
+                         fmt::format("{} has a vertex coordinate of {:.6g} m, beyond {:.6g} m from the origin; "
+                                     "give the mesh in metres about the body (check its units and ULEN)",
+                                     panel_name(i), panels[i].vertices[k].cwiseAbs().maxCoeff(),
+                                     options.max_coordinate));
+}
 
+std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& options) {
+  const std::string& source = mesh.source();
+  if (mesh.size() == 0) throw InputError(SourceLocation{source}, "the mesh has no panels");
+  check_coordinates(mesh, options);
+  const auto& panels = mesh.panels();
   const double length = mesh.characteristic_length();
   const double tol = options.relative_tolerance * length;
   for (std::size_t i = 0; i < panels.size(); ++i) {
@@ -50,6 +62,31 @@ std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& op
                                      "give only the wetted surface, z <= 0",
                                      panel_name(i), panels[i].vertices[k].z()));
   }
+  // Two panels with the same centroid (a panel given twice, or two sides of
+  // one surface) make the boundary-integral system singular.
+  std::vector<std::size_t> order(panels.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return panels[a].centroid.x() < panels[b].centroid.x();
+  });
+  const double same = 1e-3 * options.relative_tolerance * length;  // far below any panel's size
+  std::size_t first = 0, second = 0;
+  bool duplicate = false;
+  for (std::size_t a = 0; a < order.size(); ++a)
+    for (std::size_t b = a + 1; b < order.size(); ++b) {
+      const Panel &pa = panels[order[a]], &pb = panels[order[b]];
+      if (pb.centroid.x() - pa.centroid.x() > same) break;
+      if ((pa.centroid - pb.centroid).norm() > same) continue;
+      const std::size_t i = std::min(order[a], order[b]), j = std::max(order[a], order[b]);
+      if (!duplicate || j < second) first = i, second = j, duplicate = true;
+    }
+  if (duplicate)
+    throw InputError(where(mesh, panels[second]),
+                     fmt::format("{} duplicates {} (line {}): both have their centroid at ({:.6g}, {:.6g}, {:.6g}); "
+                                 "remove one of them", panel_name(second), panel_name(first),
+                                 panels[first].source_line, panels[second].centroid.x(),
+                                 panels[second].centroid.y(), panels[second].centroid.z()));
+
   const double volume = enclosed_volume(mesh);
   if (volume < 0.0)
     throw InputError(SourceLocation{source},

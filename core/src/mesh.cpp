@@ -19,7 +19,10 @@ constexpr double kSameVertex = 1e-12;
 int collapse_repeated_vertex(std::array<Vec3, 4>& v) {
   double size = 0.0;
   for (int i = 0; i < 4; ++i) size = std::max(size, (v[i] - v[(i + 1) % 4]).norm());
-  const double tol = kSameVertex * std::max(size, 1.0);
+  // Capped at 1e6 m (MeshCheckOptions::max_coordinate): a vertex given far
+  // off by mistake (1e300) would otherwise make the panel's other vertices
+  // "repeated", and drop one of them before check_mesh could name it.
+  const double tol = kSameVertex * std::clamp(size, 1.0, 1e6);
   for (int i = 0; i < 4; ++i) {
     if ((v[i] - v[(i + 1) % 4]).norm() <= tol) {
       std::array<Vec3, 4> t;

@@ -93,6 +93,7 @@ Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh
   }
   if (mesh.source().empty())
     mesh.set_source(body.mesh.generator.empty() ? body.mesh.file.string() : "generator " + body.mesh.generator);
+  check_coordinates(mesh);  // before its size sets the tolerance of z = 0 below
   // Panels on z = 0 solved as hull panels would give wrong results without a
   // word: they are the lid if the body asks for one, an error otherwise.
   Mesh surface = split_free_surface_panels(mesh, 1e-6 * mesh.characteristic_length());

@@ -11,16 +11,22 @@ namespace hydra {
 struct MeshCheckOptions {
   double relative_tolerance = 1e-6;   // of the characteristic length, for z > 0 and zero area
   double planarity_warning = 1e-3;    // relative non-planarity that earns a warning
+  double max_coordinate = 1e6;        // [m]: farther vertices are a unit mistake, not a body
 };
 
 // Checks, in order, and throws hydra::InputError naming `mesh.source()` and the
 // panel's input line for the first failure:
 //   - an empty mesh,
-//   - a non-finite vertex coordinate,
+//   - a non-finite vertex coordinate, or one beyond max_coordinate,
 //   - a zero-area panel,
 //   - a panel above z = 0 beyond the tolerance,
+//   - two panels with the same centroid (a duplicate panel),
 //   - normals pointing into the body (negative enclosed volume).
 // Returns warnings (non-planar panels) for the caller to log.
 std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& options = {});
+
+// The coordinate checks of check_mesh alone (finite, within max_coordinate),
+// for callers that use the mesh's size before check_mesh runs.
+void check_coordinates(const Mesh& mesh, const MeshCheckOptions& options = {});
 
 }  // namespace hydra
