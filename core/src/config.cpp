@@ -168,7 +168,11 @@ class Node {
 
   void check_range(double v, double min, double max) const {
     if (v < min || v > max) {
-      std::string range = std::isfinite(min) && std::isfinite(max) ? fmt::format("in [{}, {}]", min, max)
+      // A minimum of the smallest positive double stands for "> 0".
+      const bool positive = min == std::numeric_limits<double>::min();
+      std::string range = positive && std::isfinite(max)          ? fmt::format("in (0, {}]", max)
+                          : positive                              ? std::string("> 0")
+                          : std::isfinite(min) && std::isfinite(max) ? fmt::format("in [{}, {}]", min, max)
                           : std::isfinite(min)                     ? fmt::format(">= {}", min)
                                                                    : fmt::format("<= {}", max);
       fail(fmt::format("{} is out of range: expected a value {}", v, range));
@@ -194,7 +198,8 @@ void check_exclusive_min(const Node& n, const ParamSpec& spec, double v) {
 }
 
 ParamValue param_value(const Node& n, const ParamSpec& spec) {
-  const double lo = spec.min.value_or(-kInf), hi = spec.max.value_or(kInf);
+  // An exclusive minimum is checked by check_exclusive_min, whose message says "> min".
+  const double lo = spec.min_exclusive ? -kInf : spec.min.value_or(-kInf), hi = spec.max.value_or(kInf);
   switch (spec.type) {
     case ParamType::real: {
       const double v = n.real(lo, hi);
@@ -363,8 +368,11 @@ MassProperties mass_properties(const Node& n) {
     mp.inertia = inertia->matrix<3>();
     if (!mp.inertia.isApprox(mp.inertia.transpose(), 1e-12))
       inertia->fail("the inertia matrix must be symmetric");
-    if (mp.inertia.selfadjointView<Eigen::Lower>().eigenvalues().minCoeff() < 0.0)
-      inertia->fail("the inertia matrix must be positive semi-definite");
+    const double smallest = mp.inertia.selfadjointView<Eigen::Lower>().eigenvalues().minCoeff();
+    if (smallest < 0.0)
+      inertia->fail(fmt::format("the inertia matrix must be positive semi-definite, its smallest principal moment "
+                                "is {:.6g} kg m^2; give the inertia about the CoG (kg m^2, I_xx, I_yy, I_zz > 0 "
+                                "on the diagonal) or 'radii_of_gyration'", smallest));
   } else {
     n.fail("missing 'radii_of_gyration' [kxx, kyy, kzz] or 'inertia' [[...],[...],[...]] (about the CoG)");
   }
