@@ -50,6 +50,7 @@ class GdfReader {
 
   GdfFile read() {
     GdfFile gdf;
+    check_text();
     read_header(gdf);
     const long long npan = read_npan();
     std::vector<std::array<Vec3, 4>> quads;
@@ -74,6 +75,19 @@ class GdfReader {
   }
 
   int line_count() const { return static_cast<int>(lines_.size()); }
+
+  // A binary file (or another format's) would otherwise be quoted back byte
+  // by byte in the first message about it. Tabs and form feeds are text.
+  void check_text() const {
+    for (std::size_t l = 0; l < lines_.size(); ++l)
+      for (std::size_t c = 0; c < lines_[l].size(); ++c) {
+        const unsigned char b = static_cast<unsigned char>(lines_[l][c]);
+        if ((b < 0x20 && b != '\t' && b != '\f' && b != '\v' && b != '\r') || b == 0x7f)
+          fail(l + 1, static_cast<int>(c + 1),
+               fmt::format("byte 0x{:02x} is not text: a GDF is a text file (is this a binary file, or a mesh "
+                           "of another format?); {}", b, kLayoutHint));
+      }
+  }
 
   // --- lines 1-3 ---------------------------------------------------------
 
