@@ -102,10 +102,9 @@ int cmd_describe(const PluginRegistry& registry, const std::string& name) {
 
 int cmd_check(PluginRegistry& registry, const fs::path& file, const std::vector<std::string>& overrides) {
   const RunConfig config = load_config(file, registry, overrides);
-  for (const auto& body : config.bodies) {
-    const Mesh mesh = load_body_mesh(body, registry);
-    fmt::print("body '{}': {} panels from {}\n", body.name, mesh.size(), mesh.source());
-  }
+  const std::vector<Mesh> meshes = check_run(config, registry);
+  for (std::size_t i = 0; i < meshes.size(); ++i)
+    fmt::print("body '{}': {} panels from {}\n", config.bodies[i].name, meshes[i].size(), meshes[i].source());
   fmt::print("{}: valid ({} bodies, {} frequencies, {} headings)\n", file.string(), config.bodies.size(),
              config.omegas.size(), config.headings_deg.size());
   return 0;

@@ -196,10 +196,14 @@ void check_depth(const BodyConfig& body, const Mesh& mesh, const Environment& en
   if (env.deep()) return;
   for (const auto& p : mesh.panels())
     for (int k = 0; k < p.vertex_count; ++k)
-      if (p.vertices[k].z() < -env.depth * (1.0 + 1e-9))
-        throw InputError(SourceLocation{mesh.source(), p.source_line},
-                         fmt::format("body '{}' reaches z = {:.6g} m, below the sea bed at z = -{} m; "
-                                     "increase environment.depth or fix the mesh", body.name, p.vertices[k].z(), env.depth));
+      if (p.vertices[k].z() < -env.depth * (1.0 + 1e-9)) {
+        // A generated panel has no line: the config's mesh entry is the place.
+        const bool generated = p.source_line == 0 && !body.mesh.generator.empty();
+        throw InputError(generated ? body.mesh.where : SourceLocation{mesh.source(), p.source_line},
+                         fmt::format("{}body '{}' reaches z = {:.6g} m, below the sea bed at z = -{} m; "
+                                     "increase environment.depth or fix the mesh",
+                                     generated ? mesh.source() + ": " : "", body.name, p.vertices[k].z(), env.depth));
+      }
 }
 
 BodyResults body_hydrostatics(const BodyConfig& body, const Mesh& mesh, const Environment& env) {
@@ -672,6 +676,18 @@ int concurrent_frequencies(ConcurrentFrequencies mode, int threads, std::size_t 
   const double fit = std::floor(kConcurrentMemoryFraction * available_bytes / std::max(bytes_per_frequency, 1.0));
   const double workers = std::min({static_cast<double>(threads), static_cast<double>(frequencies), fit});
   return std::max(1, static_cast<int>(workers));
+}
+
+std::vector<Mesh> check_run(const RunConfig& config, const PluginRegistry& registry) {
+  if (!config.hydrostatics_only()) checked_greens(config, registry);
+  std::vector<Mesh> meshes;
+  for (const auto& body : config.bodies) {
+    Mesh file_lid;
+    meshes.push_back(load_body_mesh(body, registry, &file_lid));
+    load_lid(body, meshes.back(), std::move(file_lid), registry);
+    check_depth(body, meshes.back(), config.environment);
+  }
+  return meshes;
 }
 
 RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry, RunMetadata metadata) {

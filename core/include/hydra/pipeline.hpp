@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "hydra/config/config.hpp"
 #include "hydra/mesh/mesh.hpp"
@@ -17,6 +18,11 @@ namespace hydra {
 // split off: into `*file_lid` (reflected like the hull) if the body has
 // `lid: true` without a lid file, an InputError naming their line otherwise.
 Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid = nullptr);
+
+// What run_pipeline checks before any work, without solving (`hydra check`):
+// the Green functions against the depth and frequencies, each body's mesh and
+// lid, the sea bed. InputError on the first failure; returns the meshes.
+std::vector<Mesh> check_run(const RunConfig& config, const PluginRegistry& registry);
 
 // How many frequencies a sweep solves at once, each on one thread (1: one at
 // a time on all `threads`), for `mode` (config `parallel.frequencies`):
