@@ -38,6 +38,13 @@ target_compile_definitions(test_cli PRIVATE ${hydra_test_definitions})
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_cli hydra ${hydra_plugins} hydra_test_plugins)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
+# docs/errors.md: every bad input exits with code 2 and one line naming its file.
+add_executable(test_bad_input cli/test_bad_input.cpp)
+target_link_libraries(test_bad_input PRIVATE GTest::gtest_main)
+target_compile_definitions(test_bad_input PRIVATE ${hydra_test_definitions})
+target_include_directories(test_bad_input PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(test_bad_input hydra ${hydra_plugins} hydra_test_plugins)
+gtest_discover_tests(test_bad_input DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
 if(HYDRA_BUILD_PHYSICS_TESTS)  # not run under the sanitizers: not built there either
   add_subdirectory(physics)
 endif()

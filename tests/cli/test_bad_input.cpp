@@ -1,0 +1,202 @@
+// Bad input, one row per case of docs/errors.md: every one exits with code 2
+// and prints one line, "hydra: error: FILE[:LINE[:COLUMN]]: what is wrong;
+// what to do" (warnings before it are allowed), never a crash or a hang.
+// `hydra check` validates the config and reads and checks the meshes
+// without solving, so the whole table runs in a few seconds.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include "cli_support.hpp"
+#include "scratch.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The open box of tests/data/meshes/box.gdf (2 x 1 x 0.5 m, 5 panels), its
+// panels from line 5 on, every vertex shifted by dz in z.
+std::string box_gdf(const std::string& title = "open box", double dz = 0.0, int extra_copies_of_last = 0) {
+  const double v[5][4][3] = {
+      {{-1, -0.5, -0.5}, {-1, 0.5, -0.5}, {1, 0.5, -0.5}, {1, -0.5, -0.5}},
+      {{1, -0.5, -0.5}, {1, 0.5, -0.5}, {1, 0.5, 0}, {1, -0.5, 0}},
+      {{-1, -0.5, -0.5}, {-1, -0.5, 0}, {-1, 0.5, 0}, {-1, 0.5, -0.5}},
+      {{-1, 0.5, -0.5}, {-1, 0.5, 0}, {1, 0.5, 0}, {1, 0.5, -0.5}},
+      {{-1, -0.5, -0.5}, {1, -0.5, -0.5}, {1, -0.5, 0}, {-1, -0.5, 0}},
+  };
+  std::ostringstream s;
+  s << title << "\n1.0 9.81\n0 0\n" << 5 + extra_copies_of_last << "\n";
+  for (int p = 0; p < 5 + extra_copies_of_last; ++p)
+    for (const auto& vertex : v[std::min(p, 4)]) s << vertex[0] << " " << vertex[1] << " " << vertex[2] + dz << "\n";
+  return s.str();
+}
+
+// A body of the box above, in `mesh.gdf` next to the config.
+const std::string box_body = "bodies:\n  - mesh: {file: mesh.gdf}\n    fixed: true\n";
+// A floating unit hemisphere; `mass` is its mass mapping.
+std::string hemisphere(const std::string& mass) {
+  return "bodies:\n  - mesh: {generator: hemisphere, radius: 1.0, panels: 64}\n    mass: " + mass + "\n";
+}
+const std::string hemisphere_mass = "{mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5, 0.5, 0.6]}";
+
+struct Case {
+  std::string name;
+  std::map<std::string, std::string> files;  // written into the case's directory
+  std::string args;                          // hydra's arguments, run in that directory
+  std::vector<std::string> fragments;        // each must be in the error line
+};
+
+std::vector<Case> cases() {
+  const std::string fixture = std::string(HYDRA_TEST_PLUGIN_DIR);
+  return {
+      // --- meshes ----------------------------------------------------------
+      {"truncated_gdf",
+       {{"mesh.gdf", box_gdf().substr(0, box_gdf().rfind("\n-1 0.5 -0.5"))}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:16", "file ends after 3 of the 5 panels declared by NPAN", "must match"}},
+      {"garbage_gdf",
+       {{"mesh.gdf", std::string("\x7f" "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0\x01\0\0\0\n\xff\xfe\x01\n", 32)},
+        {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:1:1", "byte 0x7f is not text: a GDF is a text file"}},
+      {"nan_coordinate",
+       {{"mesh.gdf", [] { auto s = box_gdf(); s.replace(s.find("1 0.5 -0.5"), 10, "1 nan -0.5"); return s; }()},
+        {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:6:4", "y of vertex 2 of panel 1 is 'nan', not a finite number"}},
+      {"huge_coordinate",
+       {{"mesh.gdf", [] { auto s = box_gdf(); s.replace(s.find("1 0.5 -0.5"), 10, "1e300 0.5 -0.5"); return s; }()},
+        {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:5", "panel 1 has a vertex coordinate of 1e+300 m", "check its units"}},
+      {"duplicate_panel",
+       {{"mesh.gdf", box_gdf("open box", 0.0, 1)}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:25", "panel 6 duplicates panel 5 (line 21)", "remove one of them"}},
+      {"mesh_above_water",
+       {{"mesh.gdf", box_gdf("open box", 2.0)}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:5", "above the free surface", "z <= 0"}},
+      {"generated_mesh_above_water",
+       {{"c.yaml", "bodies:\n  - mesh: {generator: sphere, radius: 1, centre_z: 3, panels: 64}\n    fixed: true\n"}},
+       "check c.yaml",
+       {"c.yaml:2:11", "centre_z = 3 m with radius = 1 m puts the sphere above the free surface", "give centre_z < radius"}},
+      {"missing_mesh_file",
+       {{"c.yaml", "bodies:\n  - mesh: {file: nowhere.gdf}\n    fixed: true\n"}},
+       "check c.yaml",
+       {"c.yaml:2:18", "nowhere.gdf' does not exist"}},
+      // --- bodies ----------------------------------------------------------
+      {"negative_mass",
+       {{"c.yaml", hemisphere("{mass: -5, cog: [0, 0, -0.375], radii_of_gyration: [0.5, 0.5, 0.6]}")}},
+       "check c.yaml",
+       {"c.yaml:3:18", "bodies[0].mass.mass: -5 is out of range: expected a value > 0"}},
+      {"inertia_not_positive_definite",
+       {{"c.yaml", hemisphere("{mass: 2094.395, cog: [0, 0, -0.375], inertia: [[500, 0, 0], [0, -500, 0], [0, 0, 700]]}")}},
+       "check c.yaml",
+       {"c.yaml:3:58", "bodies[0].mass.inertia: the inertia matrix must be positive semi-definite, its smallest principal moment is -500 kg m^2"}},
+      {"mesh_below_sea_bed",
+       {{"c.yaml", "environment: {depth: 0.5}\n" + hemisphere(hemisphere_mass)}},
+       "check c.yaml",
+       {"c.yaml:3:11", "generator hemisphere: body 'body1' reaches z = -1 m, below the sea bed at z = -0.5 m",
+        "increase environment.depth"}},
+      // --- environment, frequencies, headings ------------------------------
+      {"depth_zero",
+       {{"c.yaml", "environment: {depth: 0}\n" + hemisphere(hemisphere_mass)}},
+       "check c.yaml",
+       {"c.yaml:1:22", "environment.depth: 0 is out of range: expected a value > 0"}},
+      {"depth_negative",
+       {{"c.yaml", "environment: {depth: -20}\n" + hemisphere(hemisphere_mass)}},
+       "check c.yaml",
+       {"c.yaml:1:22", "environment.depth: -20 is out of range: expected a value > 0"}},
+      {"negative_omega",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {omega: [1.0, -0.5]}\n"}},
+       "check c.yaml",
+       {"c.yaml:4:28", "frequencies.omega[1]: -0.5 is out of range: expected a value >= 0"}},
+      {"negative_period",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {period: {from: -2, to: 10, count: 5}}\n"}},
+       "check c.yaml",
+       {"c.yaml:4:30", "frequencies.period.from: -2 is out of range: expected a value >= 0"}},
+      {"deep_water_green_in_shallow_water",
+       {{"c.yaml", "environment: {depth: 10}\n" + hemisphere(hemisphere_mass) +
+                       "green: deep_water\nfrequencies: {omega: [1.0, 2.0]}\n"}},
+       "check c.yaml",
+       {"c.yaml:5:8", "deep_water: at omega = 1 rad/s the depth 10 m is 0.16 wavelengths",
+        "use the finite_depth Green function, or depth: infinite"}},
+      {"headings_as_text",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "headings: [0, ninety]\n"}},
+       "check c.yaml",
+       {"c.yaml:4:15", "headings[1]: 'ninety' is not a number"}},
+      // --- the YAML itself, keys and types ---------------------------------
+      {"yaml_syntax",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "headings: [0, 90\n"}},
+       "check c.yaml",
+       {"c.yaml:5:1", "YAML syntax error: end of sequence flow not found"}},
+      {"unknown_key",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "heading: [0]\n"}},
+       "check c.yaml",
+       {"c.yaml:4:1", "unknown key 'heading'; did you mean 'headings'?"}},
+      {"wrong_type",
+       {{"c.yaml", "environment: {rho: heavy}\n" + hemisphere(hemisphere_mass)}},
+       "check c.yaml",
+       {"c.yaml:1:20", "environment.rho: 'heavy' is not a number"}},
+      // --- plugins ---------------------------------------------------------
+      {"unknown_plugin",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {omega: [1.0]}\ngreen: deep_watr\n"}},
+       "check c.yaml",
+       {"c.yaml:5:8", "unknown green plugin 'deep_watr'", "did you mean 'deep_water'"}},
+      {"unknown_output_format",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "outputs: {formats: [csv, jsn]}\n"}},
+       "check c.yaml",
+       {"c.yaml:4:26", "outputs.formats[1]: no I/O plugin provides the output format 'jsn'; did you mean 'json'?"}},
+      {"plugin_parameter_out_of_range",
+       {{"c.yaml", "bodies:\n  - mesh: {generator: hemisphere, radius: -1, panels: 64}\n    fixed: true\n"}},
+       "check c.yaml",
+       {"c.yaml:2:43", "bodies[0].mesh.radius: -1 is out of range: expected a value > 0"}},
+      {"plugin_parameter_zero_length",
+       {{"c.yaml", "bodies:\n  - mesh: {generator: cylinder, radius: 1, draft: 0, panels: 64}\n    fixed: true\n"}},
+       "check c.yaml",
+       {"c.yaml:2:", "bodies[0].mesh.draft: 0 is out of range: expected a value > 0"}},
+      {"plugin_parameter_too_many_panels",
+       {{"c.yaml", "bodies:\n  - mesh: {generator: hemisphere, panels: 100000000}\n    fixed: true\n"}},
+       "check c.yaml",
+       {"c.yaml:2:43", "bodies[0].mesh.panels: 100000000 is out of range: expected a value in [8, 1000000]"}},
+      {"abi_mismatched_plugin",
+       {},
+       "--plugin-path " + quote(fixture + "/abi_mismatch") + " plugins",
+       {"abi_mismatch/libhydra_plugin_testabi.so: plugin was built against HydRA plugin ABI", "rebuild the plugin"}},
+      {"missing_config",
+       {},
+       "check nowhere.yaml",
+       {"nowhere.yaml", "config file not found"}},
+  };
+}
+
+}  // namespace
+
+TEST(BadInput, EveryCaseExitsWithCode2AndOneLineNamingFileAndPosition) {
+  const fs::path root = scratch_directory("hydra_bad_input");
+  for (const Case& c : cases()) {
+    SCOPED_TRACE(c.name);
+    const fs::path dir = root / c.name;
+    fs::create_directories(dir);
+    for (const auto& [name, text] : c.files) std::ofstream(dir / name, std::ios::binary) << text;
+    const Result r = hydra(c.args, dir, "timeout 60");  // a hang fails the row (exit 124)
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    // Exactly one error line, the last one; warnings may come before it.
+    std::vector<std::string> lines;
+    std::istringstream in(r.output);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    const auto errors = std::count_if(lines.begin(), lines.end(),
+                                      [](const std::string& l) { return l.find("hydra: error: ") != std::string::npos; });
+    EXPECT_EQ(errors, 1) << r.output;
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines.back().rfind("hydra: error: ", 0), 0u) << r.output;
+    for (const auto& f : c.fragments)
+      EXPECT_NE(lines.back().find(f), std::string::npos) << "'" << f << "' not in:\n" << r.output;
+  }
+}
