@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <string>
@@ -36,6 +37,11 @@ std::string box_gdf(const std::string& title = "open box", double dz = 0.0, int 
   return s.str();
 }
 
+std::string test_mesh(const std::string& name) {
+  std::ifstream in(std::string(HYDRA_TEST_DATA) + "/meshes/" + name);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
 // A body of the box above, in `mesh.gdf` next to the config.
 const std::string box_body = "bodies:\n  - mesh: {file: mesh.gdf}\n    fixed: true\n";
 // A floating unit hemisphere; `mass` is its mass mapping.
@@ -51,6 +57,9 @@ struct Case {
   std::vector<std::string> fragments;        // each must be in the error line
 };
 
+// The start of an executable, NUL bytes and all: a binary file given as a GDF.
+constexpr char elf_header[] = "\x7f" "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0\x01\0\0\0\n\xff\xfe\x01\n";
+
 std::vector<Case> cases() {
   const std::string fixture = std::string(HYDRA_TEST_PLUGIN_DIR);
   return {
@@ -60,10 +69,23 @@ std::vector<Case> cases() {
        "check c.yaml",
        {"mesh.gdf:16", "file ends after 3 of the 5 panels declared by NPAN", "must match"}},
       {"garbage_gdf",
-       {{"mesh.gdf", std::string("\x7f" "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0\x01\0\0\0\n\xff\xfe\x01\n", 32)},
+       {{"mesh.gdf", std::string(std::begin(elf_header), std::end(elf_header) - 1)},
         {"c.yaml", box_body}},
        "check c.yaml",
        {"mesh.gdf:1:1", "byte 0x7f is not text: a GDF is a text file"}},
+      {"empty_gdf", {{"mesh.gdf", ""}, {"c.yaml", box_body}}, "check c.yaml", {"mesh.gdf:1", "file is empty"}},
+      {"gdf_header_cut_short",
+       {{"mesh.gdf", "x\n1 9.81\n0 0\n"}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:3", "file ends after line 3, before line 4 (NPAN)"}},
+      {"npan_as_text",
+       {{"mesh.gdf", "x\n1 9.81\n0 0\nfive\n"}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:4:1", "NPAN is 'five', expected a panel count (positive integer)"}},
+      {"text_among_coordinates",
+       {{"mesh.gdf", test_mesh("bad_token.gdf")}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:10:5", "y of vertex 2 of panel 2 is 'abc', not a number"}},
       {"nan_coordinate",
        {{"mesh.gdf", [] { auto s = box_gdf(); s.replace(s.find("1 0.5 -0.5"), 10, "1 nan -0.5"); return s; }()},
         {"c.yaml", box_body}},
@@ -78,6 +100,14 @@ std::vector<Case> cases() {
        {{"mesh.gdf", box_gdf("open box", 0.0, 1)}, {"c.yaml", box_body}},
        "check c.yaml",
        {"mesh.gdf:25", "panel 6 duplicates panel 5 (line 21)", "remove one of them"}},
+      {"zero_area_panel",
+       {{"mesh.gdf", test_mesh("bad_zero_area.gdf")}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:9", "panel 2 has zero area (0 m^2); remove it or fix its vertices"}},
+      {"normals_into_the_body",
+       {{"mesh.gdf", test_mesh("bad_inverted.gdf")}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf: the normals point into the body (enclosed volume -1 m^3 is negative)", "reverse the vertex order"}},
       {"mesh_above_water",
        {{"mesh.gdf", box_gdf("open box", 2.0)}, {"c.yaml", box_body}},
        "check c.yaml",
@@ -104,6 +134,14 @@ std::vector<Case> cases() {
        "check c.yaml",
        {"c.yaml:3:11", "generator hemisphere: body 'body1' reaches z = -1 m, below the sea bed at z = -0.5 m",
         "increase environment.depth"}},
+      {"inertia_not_symmetric",
+       {{"c.yaml", hemisphere("{mass: 2094.395, cog: [0, 0, -0.375], inertia: [[500, 1, 0], [0, 500, 0], [0, 0, 700]]}")}},
+       "check c.yaml",
+       {"c.yaml:3:58", "bodies[0].mass.inertia: the inertia matrix must be symmetric"}},
+      {"free_body_without_mass",
+       {{"c.yaml", "bodies:\n  - mesh: {generator: hemisphere, panels: 64}\n"}},
+       "check c.yaml",
+       {"c.yaml:2:5", "bodies[0]: body 'body1' needs 'mass'", "unless it is 'fixed: true'"}},
       // --- environment, frequencies, headings ------------------------------
       {"depth_zero",
        {{"c.yaml", "environment: {depth: 0}\n" + hemisphere(hemisphere_mass)}},
@@ -144,6 +182,14 @@ std::vector<Case> cases() {
        {{"c.yaml", "environment: {rho: heavy}\n" + hemisphere(hemisphere_mass)}},
        "check c.yaml",
        {"c.yaml:1:20", "environment.rho: 'heavy' is not a number"}},
+      {"value_out_of_range",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "solver: {tolerance: 1}\n"}},
+       "check c.yaml",
+       {"c.yaml:4:21", "solver.tolerance: 1 is out of range: expected a value in [1e-14, 0.001]"}},
+      {"set_without_value",
+       {{"c.yaml", hemisphere(hemisphere_mass)}},
+       "check c.yaml --set headings",
+       {"c.yaml: --set headings: expected KEY=VALUE"}},
       // --- plugins ---------------------------------------------------------
       {"unknown_plugin",
        {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {omega: [1.0]}\ngreen: deep_watr\n"}},
@@ -153,6 +199,10 @@ std::vector<Case> cases() {
        {{"c.yaml", hemisphere(hemisphere_mass) + "outputs: {formats: [csv, jsn]}\n"}},
        "check c.yaml",
        {"c.yaml:4:26", "outputs.formats[1]: no I/O plugin provides the output format 'jsn'; did you mean 'json'?"}},
+      {"unknown_generator",
+       {{"c.yaml", "bodies:\n  - mesh: {generator: box}\n    fixed: true\n"}},
+       "check c.yaml",
+       {"c.yaml:2:23", "bodies[0].mesh.generator: no I/O plugin provides the mesh generator 'box'; valid: hemisphere"}},
       {"plugin_parameter_out_of_range",
        {{"c.yaml", "bodies:\n  - mesh: {generator: hemisphere, radius: -1, panels: 64}\n    fixed: true\n"}},
        "check c.yaml",
