@@ -19,6 +19,8 @@ add_library(hydra_core SHARED
   src/comparison_plot.cpp
   src/config.cpp
   src/pipeline.cpp
+  src/checkpoint.cpp
+  src/interrupt.cpp
   src/waves.cpp
   src/solver.cpp
   src/linear_solve.cpp
@@ -36,7 +38,7 @@ target_compile_definitions(hydra_core PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(hydra_core
   PUBLIC Eigen3::Eigen Boost::headers fmt::fmt
   PUBLIC OpenMP::OpenMP_CXX
-  PRIVATE yaml-cpp spdlog::spdlog LAPACK::LAPACK BLAS::BLAS ${CMAKE_DL_LIBS})
+  PRIVATE yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json LAPACK::LAPACK BLAS::BLAS ${CMAKE_DL_LIBS})
 
 add_executable(hydra app/main.cpp)
 target_link_libraries(hydra PRIVATE hydra::core CLI11::CLI11 spdlog::spdlog yaml-cpp)

@@ -19,7 +19,8 @@ add_executable(test_core
   unit/test_compare.cpp
   unit/test_svg_plot.cpp
   unit/test_linear_solve.cpp
-  unit/test_parallel.cpp)
+  unit/test_parallel.cpp
+  unit/test_checkpoint.cpp)
 target_link_libraries(test_core PRIVATE hydra::core GTest::gtest_main)
 target_compile_definitions(test_core PRIVATE ${hydra_test_definitions})
 target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # scratch.hpp
@@ -32,7 +33,7 @@ target_include_directories(test_deep_water_wave_term PRIVATE ${PROJECT_SOURCE_DI
 target_link_libraries(test_deep_water_wave_term PRIVATE hydra::core Boost::headers GTest::gtest_main)
 gtest_discover_tests(test_deep_water_wave_term DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
-add_executable(test_cli cli/test_cli.cpp cli/test_parallel_frequencies.cpp)
+add_executable(test_cli cli/test_cli.cpp cli/test_parallel_frequencies.cpp cli/test_resume.cpp)
 target_link_libraries(test_cli PRIVATE hydra::core GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE ${hydra_test_definitions})
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

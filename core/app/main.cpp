@@ -1,16 +1,18 @@
 // The hydra command line. The only place that maps errors to exit codes:
-// 0 ok, 1 run-time failure, 2 usage or input error.
+// 0 ok, 1 run-time failure, 2 usage or input error, 3 a run with frequencies
+// that failed (the others written), 128 + N a run stopped by signal N
+// (SIGINT 130, SIGTERM 143; the finished frequencies written): docs/errors.md.
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <numbers>
-#include <fstream>
 #include <iostream>
 #include <optional>
 #include <utility>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -22,10 +24,12 @@
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/text.hpp"
 #include "hydra/mesh/checks.hpp"
 #include "hydra/pipeline.hpp"
 #include "hydra/plot/comparison_plot.hpp"
 #include "hydra/plugin/registry.hpp"
+#include "hydra/util/interrupt.hpp"
 #include "hydra/version.hpp"
 
 namespace fs = std::filesystem;
@@ -52,14 +56,6 @@ void print_params(const std::vector<ParamSpec>& params, const std::string& inden
     if (!p.choices.empty()) line += fmt::format(", one of {}", fmt::join(p.choices, "|"));
     fmt::print("{}): {}\n", line, p.doc);
   }
-}
-
-// The config as given, for the run's metadata (load_config has read it already).
-std::string read_text(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 int cmd_plugins(const PluginRegistry& registry) {
@@ -96,6 +92,31 @@ int cmd_describe(const PluginRegistry& registry, const std::string& name) {
   for (const auto& g : d.generators) {
     fmt::print("generator:   {}: {}\n", g.name, g.summary);
     print_params(g.params, "  ");
+  }
+  return 0;
+}
+
+// The exit code of a finished run_pipeline: 0 if every frequency was
+// solved, else one line saying what is missing and how to get it.
+int run_exit_code(const RunConfig& config, const RunResults& results, const std::string& config_file,
+                  const std::vector<std::string>& overrides) {
+  const RunMetadata& m = results.metadata;
+  const std::size_t total = config.omegas.size() * config.greens.size(), written = results.frequencies.size();
+  std::string resume = "`hydra run " + config_file;
+  for (const auto& o : overrides) resume += " --set " + o;
+  resume += " --resume`";
+  if (m.interrupted_by != 0) {
+    fmt::print(stderr, "hydra: error: interrupted by {}: {} holds the {} of {} frequencies finished; {} solves the "
+               "others\n", sigabbrev_np(m.interrupted_by) ? fmt::format("SIG{}", sigabbrev_np(m.interrupted_by))
+                                                           : fmt::format("signal {}", m.interrupted_by),
+               config.outputs.directory.string(), written, total, resume);
+    return 128 + m.interrupted_by;
+  }
+  if (!m.failures.empty()) {
+    fmt::print(stderr, "hydra: error: {} of {} frequencies failed (logged above); {} holds the other {}; fix the "
+               "cause, then {} solves only the failed ones\n", m.failures.size(), total,
+               config.outputs.directory.string(), written, resume);
+    return 3;
   }
   return 0;
 }
@@ -237,18 +258,7 @@ int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
   }
   const fs::path where = fs::is_directory(a.result) ? fs::path(a.result) : fs::path(a.result).parent_path();
   const fs::path csv = a.output.empty() ? where / "comparison.csv" : fs::path(a.output);
-  const Table table = comparison_table(rows);
-  std::ofstream out(csv);
-  if (!out) throw Error(csv.string() + ": cannot open for writing");
-  out << fmt::format("{}\n", fmt::join(table.columns, ","));
-  for (const auto& row : table.rows) {
-    for (std::size_t i = 0; i < row.size(); ++i)
-      out << (i ? "," : "")
-          << std::visit([](const auto& v) { return fmt::format("{}", v); }, row[i]);
-    out << '\n';
-  }
-  out.close();
-  if (!out) throw Error(csv.string() + ": write failed (disk full?)");
+  text::write_file(csv, csv_text(comparison_table(rows)), "comparison");
   spdlog::info("comparison written to {}", csv.string());
   if (!a.plots.empty()) write_comparison_plots(a.plots, result, reference, rows);
 
@@ -286,6 +296,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> overrides;
   run->add_option("--set", overrides, "KEY=VALUE: set a config value over the file's (KEY a dotted path such as "
                                       "frequencies.omega or bodies.0.lid, VALUE YAML); repeatable");
+  bool resume = false;
+  run->add_flag("--resume", resume, "continue an interrupted run: take the finished frequencies of OUTDIR/checkpoint "
+                                    "and solve only the others (the inputs must be the same; frequencies may be added)");
   auto* check = app.add_subcommand("check", "validate a config (and its meshes) without solving");
   check->add_option("config", config_file, "YAML config")->required();
   check->add_option("--set", overrides, "KEY=VALUE: as for run");
@@ -348,10 +361,11 @@ int main(int argc, char** argv) {
       const RunConfig config = load_config(config_file, registry, overrides);
       RunMetadata metadata;
       metadata.config_file = config_file;
-      metadata.config_text = read_text(config_file);
+      metadata.config_text = text::read_file(config_file, "config");  // as given (load_config has read it)
       metadata.overrides = overrides;
-      run_pipeline(config, registry, std::move(metadata));
-      return 0;
+      catch_interrupts();
+      const RunResults results = run_pipeline(config, registry, std::move(metadata), RunOptions{resume});
+      return run_exit_code(config, results, config_file, overrides);
     }
     if (*check) return cmd_check(registry, config_file, overrides);
     registry.load_all();

@@ -25,11 +25,13 @@
 #include "hydra/bem/lid.hpp"
 #include "hydra/bem/motions.hpp"
 #include "hydra/bem/solver.hpp"
+#include "hydra/checkpoint.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/mesh/checks.hpp"
+#include "hydra/util/interrupt.hpp"
 #include "hydra/version.hpp"
 
 namespace fs = std::filesystem;
@@ -220,18 +222,34 @@ BodyResults body_hydrostatics(const BodyConfig& body, const Mesh& mesh, const En
   return r;
 }
 
+// The writers write into OUTDIR/.hydra-writing, and each file is renamed
+// into OUTDIR once all are written: an interruption leaves the previous
+// complete files, never a half-written one.
 void write_outputs(const RunResults& results, const RunConfig& config, const PluginRegistry& registry) {
-  const fs::path dir = config.outputs.directory;
+  const fs::path dir = config.outputs.directory, staging = dir / ".hydra-writing";
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw Error(fmt::format("{}: cannot create the output directory ({})", dir.string(), ec.message()));
+  fs::remove_all(staging, ec);  // left by a run killed while writing
+  fs::create_directories(staging, ec);
+  if (ec)
+    throw InputError(SourceLocation{dir.string()},
+                     fmt::format("cannot create the output directory ({}); choose a writable outputs.directory",
+                                 ec.message()));
   for (std::size_t i = 0; i < config.outputs.formats.size(); ++i) {
     const std::string& format = config.outputs.formats[i];
     const LoadedPlugin& plugin = registry.result_format(format);
     const ParamSet params = i < config.outputs.format_params.size() ? config.outputs.format_params[i]
                                                                     : ParamSet::defaults(plugin.descriptor.params);
-    registry.create_as<IoPlugin>(plugin, params)->write_results(results, dir, format);
+    registry.create_as<IoPlugin>(plugin, params)->write_results(results, staging, format);
   }
+  std::vector<fs::path> written;  // listed first: renaming while listing may skip files
+  for (const auto& e : fs::recursive_directory_iterator(staging))
+    if (e.is_regular_file()) written.push_back(e.path());
+  for (const fs::path& file : written) {
+    const fs::path target = dir / fs::relative(file, staging);
+    fs::create_directories(target.parent_path());
+    fs::rename(file, target);
+  }
+  fs::remove_all(staging);
   spdlog::info("results written to {}", dir.string());
 }
 
@@ -322,64 +340,95 @@ void log_symmetry(const std::vector<SolverBody>& bodies, const Symmetry& used) {
 
 // ---- the frequency sweep -------------------------------------------------------
 
-// Everything the frequencies of one Green function share, read-only: several
-// frequencies may be solved from it at once.
+// Everything the frequencies of one Green function share, read-only (but for
+// the checkpoint, which takes concurrent saves): several frequencies may be
+// solved from it at once.
 struct Sweep {
   const std::string& green;
   const FirstOrderSolver& solver;
   const std::vector<double>& headings;  // rad
   const std::vector<double>& headings_deg;
   const std::vector<BodyDynamics>& dynamics;
+  const std::vector<ExternalForces>& external;
   const std::vector<std::pair<std::string, std::shared_ptr<DriftMethod>>>& drifts;
   const std::vector<MassProperties>& masses;
   const std::vector<Hydrostatics>& statics;
   int kochin_directions;
   bool panel_pressures;  // RunResults::panel_fields wanted by a writer
+  Checkpoint& checkpoint;
 };
 
-// One frequency's results, kept apart until the sweep ends so that the
-// results are stored in frequency order however the frequencies were run.
+// A frequency of the config the sweep solves: its value and its place in
+// config.omegas (for the messages).
+struct PendingFrequency {
+  double omega = 0.0;
+  std::size_t index = 0, count = 0;
+};
+
+// A frequency whose results are not finite failed: a system singular or so
+// ill-conditioned that the LU did not notice, or a Green function outside its
+// range. Refused here, so that no NaN reaches a file or the checkpoint.
+void check_finite(const FrequencyRecord& r) {
+  const FrequencyResults& f = r.frequency;
+  const std::pair<const char*, bool> finite[] = {
+      {"added mass", f.added_mass.allFinite()}, {"damping", f.damping.allFinite()},
+      {"Froude-Krylov force", f.froude_krylov.allFinite()}, {"diffraction force", f.diffraction.allFinite()},
+      {"motions (RAO)", f.rao.allFinite()}, {"Kochin function", f.kochin.allFinite()},
+      {"panel pressures", !r.pressures || (r.pressures->radiation.allFinite() && r.pressures->diffraction.allFinite())}};
+  for (const auto& [quantity, ok] : finite)
+    if (!ok)
+      throw Error(fmt::format("the {} is not finite (NaN or infinity): a singular system or a Green function "
+                              "outside its range; check the mesh, or leave this frequency out", quantity));
+  for (const DriftResult& d : r.drift)
+    if (!std::isfinite(d.value))
+      throw Error(fmt::format("{}: the mean drift ({} of body {}, heading {} deg) is not finite (NaN or infinity); "
+                              "leave this frequency or the method out", d.method, d.term, d.body, d.heading_deg));
+}
+
 struct FrequencyOutcome {
-  FrequencyResults frequency;
-  std::vector<DriftResult> drift;
+  FrequencyRecord record;
   SolveTimings timings;
-  std::optional<PanelPressures> pressures;
 };
 
 FrequencyOutcome solve_frequency(const Sweep& s, double omega) {
   const FirstOrderSolution solution = s.solver.solve(omega, s.headings);
-  FrequencyOutcome out{frequency_results(s.green, solution, s.dynamics), {}, solution.timings(), std::nullopt};
-  if (solution.limiting_frequency()) return out;
-  if (s.panel_pressures) out.pressures = panel_pressures(s.green, solution);
-  if (s.kochin_directions > 0) out.frequency.kochin = total_kochin(solution, out.frequency.rao, s.kochin_directions);
-  DriftInput input{solution, out.frequency.rao, s.masses, s.statics};
-  for (const BodyDynamics& b : s.dynamics) input.external.push_back({b.external_stiffness, b.external_damping});
-  for (const auto& [method, drift] : s.drifts)
-    for (int h = 0; h < static_cast<int>(s.headings.size()); ++h)
-      for (const DriftValue& v : drift->compute(input, h))
-        out.drift.push_back(DriftResult{s.green, method, omega, s.headings_deg[h], v.body, v.dof, v.term, v.value});
+  const SolveTimings& t = solution.timings();
+  FrequencyOutcome out{{frequency_results(s.green, solution, s.dynamics), {},
+                        {s.green, omega, t.assembly, t.factorization, t.solve}, std::nullopt}, t};
+  FrequencyRecord& r = out.record;
+  if (!solution.limiting_frequency()) {
+    if (s.panel_pressures) r.pressures = panel_pressures(s.green, solution);
+    if (s.kochin_directions > 0) r.frequency.kochin = total_kochin(solution, r.frequency.rao, s.kochin_directions);
+    DriftInput input{solution, r.frequency.rao, s.masses, s.statics};
+    input.external = s.external;
+    for (const auto& [method, drift] : s.drifts)
+      for (int h = 0; h < static_cast<int>(s.headings.size()); ++h)
+        for (const DriftValue& v : drift->compute(input, h))
+          r.drift.push_back(DriftResult{s.green, method, omega, s.headings_deg[h], v.body, v.dof, v.term, v.value});
+  }
+  check_finite(r);
   return out;
 }
 
-// Rethrows the exception being handled with its frequency named, of the same
-// kind (InputError: exit 2, Error: exit 1), so that a failure reads the same
-// whichever way the frequencies were run.
-[[noreturn]] void rethrow_at_frequency(const std::string& green, double omega, std::size_t index, std::size_t count) {
-  const std::string at = fmt::format("{} at omega = {:.6g} rad/s (frequency {} of {})", green, omega, index + 1, count);
+std::string frequency_name(const std::string& green, const PendingFrequency& f) {
+  return fmt::format("{} at omega = {:.6g} rad/s (frequency {} of {})", green, f.omega, f.index + 1, f.count);
+}
+
+// Rethrows the InputError being handled with its frequency named, so that it
+// reads the same whichever way the frequencies were run.
+[[noreturn]] void rethrow_at_frequency(const std::string& green, const PendingFrequency& f) {
   try {
     throw;
   } catch (const InputError& e) {
     std::string what = e.what();
     const std::string where = e.where().str() + ": ";
     if (!e.where().empty() && what.rfind(where, 0) == 0) what.erase(0, where.size());
-    throw InputError(e.where(), at + ": " + what);
-  } catch (const std::exception& e) {
-    throw Error(at + ": " + e.what());
+    throw InputError(e.where(), frequency_name(green, f) + ": " + what);
   }
 }
 
 // The "[i/n]" progress lines, numbered in the order frequencies finish (one
-// line at a time when several run at once).
+// line at a time when several run at once), and the frequencies that failed.
 class Progress {
  public:
   explicit Progress(std::size_t total) : total_(total) {}
@@ -388,11 +437,39 @@ class Progress {
     spdlog::info("[{}/{}] {} omega = {:.5g} rad/s: assembly {:.2f} s, {} {:.2f} s, solve {:.2f} s", ++done_, total_,
                  green, omega, t.assembly, describe(t.linear_solves), t.factorization, t.solve);
   }
+  void failed(const std::string& green, const PendingFrequency& f, const std::string& why) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    spdlog::error("[{}/{}] {}: {}; the other frequencies go on", done_, total_, frequency_name(green, f), why);
+    failures_.push_back({green, f.omega, why});
+  }
+  std::vector<RunMetadata::FrequencyFailure> failures() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return failures_;
+  }
 
  private:
-  std::mutex mutex_;
+  mutable std::mutex mutex_;
   std::size_t done_ = 0, total_;
+  std::vector<RunMetadata::FrequencyFailure> failures_;
 };
+
+// One frequency, solved and saved to the checkpoint; nullopt if it failed at
+// run time (logged, the sweep goes on). An InputError is the config's, the
+// same at every frequency: it ends the run.
+std::optional<FrequencyRecord> attempt(const Sweep& s, const PendingFrequency& f, Progress& progress) {
+  try {
+    FrequencyOutcome o = solve_frequency(s, f.omega);
+    s.checkpoint.save(o.record);
+    progress.finished(s.green, f.omega, o.timings);
+    return std::move(o.record);
+  } catch (const InputError&) {
+    rethrow_at_frequency(s.green, f);
+  } catch (const std::exception& e) {  // Error, std::bad_alloc, a plugin's own
+    progress.failed(s.green, f, e.what());
+  }
+  return std::nullopt;
+}
 
 // OpenMP's thread count (of the calling thread, which starts the parallel
 // regions) and OpenBLAS's (process-wide), set for a scope and restored after.
@@ -413,16 +490,13 @@ class ThreadCounts {
   int openmp_, openblas_;
 };
 
-std::vector<FrequencyOutcome> sweep_serially(const Sweep& s, const std::vector<double>& omegas, Progress& progress) {
-  std::vector<FrequencyOutcome> out;
-  for (std::size_t i = 0; i < omegas.size(); ++i) {
-    try {
-      out.push_back(solve_frequency(s, omegas[i]));
-    } catch (...) {
-      rethrow_at_frequency(s.green, omegas[i], i, omegas.size());
-    }
-    progress.finished(s.green, omegas[i], out.back().timings);
-  }
+// The records of `pending` in its order: nullopt for a frequency that failed
+// or was not started (the run was interrupted).
+using SweepRecords = std::vector<std::optional<FrequencyRecord>>;
+
+SweepRecords sweep_serially(const Sweep& s, const std::vector<PendingFrequency>& pending, Progress& progress) {
+  SweepRecords out(pending.size());
+  for (std::size_t i = 0; i < pending.size() && !interrupt_signal(); ++i) out[i] = attempt(s, pending[i], progress);
   return out;
 }
 
@@ -430,28 +504,23 @@ std::vector<FrequencyOutcome> sweep_serially(const Sweep& s, const std::vector<d
 // to one thread in each worker, OpenBLAS to one for the process while they
 // run (several threads calling a one-thread OpenBLAS is its documented use in
 // multithreaded programs). Frequencies are handed out in increasing order, so
-// when one fails every lower one has started: those finish, no new one
-// starts, and the lowest failure is rethrown, the error the serial sweep gives.
-std::vector<FrequencyOutcome> sweep_concurrently(const Sweep& s, const std::vector<double>& omegas, int workers,
-                                                 Progress& progress) {
-  const std::size_t n = omegas.size();
-  std::vector<std::optional<FrequencyOutcome>> outcomes(n);
+// when one gives an InputError every lower one has started: those finish, no
+// new one starts, and the lowest is rethrown, the error the serial sweep gives.
+SweepRecords sweep_concurrently(const Sweep& s, const std::vector<PendingFrequency>& pending, int workers,
+                                Progress& progress) {
+  const std::size_t n = pending.size();
+  SweepRecords out(n);
   std::vector<std::exception_ptr> errors(n);
   std::atomic<std::size_t> next{0};
-  std::atomic<bool> failed{false};
+  std::atomic<bool> stop{false};
   auto work = [&] {
     omp_set_num_threads(1);
-    for (std::size_t i = next++; i < n && !failed; i = next++) {
+    for (std::size_t i = next++; i < n && !stop && !interrupt_signal(); i = next++) {
       try {
-        try {
-          outcomes[i] = solve_frequency(s, omegas[i]);
-        } catch (...) {
-          rethrow_at_frequency(s.green, omegas[i], i, n);
-        }
-        progress.finished(s.green, omegas[i], outcomes[i]->timings);
+        out[i] = attempt(s, pending[i], progress);
       } catch (...) {
         errors[i] = std::current_exception();
-        failed = true;
+        stop = true;
       }
     }
   };
@@ -462,8 +531,6 @@ std::vector<FrequencyOutcome> sweep_concurrently(const Sweep& s, const std::vect
   }  // joined
   for (const auto& e : errors)
     if (e) std::rethrow_exception(e);
-  std::vector<FrequencyOutcome> out;
-  for (auto& o : outcomes) out.push_back(std::move(*o));
   return out;
 }
 
@@ -549,18 +616,59 @@ int sweep_workers(const RunConfig& config, const std::string& green, int threads
   return workers;
 }
 
-void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
-                       const std::vector<std::shared_ptr<GreenFunction>>& greens, const std::vector<Mesh>& meshes,
-                       const std::vector<Mesh>& lids, RunResults& results) {
+// ---- the sweeps of every Green function --------------------------------------------
+
+// The frequencies of `green` the checkpoint does not hold.
+std::vector<PendingFrequency> pending_frequencies(const std::vector<double>& omegas, const std::string& green,
+                                                  const Checkpoint& checkpoint, bool need_pressures) {
+  std::vector<PendingFrequency> out;
+  for (std::size_t i = 0; i < omegas.size(); ++i)
+    if (!checkpoint.find(green, omegas[i], need_pressures)) out.push_back({omegas[i], i, omegas.size()});
+  return out;
+}
+
+// Adds the records of `green` to the results in the config's frequency
+// order: from the checkpoint or the sweep; a frequency that failed or was
+// not started is missing.
+void collect_records(const std::vector<double>& omegas, const std::string& green, Checkpoint& checkpoint,
+                     bool need_pressures, SweepRecords& solved, RunResults& results) {
+  std::size_t next_solved = 0;
+  for (double omega : omegas) {
+    std::optional<FrequencyRecord> kept = checkpoint.take(green, omega, need_pressures);
+    std::optional<FrequencyRecord>& r = kept ? kept : solved[next_solved++];
+    if (!r) continue;
+    results.metadata.timings.push_back(r->timing);
+    results.frequencies.push_back(std::move(r->frequency));
+    results.drift.insert(results.drift.end(), r->drift.begin(), r->drift.end());
+    if (need_pressures && r->pressures) results.panel_fields.frequencies.push_back(std::move(*r->pressures));
+  }
+}
+
+// Solves every frequency of every Green function the checkpoint in
+// OUTDIR/checkpoint does not hold (all of them unless `resume`), saving each
+// as it finishes; returns the checkpoint, for the caller to delete once the
+// outputs of a complete run are written.
+std::unique_ptr<Checkpoint> solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
+                                              const std::vector<std::shared_ptr<GreenFunction>>& greens,
+                                              const std::vector<Mesh>& meshes, const std::vector<Mesh>& lids,
+                                              bool need_pressures, bool resume, RunResults& results) {
   std::vector<SolverBody> bodies;
   std::vector<BodyDynamics> dynamics;
+  std::vector<ExternalForces> external;
+  std::vector<MassProperties> masses;
+  std::vector<Hydrostatics> statics;
   for (std::size_t b = 0; b < config.bodies.size(); ++b) {
     const auto& body = config.bodies[b];
     const Hydrostatics& h = results.bodies[b].hydrostatics;
     bodies.push_back(SolverBody{body.name, meshes[b], h.reference_point, body.fixed, lids[b]});
     if (body.lid) spdlog::info("body '{}': lid of {} panels (irregular-frequency removal)", body.name, bodies.back().lid.size());
     dynamics.push_back(BodyDynamics{h.mass_matrix, h.restoring, body.external_stiffness, body.external_damping, body.fixed});
+    external.push_back({body.external_stiffness, body.external_damping});
+    masses.push_back(body.mass.value_or(MassProperties{}));
+    statics.push_back(h);
   }
+  auto checkpoint = std::make_unique<Checkpoint>(config.outputs.directory,
+                                                 run_fingerprint(config, registry, bodies, dynamics, masses), resume);
   std::vector<double> headings;
   for (double deg : config.headings_deg) headings.push_back(deg * std::numbers::pi / 180.0);
   results.headings_deg = config.headings_deg;
@@ -572,37 +680,44 @@ void solve_frequencies(const RunConfig& config, const PluginRegistry& registry,
                         registry.create_as<DriftMethod>(registry.get(choice.plugin, PluginKind::drift), choice.params));
     options.velocities = options.velocities || drifts.back().second->needs_velocities();
   }
-  std::vector<MassProperties> masses;
-  std::vector<Hydrostatics> statics;
-  for (std::size_t b = 0; b < config.bodies.size(); ++b) {
-    masses.push_back(config.bodies[b].mass.value_or(MassProperties{}));
-    statics.push_back(results.bodies[b].hydrostatics);
+  std::vector<std::vector<PendingFrequency>> pending;
+  std::size_t total = 0;
+  for (const auto& choice : config.greens) {
+    pending.push_back(pending_frequencies(config.omegas, choice.plugin, *checkpoint, need_pressures));
+    total += pending.back().size();
   }
+  if (resume && checkpoint->size() > 0)
+    spdlog::info("{} of {} frequencies from the checkpoint, {} to solve", config.omegas.size() * config.greens.size() - total,
+                 config.omegas.size() * config.greens.size(), total);
   const int threads = run_threads(config.parallel);
   const ThreadCounts all_threads(threads, threads);  // OpenMP's for the Rankine parts; OpenBLAS's set per sweep
-  Progress progress(config.omegas.size() * config.greens.size());
+  Progress progress(total);
   for (std::size_t g = 0; g < config.greens.size(); ++g) {
-    const auto& choice = config.greens[g];
-    const FirstOrderSolver solver(bodies, config.environment, greens[g], options);
-    spdlog::info("{}: {} panels, frequency-independent influence in {:.2f} s", choice.plugin,
-                 solver.geometry().panel_count(), solver.rankine_assembly_seconds());
-    results.metadata.rankine_assembly.emplace_back(choice.plugin, solver.rankine_assembly_seconds());
-    log_symmetry(bodies, solver.symmetry());
-    const Sweep sweep{choice.plugin, solver, headings, config.headings_deg, dynamics, drifts, masses, statics,
-                      config.outputs.kochin_directions, writers_need_panel_fields(config, registry)};
-    const FrequencySize size = frequency_size(solver, bodies, options.velocities);
-    const int workers = sweep_workers(config, choice.plugin, threads, size);
-    const ThreadCounts blas(threads, serial_blas_threads(threads, size.unknowns));
-    auto outcomes = workers > 1 ? sweep_concurrently(sweep, config.omegas, workers, progress)
-                                : sweep_serially(sweep, config.omegas, progress);
-    for (auto& o : outcomes) {
-      results.metadata.timings.push_back({choice.plugin, o.frequency.omega, o.timings.assembly,
-                                          o.timings.factorization, o.timings.solve});
-      results.frequencies.push_back(std::move(o.frequency));
-      results.drift.insert(results.drift.end(), o.drift.begin(), o.drift.end());
-      if (o.pressures) results.panel_fields.frequencies.push_back(std::move(*o.pressures));
+    const std::string& green = config.greens[g].plugin;
+    SweepRecords solved;
+    if (!pending[g].empty() && !interrupt_signal()) {
+      const FirstOrderSolver solver(bodies, config.environment, greens[g], options);
+      spdlog::info("{}: {} panels, frequency-independent influence in {:.2f} s", green,
+                   solver.geometry().panel_count(), solver.rankine_assembly_seconds());
+      results.metadata.rankine_assembly.emplace_back(green, solver.rankine_assembly_seconds());
+      log_symmetry(bodies, solver.symmetry());
+      const Sweep sweep{green,  solver, headings, config.headings_deg, dynamics, external, drifts, masses, statics,
+                        config.outputs.kochin_directions, need_pressures, *checkpoint};
+      const FrequencySize size = frequency_size(solver, bodies, options.velocities);
+      // Chosen for all the config's frequencies, not only those left: a
+      // resumed sweep runs as the uninterrupted one did (serial_blas_threads).
+      const int workers = sweep_workers(config, green, threads, size);
+      const ThreadCounts blas(threads, serial_blas_threads(threads, size.unknowns));
+      solved = workers > 1 ? sweep_concurrently(sweep, pending[g],
+                                                std::min(workers, static_cast<int>(pending[g].size())), progress)
+                           : sweep_serially(sweep, pending[g], progress);
     }
+    solved.resize(pending[g].size());  // none solved if interrupted before this Green function
+    collect_records(config.omegas, green, *checkpoint, need_pressures, solved, results);
   }
+  results.metadata.failures = progress.failures();
+  results.metadata.interrupted_by = interrupt_signal();
+  return checkpoint;
 }
 
 // The printed summary of drift_comparison.csv.
@@ -678,19 +793,34 @@ int concurrent_frequencies(ConcurrentFrequencies mode, int threads, std::size_t 
   return std::max(1, static_cast<int>(workers));
 }
 
-std::vector<Mesh> check_run(const RunConfig& config, const PluginRegistry& registry) {
-  if (!config.hydrostatics_only()) checked_greens(config, registry);
-  std::vector<Mesh> meshes;
+namespace {
+
+// What check_run checks, with what the run needs of it.
+struct CheckedRun {
+  std::vector<std::shared_ptr<GreenFunction>> greens;  // none for hydrostatics only
+  std::vector<Mesh> meshes, lids;                      // per body; an empty lid: none
+};
+
+CheckedRun checked_run(const RunConfig& config, const PluginRegistry& registry) {
+  CheckedRun out;
+  if (!config.hydrostatics_only()) out.greens = checked_greens(config, registry);
   for (const auto& body : config.bodies) {
     Mesh file_lid;
-    meshes.push_back(load_body_mesh(body, registry, &file_lid));
-    load_lid(body, meshes.back(), std::move(file_lid), registry);
-    check_depth(body, meshes.back(), config.environment);
+    out.meshes.push_back(load_body_mesh(body, registry, &file_lid));
+    out.lids.push_back(load_lid(body, out.meshes.back(), std::move(file_lid), registry));
+    check_depth(body, out.meshes.back(), config.environment);
   }
-  return meshes;
+  return out;
 }
 
-RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry, RunMetadata metadata) {
+}  // namespace
+
+std::vector<Mesh> check_run(const RunConfig& config, const PluginRegistry& registry) {
+  return checked_run(config, registry).meshes;
+}
+
+RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry, RunMetadata metadata,
+                        const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   RunResults results;
   results.metadata = std::move(metadata);
@@ -703,25 +833,24 @@ RunResults run_pipeline(const RunConfig& config, const PluginRegistry& registry,
   m.plugins = plugins_used(config, registry);
   results.name = config.name;
   results.environment = config.environment;
-  const auto greens = config.hydrostatics_only() ? std::vector<std::shared_ptr<GreenFunction>>{}
-                                                 : checked_greens(config, registry);
-  std::vector<Mesh> meshes, lids;
-  for (const auto& body : config.bodies) {
-    Mesh file_lid;
-    meshes.push_back(load_body_mesh(body, registry, &file_lid));
-    lids.push_back(load_lid(body, meshes.back(), std::move(file_lid), registry));  // its errors too before any work
-    check_depth(body, meshes.back(), config.environment);
-    results.bodies.push_back(body_hydrostatics(body, meshes.back(), config.environment));
-    if (meshes.size() == 1) results.length_scale = meshes.back().length_scale();
-    if (writers_need_panel_fields(config, registry))
-      results.panel_fields.bodies.push_back(BodyPanels{body.name, meshes.back().panels()});
-    m.panels.push_back({body.name, static_cast<int>(meshes.back().size()), static_cast<int>(lids.back().size())});
+  const CheckedRun run = checked_run(config, registry);  // every input error before any work
+  const bool need_pressures = writers_need_panel_fields(config, registry);
+  for (std::size_t b = 0; b < config.bodies.size(); ++b) {
+    const auto& body = config.bodies[b];
+    results.bodies.push_back(body_hydrostatics(body, run.meshes[b], config.environment));
+    if (need_pressures) results.panel_fields.bodies.push_back(BodyPanels{body.name, run.meshes[b].panels()});
+    m.panels.push_back({body.name, static_cast<int>(run.meshes[b].size()), static_cast<int>(run.lids[b].size())});
   }
-  if (!config.hydrostatics_only()) solve_frequencies(config, registry, greens, meshes, lids, results);
+  if (!run.meshes.empty()) results.length_scale = run.meshes[0].length_scale();  // WAMIT's ULEN: the first body's
+  std::unique_ptr<Checkpoint> checkpoint;
+  if (!config.hydrostatics_only())
+    checkpoint = solve_frequencies(config, registry, run.greens, run.meshes, run.lids, need_pressures, options.resume,
+                                   results);
   log_green_comparison(results);
   log_drift_comparison(results);
   m.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   write_outputs(results, config, registry);
+  if (checkpoint && m.failures.empty() && m.interrupted_by == 0) checkpoint->remove();
   return results;
 }
 

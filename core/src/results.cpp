@@ -247,4 +247,32 @@ std::vector<Table> tidy_tables(const RunResults& results) {
   return tables;
 }
 
+namespace {
+
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\n\r") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+struct CsvCell {
+  std::string operator()(const std::string& s) const { return csv_cell(s); }
+  std::string operator()(double d) const { return fmt::format("{}", d); }
+  std::string operator()(long long i) const { return std::to_string(i); }
+};
+
+}  // namespace
+
+std::string csv_text(const Table& table) {
+  std::string out;
+  for (std::size_t i = 0; i < table.columns.size(); ++i) out += (i ? "," : "") + csv_cell(table.columns[i]);
+  out += '\n';
+  for (const auto& row : table.rows) {
+    for (std::size_t i = 0; i < row.size(); ++i) out += (i ? "," : "") + std::visit(CsvCell{}, row[i]);
+    out += '\n';
+  }
+  return out;
+}
+
 }  // namespace hydra

@@ -2,12 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
+#include "hydra/io/text.hpp"
 
 namespace hydra::plot {
 
@@ -267,11 +267,7 @@ std::string render_svg(const Plot& p, int width, int height) {
 }
 
 void write_svg(const Plot& plot, const std::filesystem::path& file, int width, int height) {
-  std::ofstream out(file);
-  if (!out) throw Error(file.string() + ": cannot open for writing");
-  out << render_svg(plot, width, height);
-  out.close();
-  if (!out) throw Error(file.string() + ": write failed (disk full?)");
+  text::write_file(file, render_svg(plot, width, height), "plot");
 }
 
 }  // namespace hydra::plot

@@ -216,35 +216,72 @@ TEST(CliParallelFrequencies, ForcedConcurrencyAboveTheCrossoverAgreesToRoundOff)
 
 // far_field with 16 directions cannot resolve the Kochin function from
 // omega = 3.5 rad/s on (K r = 1.25): the third, fourth and sixth frequencies
-// fail (Error). A middle_field control surface inside the body fails at every
-// frequency (InputError). Both modes stop with the serial sweep's error, the
-// lowest failing frequency named, the error's exit code, and write nothing.
-TEST(CliParallelFrequencies, TheFirstFailingFrequencyIsReportedAsInTheSerialSweep) {
-  const std::string body = R"(bodies:
+// fail (Error). Both modes name the same three, write the other three
+// frequencies' files bit for bit alike, and exit 3 (docs/errors.md).
+TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
+  const std::string sweep = R"(bodies:
   - name: hemi
     mesh: {generator: hemisphere, radius: 1.0, panels: 256}
     mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
 outputs: {directory: out, formats: [csv]}
+frequencies: {omega: [0.5, 1.0, 3.5, 4.0, 1.5, 5.0]}
+drift: [{plugin: far_field, directions: 16}]
 )";
-  const std::vector<std::tuple<std::string, int, std::string>> cases = {
-      {"frequencies: {omega: [0.5, 1.0, 3.5, 4.0, 1.5, 5.0]}\ndrift: [{plugin: far_field, directions: 16}]\n", 1,
-       "hydra: error: deep_water at omega = 3.5 rad/s (frequency 3 of 6): far_field: the Kochin function"},
-      {"frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}\ndrift: [{plugin: middle_field, radius: 0.9}]\n", 2,
-       "hydra: error: deep_water at omega = 0.5 rad/s (frequency 1 of 4): middle_field: body 'hemi': the control "
-       "surface"}};
-  for (const auto& [sweep, exit_code, error] : cases) {
-    std::string first;
-    for (const std::string parallel : {"{threads: 3, frequencies: false}", "{threads: 3, frequencies: true}"}) {
-      SCOPED_TRACE(parallel);
-      const Scratch dir("failing");
-      const auto r = hydra("run " + quote(dir.write("failing.yaml", body + sweep + "parallel: " + parallel + "\n").string()),
-                           dir.dir());
-      EXPECT_EQ(r.exit_code, exit_code) << r.output;
-      EXPECT_EQ(error_line(r).rfind(error, 0), 0u) << r.output;
-      EXPECT_FALSE(fs::exists(dir.dir() / "out"));
-      if (first.empty()) first = error_line(r);
-      EXPECT_EQ(error_line(r), first);
-    }
+  // The error lines without their "[i/n]" (the order frequencies finish in).
+  const auto failures = [](const Result& r) {
+    std::set<std::string> lines;
+    std::istringstream in(r.output);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("hydra: error: [", 0) == 0) lines.insert(line.substr(line.find("] ") + 2));
+    return lines;
+  };
+  const std::set<std::string> expected = {
+      "deep_water at omega = 3.5 rad/s (frequency 3 of 6): far_field: the Kochin function",
+      "deep_water at omega = 4 rad/s (frequency 4 of 6): far_field: the Kochin function",
+      "deep_water at omega = 5 rad/s (frequency 6 of 6): far_field: the Kochin function"};
+  const Scratch serial("failing_serial"), concurrent("failing_concurrent");
+  for (const auto* dir : {&serial, &concurrent}) {
+    const std::string parallel = dir == &serial ? "{threads: 3, frequencies: false}" : "{threads: 3, frequencies: true}";
+    SCOPED_TRACE(parallel);
+    const auto r = hydra("run " + quote(dir->write("failing.yaml", sweep + "parallel: " + parallel + "\n").string()),
+                         dir->dir());
+    EXPECT_EQ(r.exit_code, 3) << r.output;
+    std::set<std::string> named;
+    for (const auto& line : failures(r)) named.insert(line.substr(0, line.find(" function") + 9));
+    EXPECT_EQ(named, expected) << r.output;
+    expect_contains(r, "hydra: error: 3 of 6 frequencies failed (logged above); out holds the other 3");
+  }
+  EXPECT_EQ(failures(hydra("run failing.yaml --resume", serial.dir())).size(), 3u);  // only those tried again
+  ASSERT_EQ(csv_files(serial.dir()), csv_files(concurrent.dir()));
+  for (const auto& f : csv_files(serial.dir()))
+    if (f != "checkpoint") EXPECT_TRUE(read(serial.dir() / "out" / f) == read(concurrent.dir() / "out" / f)) << f;
+}
+
+// A middle_field control surface inside the body fails at every frequency
+// (InputError, the config's fault): both modes stop with the serial sweep's
+// error, the lowest frequency named, exit 2, and write nothing.
+TEST(CliParallelFrequencies, AnInputErrorAtAFrequencyStopsTheRunAsInTheSerialSweep) {
+  const std::string config = R"(bodies:
+  - name: hemi
+    mesh: {generator: hemisphere, radius: 1.0, panels: 256}
+    mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
+outputs: {directory: out, formats: [csv]}
+frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}
+drift: [{plugin: middle_field, radius: 0.9}]
+)";
+  const std::string error = "hydra: error: deep_water at omega = 0.5 rad/s (frequency 1 of 4): middle_field: body "
+                            "'hemi': the control surface";
+  std::string first;
+  for (const std::string parallel : {"{threads: 3, frequencies: false}", "{threads: 3, frequencies: true}"}) {
+    SCOPED_TRACE(parallel);
+    const Scratch dir("failing");
+    const auto r = hydra("run " + quote(dir.write("failing.yaml", config + "parallel: " + parallel + "\n").string()),
+                         dir.dir());
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_EQ(error_line(r).rfind(error, 0), 0u) << r.output;
+    EXPECT_FALSE(fs::exists(dir.dir() / "out"));
+    if (first.empty()) first = error_line(r);
+    EXPECT_EQ(error_line(r), first);
   }
 }
 

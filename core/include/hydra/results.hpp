@@ -119,6 +119,16 @@ struct RunMetadata {
   std::vector<FrequencyTiming> timings;  // in the order of RunResults::frequencies
   std::vector<std::pair<std::string, double>> rankine_assembly;  // per Green function: frequency-independent part
   double wall_seconds = 0.0;  // from the start to the results, before the writers
+  // What an incomplete run misses (its tables leave these frequencies out):
+  // the frequencies that failed at run time, and the signal (SIGINT,
+  // SIGTERM) that stopped the run before every frequency was solved, 0 if none.
+  struct FrequencyFailure {
+    std::string green;
+    double omega = 0.0;
+    std::string message;
+  };
+  std::vector<FrequencyFailure> failures;
+  int interrupted_by = 0;
 };
 
 struct RunResults {
@@ -173,5 +183,10 @@ struct Table {
 // asked for), and with drift methods drift, drift_terms, drift_comparison;
 // with two Green functions or more, green_comparison.
 std::vector<Table> tidy_tables(const RunResults& results);
+
+// The table as CSV: the header row, then a line per row; reals in the
+// shortest form that reads back to the same double, text quoted as RFC 4180
+// asks where it holds a comma, quote or line end.
+std::string csv_text(const Table& table);
 
 }  // namespace hydra

@@ -9,11 +9,12 @@
 namespace hydra {
 
 inline constexpr const char* kVersion = "0.1.0";
-inline constexpr int kAbiVersion = 6;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
+inline constexpr int kAbiVersion = 7;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
                                        // 4: IoPlugin::read_results, RunResults::length_scale,
                                        //    PluginDescriptor::readable_result_formats/reader_params;
                                        // 5: DriftInput::external
                                        // 6: RunResults::panel_fields, PluginDescriptor::needs_panel_fields,
                                        //    RunResults::metadata (RunMetadata)
+                                       // 7: RunMetadata::failures, interrupted_by
 
 }  // namespace hydra

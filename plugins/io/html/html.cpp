@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <numbers>
@@ -19,6 +18,7 @@
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/plot/svg_plot.hpp"
+#include "hydra/io/text.hpp"
 
 namespace {
 
@@ -204,6 +204,23 @@ void metadata_section(Page& page, const hydra::RunResults& r) {
     for (const auto& o : m.overrides) page.paragraph("override (--set): " + o);
     page.add("</details>\n");
   }
+}
+
+// An incomplete run says so before anything else: which frequencies the
+// plots and tables miss, and why (docs/errors.md, "Incomplete runs").
+void incomplete_section(Page& page, const hydra::RunResults& r) {
+  const hydra::RunMetadata& m = r.metadata;
+  if (m.failures.empty() && m.interrupted_by == 0) return;
+  page.heading(2, "incomplete", "Incomplete run");
+  if (m.interrupted_by != 0)
+    page.paragraph(fmt::format("The run was interrupted (signal {}) before every frequency was solved: the report "
+                               "shows the {} finished; `hydra run CONFIG --resume` solves the others.",
+                               m.interrupted_by, r.frequencies.size()));
+  if (m.failures.empty()) return;
+  page.paragraph("These frequencies failed and are missing from every table and plot:");
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& f : m.failures) rows.push_back({f.green, number(f.omega), f.message});
+  page.table({"green", "omega [rad/s]", "why"}, rows);
 }
 
 void timings_section(Page& page, const hydra::RunResults& r) {
@@ -528,6 +545,7 @@ void green_comparison_section(Page& page, const hydra::RunResults& r) {
 
 std::string report(const hydra::RunResults& r, int most_headings) {
   Page page;
+  incomplete_section(page, r);
   metadata_section(page, r);
   timings_section(page, r);
   hydrostatics_section(page, r);
@@ -548,11 +566,7 @@ class HtmlWriter final : public hydra::IoPlugin {
   void write_results(const hydra::RunResults& results, const std::filesystem::path& directory,
                      const std::string&) const override {
     const auto file = directory / "report.html";
-    std::ofstream out(file);
-    if (!out) throw hydra::Error(file.string() + ": cannot open for writing");
-    out << report(results, headings_);
-    out.close();
-    if (!out) throw hydra::Error(file.string() + ": write failed (disk full?)");
+    hydra::text::write_file(file, report(results, headings_), "report");
   }
 
  private:

@@ -228,6 +228,25 @@ TEST_F(HtmlReport, HydrostaticsOnlyRunHasNoFrequencySections) {
   EXPECT_TRUE(root.all("svg").empty());
 }
 
+// An incomplete run (docs/errors.md, "Incomplete runs") says so first: the
+// signal and each failed frequency with its reason.
+TEST_F(HtmlReport, IncompleteRunListsWhatIsMissingFirst) {
+  hydra::RunResults r = synthetic_run(1, 2, {"deep_water"});
+  r.metadata.failures = {{"deep_water", 1.5, "the damping is not finite (NaN or infinity)"}};
+  r.metadata.interrupted_by = 2;
+  const XmlElement root = parse_page(write(r, "incomplete"));
+  const auto h2 = root.all("h2");
+  ASSERT_FALSE(h2.empty());
+  EXPECT_EQ(h2[0]->attribute("id"), "incomplete");
+  EXPECT_EQ(cell_after(root, "deep_water"), "1.5");
+  EXPECT_TRUE(contains(texts(root, "td"), "the damping is not finite (NaN or infinity)"));
+  bool signal_named = false;
+  for (const auto& p : texts(root, "p")) signal_named = signal_named || p.find("interrupted (signal 2)") != std::string::npos;
+  EXPECT_TRUE(signal_named);
+  const XmlElement complete = parse_page(write(synthetic_run(1, 2, {"deep_water"}), "complete"));
+  for (const auto* h : complete.all("h2")) EXPECT_NE(h->attribute("id"), "incomplete");
+}
+
 // ---- in headless Chromium ------------------------------------------------------------
 
 struct Output {

@@ -2,12 +2,12 @@
 // ({"body": "hemi", "quantity": "volume", "value": 2.0943}), SI units; and
 // metadata.json, the run's RunMetadata as one object.
 #include <cmath>
-#include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/text.hpp"
 
 namespace {
 
@@ -32,17 +32,18 @@ nlohmann::json to_json(const hydra::RunMetadata& m) {
     timings.push_back({{"green", t.green}, {"omega", std::isfinite(t.omega) ? nlohmann::json(t.omega) : "inf"},
                        {"assembly", t.assembly}, {"factorization", t.factorization}, {"solve", t.solve}});
   for (const auto& [green, seconds] : m.rankine_assembly) rankine[green] = seconds;
-  return {{"config_file", m.config_file}, {"config_text", m.config_text}, {"overrides", m.overrides},
+  nlohmann::json failures = nlohmann::json::array();
+  for (const auto& f : m.failures) failures.push_back({{"green", f.green}, {"omega", std::isfinite(f.omega) ? nlohmann::json(f.omega) : "inf"},
+                        {"message", f.message}});
+  return {{"failures", failures}, {"interrupted_by", m.interrupted_by},
+          {"config_file", m.config_file}, {"config_text", m.config_text}, {"overrides", m.overrides},
           {"hydra_version", m.hydra_version}, {"started", m.started}, {"host", m.host}, {"threads", m.threads},
           {"plugins", plugins}, {"panels", panels}, {"timings", timings}, {"rankine_assembly", rankine},
           {"wall_seconds", m.wall_seconds}};
 }
 
 void write_json(const nlohmann::json& value, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  if (!out) throw hydra::Error(file.string() + ": cannot open for writing");
-  out << value.dump(1) << '\n';
-  if (!out) throw hydra::Error(file.string() + ": write failed (disk full?)");
+  hydra::text::write_file(file, value.dump(1) + "\n", "JSON results");
 }
 
 class JsonWriter final : public hydra::IoPlugin {

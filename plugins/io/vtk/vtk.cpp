@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <fstream>
+#include <sstream>
 #include <map>
 #include <numbers>
 
@@ -15,6 +15,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/text.hpp"
 
 namespace {
 
@@ -74,8 +75,7 @@ void write_array(std::ostream& out, const std::string& attributes, const std::ve
 }
 
 void write_vtp(const fs::path& file, const Surface& s, const std::vector<CellField>& fields, double omega) {
-  std::ofstream out(file);
-  if (!out) throw hydra::Error(file.string() + ": cannot open for writing");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       << "  <PolyData>\n";
   if (!std::isnan(omega)) {
@@ -103,7 +103,7 @@ void write_vtp(const fs::path& file, const Surface& s, const std::vector<CellFie
   for (const auto& f : fields)
     write_array(out, fmt::format("Name=\"{}\" NumberOfComponents=\"{}\"", xml_attribute(f.name), f.components), f.values);
   out << "      </CellData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
-  if (!out) throw hydra::Error(file.string() + ": write failed (disk full?)");
+  hydra::text::write_file(file, out.str(), "VTK surface");
 }
 
 std::vector<CellField> geometry_fields(const std::vector<hydra::Panel>& panels) {
@@ -159,14 +159,13 @@ void write_collection(const hydra::RunResults& r, const std::string& green, std:
   }
   if (steps.empty()) return;
   const fs::path pvd = directory / (stem + ".pvd");
-  std::ofstream out(pvd);
-  if (!out) throw hydra::Error(pvd.string() + ": cannot open for writing");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
   for (const auto& [omega, name] : steps)
     out << fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", omega, xml_attribute(name));
   out << "  </Collection>\n</VTKFile>\n";
-  if (!out) throw hydra::Error(pvd.string() + ": write failed (disk full?)");
+  hydra::text::write_file(pvd, out.str(), "VTK collection");
 }
 
 class VtkWriter final : public hydra::IoPlugin {

@@ -20,13 +20,12 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <fstream>
+#include <sstream>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -68,17 +67,6 @@ std::string e(double v) { return fmt::format(" {:13.6E}", v); }
 
 std::string complex_columns(Complex z) {
   return e(std::abs(z)) + e(std::arg(z) * 180.0 / kPi) + e(z.real()) + e(z.imag());
-}
-
-std::ofstream open_for_writing(const fs::path& file) {
-  std::ofstream out(file);
-  if (!out) throw hydra::Error(file.string() + ": cannot open for writing");
-  return out;
-}
-
-void close(std::ofstream& out, const fs::path& file) {
-  out.close();
-  if (!out) throw hydra::Error(file.string() + ": write failed (disk full?)");
 }
 
 const std::map<std::string, std::string> kDriftExtension = {
@@ -403,7 +391,7 @@ class Wamit final : public hydra::IoPlugin {
 
     if (!freqs.empty() && freqs.front()->added_mass.size() > 0) {
       const fs::path file = path(".1");
-      auto out = open_for_writing(file);
+      std::ostringstream out;
       for (const auto* f : freqs) {
         const bool limit = f->omega == 0.0 || std::isinf(f->omega);
         for (Eigen::Index i = 0; i < f->added_mass.rows(); ++i)
@@ -414,7 +402,7 @@ class Wamit final : public hydra::IoPlugin {
             out << '\n';
           }
       }
-      close(out, file);
+      hydra::text::write_file(file, out.str(), "WAMIT file");
     }
     const std::pair<const char*, Eigen::MatrixXcd hydra::FrequencyResults::*> vectors[] = {
         {".3", &hydra::FrequencyResults::excitation},
@@ -426,7 +414,7 @@ class Wamit final : public hydra::IoPlugin {
       if (!waves) break;
       const bool motions = std::string(ext) == ".4";
       const fs::path file = path(ext);
-      auto out = open_for_writing(file);
+      std::ostringstream out;
       for (const auto* f : freqs) {
         const Eigen::MatrixXcd& m = f->*member;
         for (Eigen::Index h = 0; h < m.cols(); ++h)
@@ -436,18 +424,18 @@ class Wamit final : public hydra::IoPlugin {
                 << complex_columns(m(i, h) / s) << '\n';
           }
       }
-      close(out, file);
+      hydra::text::write_file(file, out.str(), "WAMIT file");
     }
     {
       const fs::path file = path(".hst");
-      auto out = open_for_writing(file);
+      std::ostringstream out;
       for (std::size_t b = 0; b < r.bodies.size(); ++b)
         for (int i = 0; i < 6; ++i)
           for (int j = 0; j < 6; ++j)
             out << fmt::format("{:6d}{:6d}", 6 * b + i + 1, 6 * b + j + 1)
                 << e(r.bodies[b].hydrostatics.restoring(i, j) / (rho * g * std::pow(L, 2 + rot(i) + rot(j))))
                 << '\n';
-      close(out, file);
+      hydra::text::write_file(file, out.str(), "WAMIT file");
     }
     for (const auto& [method, ext] : kDriftExtension) {
       std::vector<const hydra::DriftResult*> rows;
@@ -455,13 +443,13 @@ class Wamit final : public hydra::IoPlugin {
         if (d.method == method && d.term == "total" && d.green == green) rows.push_back(&d);
       if (rows.empty()) continue;
       const fs::path file = path(ext);
-      auto out = open_for_writing(file);
+      std::ostringstream out;
       for (const auto* d : rows) {  // stored by frequency, heading, body, dof: WAMIT's order
         const double v = d->value / (rho * g * std::pow(L, 1 + rot(d->dof)));
         out << col(d->omega) << e(d->heading_deg) << e(d->heading_deg) << fmt::format("{:6d}", 6 * d->body + d->dof + 1)
             << complex_columns(Complex(v, 0.0)) << '\n';
       }
-      close(out, file);
+      hydra::text::write_file(file, out.str(), "WAMIT file");
     }
   }
 
