@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -294,6 +295,7 @@ void Checkpoint::save(const FrequencyRecord& record) {
   const fs::path dir = directory_ / record.frequency.green;
   const fs::path file = dir / checkpoint_file_name(record.frequency.omega);
   try {
+    const auto start = std::chrono::steady_clock::now();
     const std::string content = to_json(record);
     const std::lock_guard<std::mutex> lock(mutex_);
     if (!started_) {  // at the first finished frequency: a run that fails before leaves no checkpoint
@@ -303,6 +305,8 @@ void Checkpoint::save(const FrequencyRecord& record) {
     }
     fs::create_directories(dir);
     write_atomically(file, content);
+    spdlog::debug("checkpoint: {} ({:.0f} kB) in {:.3f} s", file.string(), content.size() / 1e3,
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   } catch (const std::exception& e) {
     // The run goes on (its results are in memory): only an interruption
     // would lose this frequency.
