@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <memory>
 #include <string>
 
 #include "hydra/error.hpp"
@@ -14,33 +12,24 @@
 #include "hydra/mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "hydra/plugin/registry.hpp"
-#include "../../../tests/scratch.hpp"
+#include "../../../tests/mesh_reader_fixture.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
 
 namespace {
 
-struct Loaded {
-  hydra::PluginRegistry registry;
-  std::shared_ptr<hydra::IoPlugin> io;
-  Loaded() {
-    registry.load_library(fs::path(HYDRA_PLUGIN_DIR) / "libhydra_plugin_gmsh.so");
-    io = registry.create_as<hydra::IoPlugin>(registry.mesh_format_for_extension(".msh"), hydra::ParamSet{});
-  }
-};
-
-const hydra::IoPlugin& gmsh() {
-  static Loaded instance;
-  return *instance.io;
+const MeshReader& reader() {
+  static const MeshReader instance("gmsh", "gmsh");
+  return instance;
 }
 
-Mesh read(const fs::path& file) { return gmsh().read_mesh(file, "gmsh"); }
+const hydra::IoPlugin& gmsh() { return reader().io(); }
+
+Mesh read(const fs::path& file) { return reader().read(file); }
 
 fs::path write_text(const std::string& name, const std::string& content) {
-  const fs::path file = scratch_directory("gmsh") / name;
-  std::ofstream(file) << content;
-  return file;
+  return reader().write_text(name, content);
 }
 
 // Open box 2 x 2 x 1 (z in [-1, 0]): bottom as two triangles, four sides as
@@ -78,14 +67,7 @@ void expect_box(const Mesh& m) {
 }
 
 void expect_error(const std::string& name, const std::string& content, int line, const std::string& fragment) {
-  SCOPED_TRACE(name);
-  try {
-    read(write_text(name, content));
-    ADD_FAILURE() << "no error";
-  } catch (const hydra::InputError& e) {
-    EXPECT_EQ(e.where().line, line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-  }
+  reader().expect_error(name, content, line, fragment);
 }
 
 }  // namespace

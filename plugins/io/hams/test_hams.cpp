@@ -4,9 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <cmath>
-#include <memory>
 #include <vector>
 #include <string>
 
@@ -15,7 +13,7 @@
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "hydra/plugin/registry.hpp"
-#include "../../../tests/scratch.hpp"
+#include "../../../tests/mesh_reader_fixture.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
@@ -24,27 +22,17 @@ namespace {
 
 const fs::path kOc4 = fs::path(HYDRA_SOURCE_DIR) / ".." / "shared" / "refdata" / "hams_oc4_semi" / "Input";
 
-struct LoadedHams {
-  hydra::PluginRegistry registry;
-  std::shared_ptr<hydra::IoPlugin> io;
-  LoadedHams() {
-    registry.add_search_path(HYDRA_PLUGIN_DIR);
-    registry.load_library(fs::path(HYDRA_PLUGIN_DIR) / "libhydra_plugin_hams.so");
-    io = registry.create_as<hydra::IoPlugin>(registry.mesh_format("hams_pnl"), hydra::ParamSet{});
-  }
-};
-
-const hydra::IoPlugin& hams() {
-  static LoadedHams instance;
-  return *instance.io;
+const MeshReader& reader() {
+  static const MeshReader instance("hams", "hams_pnl");
+  return instance;
 }
 
-Mesh read(const fs::path& file) { return hams().read_mesh(file, "hams_pnl"); }
+const hydra::IoPlugin& hams() { return reader().io(); }
+
+Mesh read(const fs::path& file) { return reader().read(file); }
 
 fs::path write_text(const std::string& name, const std::string& content) {
-  const fs::path file = scratch_directory("hams") / name;
-  std::ofstream(file) << content;
-  return file;
+  return reader().write_text(name, content);
 }
 
 // A unit square at z = -1 (normal -z, into the fluid below) and one triangle.

@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <memory>
 #include <string>
 
 #include "hydra/error.hpp"
@@ -14,33 +13,24 @@
 #include "hydra/mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "hydra/plugin/registry.hpp"
-#include "../../../tests/scratch.hpp"
+#include "../../../tests/mesh_reader_fixture.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
 
 namespace {
 
-struct Loaded {
-  hydra::PluginRegistry registry;
-  std::shared_ptr<hydra::IoPlugin> io;
-  Loaded() {
-    registry.load_library(fs::path(HYDRA_PLUGIN_DIR) / "libhydra_plugin_nemoh.so");
-    io = registry.create_as<hydra::IoPlugin>(registry.mesh_format_for_extension(".dat"), hydra::ParamSet{});
-  }
-};
-
-const hydra::IoPlugin& nemoh() {
-  static Loaded instance;
-  return *instance.io;
+const MeshReader& reader() {
+  static const MeshReader instance("nemoh", "nemoh");
+  return instance;
 }
 
-Mesh read(const fs::path& file) { return nemoh().read_mesh(file, "nemoh"); }
+const hydra::IoPlugin& nemoh() { return reader().io(); }
+
+Mesh read(const fs::path& file) { return reader().read(file); }
 
 fs::path write_text(const std::string& name, const std::string& content) {
-  const fs::path file = scratch_directory("nemoh") / name;
-  std::ofstream(file) << content;
-  return file;
+  return reader().write_text(name, content);
 }
 
 // Open box 2 x 2 x 1 (x, y in [-1, 1], z in [-1, 0]), 5 quadrilaterals
@@ -54,15 +44,7 @@ std::string box(const std::string& header = "2 0", const std::string& panels = k
 }
 
 void expect_error(const std::string& name, const std::string& content, int line, const std::string& fragment) {
-  SCOPED_TRACE(name);
-  try {
-    read(write_text(name, content));
-    ADD_FAILURE() << "no error";
-  } catch (const hydra::InputError& e) {
-    EXPECT_EQ(e.where().line, line) << e.what();
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
-  }
+  reader().expect_error(name, content, line, fragment);
 }
 
 }  // namespace

@@ -10,7 +10,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -25,7 +24,7 @@
 #include "hydra/mesh/mesh.hpp"
 #include "hydra/plugin/registry.hpp"
 #include "hydra/util/log.hpp"
-#include "../../../tests/scratch.hpp"
+#include "../../../tests/mesh_reader_fixture.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
@@ -34,21 +33,14 @@ using Triangle = std::array<Vec3, 3>;
 
 namespace {
 
-struct Loaded {
-  hydra::PluginRegistry registry;
-  std::shared_ptr<hydra::IoPlugin> io;
-  Loaded() {
-    registry.load_library(fs::path(HYDRA_PLUGIN_DIR) / "libhydra_plugin_stl.so");
-    io = registry.create_as<hydra::IoPlugin>(registry.mesh_format_for_extension(".stl"), hydra::ParamSet{});
-  }
-};
-
-const hydra::IoPlugin& stl() {
-  static Loaded instance;
-  return *instance.io;
+const MeshReader& reader() {
+  static const MeshReader instance("stl", "stl");
+  return instance;
 }
 
-Mesh read(const fs::path& file) { return stl().read_mesh(file, "stl"); }
+const hydra::IoPlugin& stl() { return reader().io(); }
+
+Mesh read(const fs::path& file) { return reader().read(file); }
 
 fs::path scratch(const std::string& name) { return scratch_directory("stl") / name; }
 

@@ -1,0 +1,53 @@
+#pragma once
+// One mesh reader's I/O plugin, loaded through the registry as the hydra
+// executable loads it, with scratch files for its tests (the plugin tests of
+// plugins/io/*: gmsh, nemoh, hams, stl).
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "hydra/error.hpp"
+#include "hydra/io/io_plugin.hpp"
+#include "hydra/mesh/mesh.hpp"
+#include "hydra/plugin/registry.hpp"
+#include "scratch.hpp"
+
+class MeshReader {
+ public:
+  // libhydra_plugin_<plugin>.so of HYDRA_PLUGIN_DIR, reading mesh format `format`.
+  MeshReader(const std::string& plugin, std::string format) : format_(std::move(format)) {
+    registry_.load_library(std::filesystem::path(HYDRA_PLUGIN_DIR) / ("libhydra_plugin_" + plugin + ".so"));
+    io_ = registry_.create_as<hydra::IoPlugin>(registry_.mesh_format(format_), hydra::ParamSet{});
+  }
+  const hydra::IoPlugin& io() const { return *io_; }
+  hydra::Mesh read(const std::filesystem::path& file) const { return io_->read_mesh(file, format_); }
+
+  // `content` as the file `name` of this reader's scratch directory.
+  std::filesystem::path write_text(const std::string& name, const std::string& content) const {
+    const std::filesystem::path file = scratch_directory(format_) / name;
+    std::ofstream(file, std::ios::binary) << content;
+    return file;
+  }
+
+  // Reading `content` fails with an InputError at `line` (0: none named)
+  // that names the file and says `fragment`.
+  void expect_error(const std::string& name, const std::string& content, int line, const std::string& fragment) const {
+    SCOPED_TRACE(name);
+    try {
+      read(write_text(name, content));
+      ADD_FAILURE() << "no error";
+    } catch (const hydra::InputError& e) {
+      EXPECT_EQ(e.where().line, line) << e.what();
+      EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(name), std::string::npos) << e.what();
+    }
+  }
+
+ private:
+  std::string format_;
+  hydra::PluginRegistry registry_;
+  std::shared_ptr<hydra::IoPlugin> io_;
+};
