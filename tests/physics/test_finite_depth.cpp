@@ -73,10 +73,14 @@ double maccamy_fuchs_drift(double k, double a, double h) {
 // panels: |X1| and phase within 0.22%; drift far_field within 0.4% (the
 // issue's 2% asserted), middle_field 2.2% and near_field 2.5% at worst (ka =
 // 0.5 and 2), falling to 1.6% and 1.8% on 3000 panels: 3% asserted for them.
-// ~35 s.
+// Solved by the planes x = 0 and y = 0 (solver.hpp; a quarter of the
+// assembly): the full-mesh solve gives the same A, B, X, panel potentials and
+// sources, and every drift value, to 3e-14 (once 1e-11, far_field's
+// near-zero values at ka = 0.1) of each one's largest. ~6 s.
 TEST(FiniteDepth, BottomMountedCylinderMatchesMacCamyFuchs) {
   const double a = 1.0, h = 1.0;
-  const Mesh mesh = generate("cylinder", {{"radius", a}, {"draft", h}, {"bottom", false}, {"panels", 1500LL}});
+  Mesh mesh = generate("cylinder", {{"radius", a}, {"draft", h}, {"bottom", false}, {"panels", 1500LL}});
+  mesh.set_symmetry({true, true});
   SolverOptions options;
   options.velocities = true;
   const FirstOrderSolver solver({SolverBody{"pile", mesh, Vec3::Zero(), true}}, water_of_depth(h), finite_depth(),
