@@ -21,6 +21,14 @@ constexpr double kEvanescentCut = 36.0;  // drop K0(k_n R) beyond k_n R = 36 (K0
 // oscillates as K R there for K h ~ 5), in Z/h and in d²/h² (see the header).
 constexpr int kDegreeR = 22, kDegreeZ = 18, kDegreeD = 14;
 
+// K0 and K1 in double precision. Boost's default policy promotes double
+// arguments to long double, whose K0, K1 (x87 expl) were half of the kernel's
+// time; its 53-bit minimax approximations agree with them to 2.5 ulp over
+// (0, 36] (measured at 2e6 points: 5.6e-16 relative), 9x faster.
+using DoublePrecision = boost::math::policies::policy<boost::math::policies::promote_double<false>>;
+double bessel_k0(double x) { return boost::math::cyl_bessel_k(0, x, DoublePrecision()); }
+double bessel_k1(double x) { return boost::math::cyl_bessel_k(1, x, DoublePrecision()); }
+
 double chebyshev_node(int i, int n) { return std::cos(kPi * (i + 0.5) / n); }
 
 }  // namespace
@@ -162,7 +170,7 @@ WavePart FrequencyKernel::series(double dx, double dy, double z, double zeta) co
   for (std::size_t n = 0; n < k_.size(); ++n) {
     const double k = k_[n], x = k * R;
     if (x > kEvanescentCut) break;
-    const double K0 = boost::math::cyl_bessel_k(0, x), K1 = boost::math::cyl_bessel_k(1, x);
+    const double K0 = bessel_k0(x), K1 = bessel_k1(x);
     const double ca = std::cos(k * a_arg), sa = std::sin(k * a_arg), cb = std::cos(k * b_arg),
                  sb = std::sin(k * b_arg);
     w.G += e_[n] * ca * cb * K0;
@@ -235,7 +243,7 @@ void FrequencyKernel::build_tables() {
   std::vector<double> Y0(kDegreeR, 0.0);
   for (int i = 0; i < kDegreeR; ++i) {
     R[i] = Rs_ * std::sqrt(0.5 * (1.0 + chebyshev_node(i, kDegreeR)));
-    for (int n = 0; n < n_terms && k[n] * R[i] <= kEvanescentCut; ++n) K0[i][n] = boost::math::cyl_bessel_k(0, k[n] * R[i]);
+    for (int n = 0; n < n_terms && k[n] * R[i] <= kEvanescentCut; ++n) K0[i][n] = bessel_k0(k[n] * R[i]);
     if (K_ > 0 && std::isfinite(K_)) Y0[i] = hydra::greens::deep_water::bessel01(k0_ * R[i]).y0;
   }
   // Half of the regularised K = 0 propagating term goes to each part (N(0) = 2 + 2).
