@@ -67,25 +67,41 @@ double evanescent_root(int n, double Kh) {
   return a - y;
 }
 
+// The contraction over t first, into one accumulator per column j (w = T(t)
+// C, w_t = T'(t) C): the inner loop runs along a row of c with independent
+// sums, which the compiler vectorises; then three short sums over j. Compiled
+// twice (GCC function multi-versioning, as core's deep-water tables): for
+// x86-64-v3 (AVX2 + FMA), picked at load time where the processor has it,
+// and for the baseline. Results differ from the row-by-row order only by
+// rounding.
+[[gnu::target_clones("arch=x86-64-v3", "default")]]
 void Chebyshev2::evaluate(double t, double s, double& f, double& f_t, double& f_s) const {
-  double Tt[32], dTt[32], Ts[32], dTs[32];
+  double Tt[32], dTt[32], Ts[32], dTs[32], w[32] = {}, w_t[32] = {};
+  // T_k' = k U_{k-1} (U: second kind), two independent recurrences.
   auto fill = [](double x, int n, double* T, double* dT) {
+    double u_prev = 0, u = 1;  // U_{-1}, U_0
     T[0] = 1, dT[0] = 0;
     if (n > 1) T[1] = x, dT[1] = 1;
     for (int k = 2; k < n; ++k) {
       T[k] = 2 * x * T[k - 1] - T[k - 2];
-      dT[k] = 2 * T[k - 1] + 2 * x * dT[k - 1] - dT[k - 2];
+      const double u_next = 2 * x * u - u_prev;
+      u_prev = u, u = u_next;
+      dT[k] = k * u;
     }
   };
   fill(t, n1, Tt, dTt);
   fill(s, n2, Ts, dTs);
-  f = f_t = f_s = 0;
   for (int i = 0; i < n1; ++i) {
     const double* row = &c[static_cast<std::size_t>(i) * n2];
-    double v = 0, dv = 0;
-    for (int j = 0; j < n2; ++j) v += row[j] * Ts[j], dv += row[j] * dTs[j];
-    f += Tt[i] * v, f_t += dTt[i] * v, f_s += Tt[i] * dv;
+    const double a = Tt[i], b = dTt[i];
+    for (int j = 0; j < n2; ++j) w[j] += a * row[j], w_t[j] += b * row[j];
   }
+  double sum[2][3] = {};  // even and odd j: two shorter chains
+  for (int j = 0; j < n2; ++j) {
+    double* p = sum[j & 1];
+    p[0] += w[j] * Ts[j], p[1] += w_t[j] * Ts[j], p[2] += w[j] * dTs[j];
+  }
+  f = sum[0][0] + sum[1][0], f_t = sum[0][1] + sum[1][1], f_s = sum[0][2] + sum[1][2];
 }
 
 FrequencyKernel::FrequencyKernel(double depth, double K, double series_radius)
