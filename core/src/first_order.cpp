@@ -100,9 +100,11 @@ struct FirstOrderSolution::FlowCache {
   }
 };
 
-void FirstOrderSolution::set_sources(Eigen::MatrixXcd sources, std::shared_ptr<const GreenFunction> green) {
+void FirstOrderSolution::set_sources(Eigen::MatrixXcd sources, std::shared_ptr<const GreenFunction> green,
+                                     std::shared_ptr<const PanelOrbits> orbits) {
   sources_ = std::move(sources);
   green_ = std::move(green);
+  orbits_ = std::move(orbits);
   flow_cache_ = std::make_shared<FlowCache>();  // flows of other sources do not apply
 }
 
@@ -121,10 +123,13 @@ FlowValues zero_flow(Eigen::Index points, Eigen::Index problems) {
 
 }  // namespace
 
-FlowValues FirstOrderSolution::field_flow(const std::vector<Vec3>& points) const {
+FlowValues FirstOrderSolution::field_flow(const std::vector<Vec3>& points) const { return cached_flow(points, false); }
+
+FlowValues FirstOrderSolution::cached_flow(const std::vector<Vec3>& points, bool hull_centroids) const {
   if (!has_velocities()) throw Error("fluid velocities were not solved for (SolverOptions::velocities)");
   if (auto kept = flow_cache_->find(points)) return *kept;
-  auto f = std::make_shared<const FlowValues>(evaluate_field_flow(points));
+  auto f = std::make_shared<const FlowValues>(hull_centroids && orbits_ ? evaluate_centroid_flow_by_symmetry()
+                                                                        : evaluate_field_flow(points));
   flow_cache_->add(points, f);
   return *f;
 }
@@ -145,6 +150,47 @@ FlowValues FirstOrderSolution::evaluate_field_flow(const std::vector<Vec3>& poin
   return f;
 }
 
+// The flow at every hull centroid from the fundamental ones. G(g x, g xi) =
+// G(x, xi) for each reflection g, and g P_j is panel g(j), so at the image
+// g c_f of fundamental centroid c_f
+//   phi(g c_f) = sum_j sigma_j I(g c_f, P_j) = sum_k sigma_{g(k)} I(c_f, P_k),
+//   grad phi(g c_f) = R_g grad_x [sum_k sigma_{g(k)} I(x, P_k)] at x = c_f
+// (R_g: the reflection's sign on x and y): one influence evaluation serves
+// every image, 1/|G| of evaluate_field_flow's at all centroids.
+FlowValues FirstOrderSolution::evaluate_centroid_flow_by_symmetry() const {
+  const PanelOrbits& o = *orbits_;
+  const auto& panels = geometry_->panels;
+  const auto fundamental = static_cast<int>(o.hull_images[0].size());
+  const auto n = static_cast<int>(sources_.rows());
+  const auto order = static_cast<int>(o.reflections.size());
+  std::vector<FlowValues> part;  // per reflection: the sums above at the fundamental centroids
+  for (int r = 0; r < order; ++r) part.push_back(zero_flow(fundamental, sources_.cols()));
+#pragma omp parallel for schedule(dynamic, 4)
+  for (int f = 0; f < fundamental; ++f) {
+    const Vec3& x = panels[static_cast<std::size_t>(o.hull_images[0][static_cast<std::size_t>(f)])].centroid;
+    for (int k = 0; k < n; ++k) {
+      PanelInfluence w = green_->influence_rankine(k, x);
+      w += green_->influence_wave(k, x, omega_);
+      for (int r = 0; r < order; ++r) {
+        const auto sigma = sources_.row(o.image_of[static_cast<std::size_t>(o.reflections[r])][static_cast<std::size_t>(k)]);
+        part[r].potential.row(f) += w.single_layer * sigma;
+        for (int c = 0; c < 3; ++c) part[r].velocity[c].row(f) += w.gradient[c] * sigma;
+      }
+    }
+  }
+  FlowValues out = zero_flow(static_cast<Eigen::Index>(panels.size()), sources_.cols());
+  for (int r = 0; r < order; ++r) {
+    const int g = o.reflections[r];
+    const double sign[3] = {g & kReflectX ? -1.0 : 1.0, g & kReflectY ? -1.0 : 1.0, 1.0};
+    for (int f = 0; f < fundamental; ++f) {
+      const int p = o.hull_images[static_cast<std::size_t>(g)][static_cast<std::size_t>(f)];
+      out.potential.row(p) = part[r].potential.row(f);
+      for (int c = 0; c < 3; ++c) out.velocity[c].row(p) = sign[c] * part[r].velocity[c].row(f);
+    }
+  }
+  return out;
+}
+
 FlowValues FirstOrderSolution::panel_flow() const {
   const auto& panels = geometry_->panels;
   std::vector<Vec3> centroids;
@@ -152,7 +198,7 @@ FlowValues FirstOrderSolution::panel_flow() const {
   // Principal values at the centroids, then the jump -2 pi sigma n of the
   // single layer's gradient on the fluid side (Hess & Smith 1964), on the
   // hull's own panels (a lid's sources lie off the hull).
-  FlowValues f = field_flow(centroids);
+  FlowValues f = cached_flow(centroids, true);
   for (std::size_t i = 0; i < panels.size(); ++i)
     for (int c = 0; c < 3; ++c)
       f.velocity[c].row(static_cast<Eigen::Index>(i)) -= 2.0 * std::numbers::pi * panels[i].normal[c] * sources_.row(static_cast<Eigen::Index>(i));

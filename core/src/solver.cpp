@@ -174,6 +174,7 @@ struct SymmetryPlan {
   std::array<std::vector<bool>, 4> present;   // present[s][j]: class s can be nonzero on panel j
   // Per reflection: S (all x all), D (all x hull) and n_i . grad S (hull x all).
   std::vector<Eigen::MatrixXd> single, dipole, normal_gradient;
+  std::shared_ptr<const PanelOrbits> orbits;  // the same orbits for the solutions' panel_flow()
   int size() const { return static_cast<int>(images[0].size()); }
   int order() const { return static_cast<int>(reflections.size()); }
 
@@ -257,6 +258,20 @@ std::shared_ptr<SymmetryPlan> make_symmetry_plan(const std::vector<SolverBody>& 
     offset += static_cast<int>(b.lid.size());
   }
   plan->classify_orbits();
+  auto orbits = std::make_shared<PanelOrbits>();
+  orbits->reflections = plan->reflections;
+  for (int g : plan->reflections) {
+    const auto& images = plan->images[static_cast<std::size_t>(g)];
+    orbits->hull_images[static_cast<std::size_t>(g)].assign(images.begin(), images.begin() + plan->hull_size);
+    orbits->image_of[static_cast<std::size_t>(g)].assign(static_cast<std::size_t>(offset), -1);
+  }
+  // Reflections commute and are their own inverses: g maps h P_f to (g h) P_f, g h = g ^ h.
+  for (int f = 0; f < plan->size(); ++f)
+    for (int h : plan->reflections)
+      for (int g : plan->reflections)
+        orbits->image_of[static_cast<std::size_t>(g)][static_cast<std::size_t>(plan->images[h][f])] =
+            plan->images[static_cast<std::size_t>(g ^ h)][static_cast<std::size_t>(f)];
+  plan->orbits = orbits;
   return plan;
 }
 
@@ -497,7 +512,7 @@ FirstOrderSolution FirstOrderSolver::solve_symmetric(double omega, const std::ve
   }
   timings.solve = seconds_since(t0) - timings.factorization;
   FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q), timings);
-  if (velocities) solution.set_sources(std::move(sources), green_);
+  if (velocities) solution.set_sources(std::move(sources), green_, plan.orbits);
   return solution;
 }
 

@@ -42,6 +42,15 @@ struct FlowValues {
   std::array<Eigen::MatrixXcd, 3> velocity;  // x, y, z components of grad phi
 };
 
+// The panels as orbits of the vertical symmetry planes a solver reduced its
+// problems by (solver.hpp): lets panel_flow() evaluate the influences at the
+// fundamental hull panels' centroids only, 1/|G| of them.
+struct PanelOrbits {
+  std::vector<int> reflections;                 // masks (mesh.hpp) of the group, identity first
+  std::array<std::vector<int>, 4> hull_images;  // hull_images[g][f]: the hull panel reflection g makes of fundamental f
+  std::array<std::vector<int>, 4> image_of;     // image_of[g][k]: the panel (hulls', then lids') g makes of panel k
+};
+
 struct SolveTimings {
   double assembly = 0.0;        // s, influence matrices at this frequency
   double factorization = 0.0;   // s, LU factorisations, or the whole mixed-precision or GMRES solves
@@ -153,12 +162,17 @@ class FirstOrderSolution {
   SolveTimings timings_;
   struct FlowCache;  // first_order.cpp: field_flow() results by their points
   std::shared_ptr<FlowCache> flow_cache_;
+  std::shared_ptr<const PanelOrbits> orbits_;  // null: no symmetry used
+  FlowValues cached_flow(const std::vector<Vec3>& points, bool hull_centroids) const;
   FlowValues evaluate_field_flow(const std::vector<Vec3>& points) const;
+  FlowValues evaluate_centroid_flow_by_symmetry() const;
 
  public:
   // Set by the solver with the source formulation's strengths ((hull + lid
-  // panels) x problems), `green` prepared with the same panels in that order.
-  void set_sources(Eigen::MatrixXcd sources, std::shared_ptr<const GreenFunction> green);
+  // panels) x problems), `green` prepared with the same panels in that order;
+  // `orbits` when the solver used symmetry planes (the mesh has them).
+  void set_sources(Eigen::MatrixXcd sources, std::shared_ptr<const GreenFunction> green,
+                   std::shared_ptr<const PanelOrbits> orbits = nullptr);
 };
 
 }  // namespace hydra
