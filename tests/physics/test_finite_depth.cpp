@@ -112,8 +112,11 @@ TEST(FiniteDepth, BottomMountedCylinderMatchesMacCamyFuchs) {
 
 // Truncated cylinder a = 1, T = 1: heave added mass, damping and exciting
 // force in h = 3, 6, 12 m approach the deep-water values monotonically.
+// Solved by the planes x = 0 and y = 0 (the full-mesh solve's A, B, X to
+// 1.1e-14 of their largest, measured, in each depth).
 TEST(FiniteDepth, TruncatedCylinderTendsToDeepWater) {
-  const Mesh mesh = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 800LL}});
+  Mesh mesh = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 800LL}});
+  mesh.set_symmetry({true, true});
   const FirstOrderSolver deep({body("cyl", mesh)}, water(), deep_water());
   for (double omega : {1.5, 2.5}) {
     const auto d = deep.solve(omega, {0.0});
