@@ -25,6 +25,7 @@ struct Case {
   Mesh mesh;
   bool fixed;
   MassProperties mass;
+  Symmetry planes{true, true};  // the mesh's mirror planes, used by the solver
 };
 
 // drift[method][dof] for one frequency and heading.
@@ -35,7 +36,13 @@ std::vector<Drift> solve_drift(const Case& c, const std::vector<double>& omegas,
   const Vec3 ref = c.fixed ? Vec3::Zero() : c.mass.cog;
   SolverOptions options;
   options.velocities = true;
-  const FirstOrderSolver solver({SolverBody{"body", c.mesh, ref, c.fixed}}, water(), deep_water(), options);
+  // Solved by the mesh's planes (solver.hpp): the full-mesh solve gives the
+  // same A, B, X, RAOs and drift to round-off (measured with both planes on
+  // the cylinder, hemispheres and half-ellipsoid: 1e-15 .. 4e-10 of each
+  // one's largest, far_field once 1.5e-8, the floating hemisphere at ka = 0.3).
+  Mesh mesh = c.mesh;
+  mesh.set_symmetry(c.planes);
+  const FirstOrderSolver solver({SolverBody{"body", mesh, ref, c.fixed}}, water(), deep_water(), options);
   const Hydrostatics hs = compute_hydrostatics(c.mesh, c.mass, rho, g, ref);
   const std::vector<MassProperties> masses = {c.mass};
   const std::vector<Hydrostatics> statics = {hs};
@@ -159,7 +166,7 @@ TEST(Drift, WigleyHullHeadAndObliqueSeas) {
   m.mass = rho * h0.volume;
   m.cog = Vec3(h0.cob.x(), 0.0, h0.cob.z() + 0.02);  // CoG above CoB, stable in roll (GM > 0)
   m.inertia = m.mass * Vec3(std::pow(0.35 * B, 2), std::pow(0.25 * L, 2), std::pow(0.25 * L, 2)).asDiagonal();
-  const Case c{mesh, false, m};
+  const Case c{mesh, false, m, Symmetry{}};  // the generator's panels are not mirrored about x = 0
   // lambda / L from 0.5 to 1.5: where drift is significant.
   const std::vector<double> omegas = {std::sqrt(2 * std::numbers::pi * 9.81 / (0.6 * L)),
                                       std::sqrt(2 * std::numbers::pi * 9.81 / (1.0 * L)),
