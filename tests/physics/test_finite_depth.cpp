@@ -76,7 +76,7 @@ double maccamy_fuchs_drift(double k, double a, double h) {
 // Solved by the planes x = 0 and y = 0 (solver.hpp; a quarter of the
 // assembly): the full-mesh solve gives the same A, B, X, panel potentials and
 // sources, and every drift value, to 3e-14 (once 1e-11, far_field's
-// near-zero values at ka = 0.1) of each one's largest. ~6 s.
+// near-zero values at ka = 0.1) of each one's largest. ~15 s of CPU.
 TEST(FiniteDepth, BottomMountedCylinderMatchesMacCamyFuchs) {
   const double a = 1.0, h = 1.0;
   Mesh mesh = generate("cylinder", {{"radius", a}, {"draft", h}, {"bottom", false}, {"panels", 1500LL}});
