@@ -15,6 +15,7 @@ inline constexpr int kAbiVersion = 7;  // 2: GreenFunction::supports_frequency; 
                                        // 5: DriftInput::external
                                        // 6: RunResults::panel_fields, PluginDescriptor::needs_panel_fields,
                                        //    RunResults::metadata (RunMetadata)
-                                       // 7: RunMetadata::failures, interrupted_by
+                                       // 7: RunMetadata::failures, interrupted_by; FirstOrderSolution's
+                                       //    PanelOrbits (panel_flow by symmetry)
 
 }  // namespace hydra
