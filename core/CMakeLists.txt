@@ -30,7 +30,12 @@ add_library(hydra_core SHARED
   src/greens/panel_integration.cpp
 )
 add_library(hydra::core ALIAS hydra_core)
-target_link_options(hydra_core PRIVATE -Wl,--no-undefined)
+# Every symbol resolved at link time, except under clang's sanitizers: their
+# runtime is linked into the executables only, and a shared library leaves
+# its symbols to be found there at load time.
+if(NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND (HYDRA_SANITIZE OR HYDRA_TSAN OR HYDRA_FUZZ)))
+  target_link_options(hydra_core PRIVATE -Wl,--no-undefined)
+endif()
 target_include_directories(hydra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/greens)
 target_compile_definitions(hydra_core PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(hydra_core

@@ -75,6 +75,11 @@ class Node {
   void allow_keys(const std::vector<std::string>& allowed) const {
     expect_map();
     for (auto it = node_.begin(); it != node_.end(); ++it) {
+      // A key that is a list, a mapping or nothing (`{[a]: 1}`, `{&x : 1}`)
+      // names no setting; as<std::string>() would throw yaml-cpp's
+      // BadConversion instead of saying where (found by tests/fuzz).
+      if (!it->first.IsScalar())
+        Node(it->first, file_, path_, overrides_).fail("a key must be a name, not a list, a mapping or empty");
       const std::string key = it->first.as<std::string>();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
       Node k(it->first, file_, path_, overrides_);

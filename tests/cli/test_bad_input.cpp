@@ -174,6 +174,12 @@ std::vector<Case> cases() {
        {{"c.yaml", hemisphere(hemisphere_mass) + "headings: [0, 90\n"}},
        "check c.yaml",
        {"c.yaml:5:1", "YAML syntax error: end of sequence flow not found"}},
+      // Found by tests/fuzz: an anchor where a key belongs made yaml-cpp's
+      // BadConversion escape, "hydra: error: yaml-cpp: ... bad conversion".
+      {"key_not_a_name",
+       {{"c.yaml", hemisphere("{mass: 2094.395,&cog: [0, 0, -0.375], radii_of_gyration: [0.5, 0.5, 0.6]}")}},
+       "check c.yaml",
+       {"c.yaml:3:27", "bodies[0].mass: a key must be a name, not a list, a mapping or empty"}},
       {"unknown_key",
        {{"c.yaml", hemisphere(hemisphere_mass) + "heading: [0]\n"}},
        "check c.yaml",

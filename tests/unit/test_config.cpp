@@ -179,6 +179,15 @@ TEST(Config, StructuralErrors) {
   expect_input_error([&] { hydra::load_config("/nonexistent/x.yaml", registry); }, {"/nonexistent/x.yaml", "not found"});
 }
 
+// Keys that are not names: an anchor with no key after it (the input
+// tests/fuzz found), a list and a mapping as keys.
+TEST(Config, KeysMustBeNames) {
+  expect_input_error([] { load("anchorkey", "bodies:\n  - mesh: {generator: hemisphere}\n    mass: {mass: 1,&cog: [0, 0, 0]}\n"); },
+                     {"anchorkey.yaml:3:20", "bodies[0].mass: a key must be a name, not a list, a mapping or empty"});
+  expect_input_error([] { load("listkey", "[name, x]: 1\n"); }, {"listkey.yaml:1:1", "a key must be a name"});
+  expect_input_error([] { load("mapkey", "environment: {{a: 1}: 2}\n"); }, {"mapkey.yaml:1:15", "environment: a key must be a name"});
+}
+
 TEST(Config, ExclusiveMinimumOfALength) {
   // primitives' radius is declared > 0: zero is refused at the config's line.
   expect_input_error([] { load("zero", "bodies:\n  - mesh: {generator: hemisphere, radius: 0}\n    fixed: true\n"); },

@@ -1,0 +1,3 @@
+heading: [0]
+bodies:
+  - mesh: {file: nowhere.gdf}

@@ -1,0 +1,4 @@
+bodies:
+  - mesh: {file: box.gdf}
+    fixed: true
+headings: [0, 90

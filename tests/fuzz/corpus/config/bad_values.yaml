@@ -1,0 +1,2 @@
+environment: {depth: -1, rho: heavy}
+bodies: []
