@@ -55,7 +55,10 @@ class GdfReader {
     const long long npan = read_npan();
     std::vector<std::array<Vec3, 4>> quads;
     std::vector<int> source_lines;
-    quads.reserve(static_cast<std::size_t>(std::min<long long>(npan, 1 << 20)));
+    // Each panel takes at least one line, so the file cannot hold more than
+    // it has lines: a huge NPAN in a short file reserves nothing big (tests/fuzz
+    // found a 200-byte file that made every read reserve 100 MB).
+    quads.reserve(static_cast<std::size_t>(std::min<long long>(npan, static_cast<long long>(lines_.size()))));
     for (long long p = 0; p < npan; ++p) {
       int line = 0;
       quads.push_back(read_panel(p, npan, line));
