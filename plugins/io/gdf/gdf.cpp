@@ -224,10 +224,15 @@ class GdfReader {
   }
 
   [[noreturn]] void fail_truncated(long long p, int n, long long npan) const {
+    // 4 NPAN overflows for an NPAN beyond 2.3e18 (found by tests/fuzz); p,
+    // fewer than the file's lines, cannot.
+    const std::string vertices = npan <= std::numeric_limits<long long>::max() / 4
+                                     ? std::to_string(4 * npan)
+                                     : fmt::format("4 x {}", npan);
     fail(line_count(), 0,
          fmt::format("file ends after {} of the {} panels declared by NPAN ({} of {} vertices found); "
                      "NPAN on line 4 must match the number of panels listed",
-                     p, npan, 4 * p + n / 3, 4 * npan));
+                     p, npan, 4 * p + n / 3, vertices));
   }
 
   // --- after the panels --------------------------------------------------

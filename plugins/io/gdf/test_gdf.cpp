@@ -309,6 +309,10 @@ INSTANTIATE_TEST_SUITE_P(
         // made the reader reserve room for a million panels on every read).
         BadCase{"bad_npan_huge.gdf", 24,
                 "file ends after 5 of the 10000000000 panels declared by NPAN (20 of 40000000000 vertices found)"},
+        // 4 NPAN beyond the range of long long (tests/fuzz: it overflowed).
+        BadCase{"bad_npan_overflow.gdf", 24,
+                "file ends after 5 of the 9000000000000000000 panels declared by NPAN "
+                "(20 of 4 x 9000000000000000000 vertices found)"},
         BadCase{"bad_extra.gdf", 25, "extra data '-1.0' after the 5 panels declared by NPAN"},
         BadCase{"bad_token.gdf", 11, "z of vertex 3 of panel 2 is '-1.0x', not a number"},
         BadCase{"bad_nan.gdf", 14, "is 'nan', not a finite number"},
