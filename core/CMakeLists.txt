@@ -30,6 +30,15 @@ add_library(hydra_core SHARED
   src/greens/panel_integration.cpp
 )
 add_library(hydra::core ALIAS hydra_core)
+if(HYDRA_FUZZ)
+  # No libFuzzer coverage in the numerical kernels: no harness reaches them,
+  # and with them (and in the numerical plugins, tests/fuzz/CMakeLists.txt)
+  # a sanitized solver run took twice as long (docs/testing.md).
+  set_source_files_properties(src/solver.cpp src/linear_solve.cpp src/first_order.cpp src/motions.cpp src/waves.cpp
+                              src/rankine.cpp src/greens/deep_water_wave_term.cpp
+                              src/greens/deep_water_wave_term_tables.cpp src/greens/panel_integration.cpp
+                              PROPERTIES COMPILE_OPTIONS -fno-sanitize=fuzzer-no-link)
+endif()
 # Every symbol resolved at link time, except under clang's sanitizers: their
 # runtime is linked into the executables only, and a shared library leaves
 # its symbols to be found there at load time.

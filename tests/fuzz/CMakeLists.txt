@@ -3,6 +3,11 @@
 # (top-level CMakeLists.txt); only these executables link libFuzzer's main.
 # scripts/fuzz runs them; docs/testing.md ("Fuzzing") says how.
 get_property(hydra_fuzz_plugins GLOBAL PROPERTY HYDRA_PLUGIN_TARGETS)
+# Nor in the Green functions and drift methods (core/CMakeLists.txt says why).
+foreach(numerical hydra_plugin_deep_water hydra_plugin_finite_depth hydra_plugin_near_field hydra_plugin_far_field
+        hydra_plugin_middle_field)
+  target_compile_options(${numerical} PRIVATE -fno-sanitize=fuzzer-no-link)
+endforeach()
 
 function(hydra_fuzz_harness name source)
   add_executable(${name} ${source})
