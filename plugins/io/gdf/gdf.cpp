@@ -55,7 +55,10 @@ class GdfReader {
     const long long npan = read_npan();
     std::vector<std::array<Vec3, 4>> quads;
     std::vector<int> source_lines;
-    quads.reserve(static_cast<std::size_t>(std::min<long long>(npan, 1 << 20)));
+    // Each panel takes at least one line, so the file cannot hold more than
+    // it has lines: a huge NPAN in a short file reserves nothing big (tests/fuzz
+    // found a 200-byte file that made every read reserve 100 MB).
+    quads.reserve(static_cast<std::size_t>(std::min<long long>(npan, static_cast<long long>(lines_.size()))));
     for (long long p = 0; p < npan; ++p) {
       int line = 0;
       quads.push_back(read_panel(p, npan, line));
@@ -221,10 +224,15 @@ class GdfReader {
   }
 
   [[noreturn]] void fail_truncated(long long p, int n, long long npan) const {
+    // 4 NPAN overflows for an NPAN beyond 2.3e18 (found by tests/fuzz); p,
+    // fewer than the file's lines, cannot.
+    const std::string vertices = npan <= std::numeric_limits<long long>::max() / 4
+                                     ? std::to_string(4 * npan)
+                                     : fmt::format("4 x {}", npan);
     fail(line_count(), 0,
          fmt::format("file ends after {} of the {} panels declared by NPAN ({} of {} vertices found); "
                      "NPAN on line 4 must match the number of panels listed",
-                     p, npan, 4 * p + n / 3, 4 * npan));
+                     p, npan, 4 * p + n / 3, vertices));
   }
 
   // --- after the panels --------------------------------------------------
