@@ -3,6 +3,7 @@
 #include "hydra/greens/deep_water_wave_term.hpp"
 
 #include "deep_water_wave_term_tables.hpp"
+#include "hydra/util/kernel_clones.hpp"
 
 #include <array>
 #include <cmath>
@@ -220,24 +221,9 @@ Bessel01 bessel01(double x) {
 
 namespace {
 
-// The three table evaluators below are each compiled twice (GCC function
-// multi-versioning): for x86-64-v3 (AVX2 + FMA), picked at load time where
-// the processor has it, and for the baseline. Fused multiply-adds in the 2-D
-// Chebyshev sums make near_origin about 20% faster (bench_deep_water_wave_term,
-// 'near': 74 -> 59 ns); results differ from the baseline build only by rounding.
-// Not under ThreadSanitizer: clang instruments the resolver that picks the
-// clone, and the loader runs it while relocating libhydra_core.so, before the
-// TSan runtime is initialised (every program crashed at start).
-#if defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define HYDRA_NO_KERNEL_CLONES
-#endif
-#endif
-#ifdef HYDRA_NO_KERNEL_CLONES
-#define HYDRA_KERNEL_CLONES
-#else
-#define HYDRA_KERNEL_CLONES [[gnu::target_clones("arch=x86-64-v3", "default")]]
-#endif
+// The three table evaluators below are each compiled twice (HYDRA_KERNEL_CLONES,
+// util/kernel_clones.hpp). Fused multiply-adds in the 2-D Chebyshev sums make
+// near_origin about 20% faster (bench_deep_water_wave_term, 'near': 74 -> 59 ns).
 
 // ---------------------------------------------------------------- rho < kPolarRadius
 // F = T(rho, mu) - e^{-Y} J0(X) L,  L = ln(rho + Y),  mu = Y/rho, nu = X/rho.

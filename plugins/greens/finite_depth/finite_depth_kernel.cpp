@@ -8,6 +8,7 @@
 #include <boost/math/special_functions/bessel.hpp>
 
 #include "hydra/greens/deep_water_wave_term.hpp"
+#include "hydra/util/kernel_clones.hpp"
 
 namespace hydra::finite_depth {
 
@@ -70,11 +71,9 @@ double evanescent_root(int n, double Kh) {
 // The contraction over t first, into one accumulator per column j (w = T(t)
 // C, w_t = T'(t) C): the inner loop runs along a row of c with independent
 // sums, which the compiler vectorises; then three short sums over j. Compiled
-// twice (GCC function multi-versioning, as core's deep-water tables): for
-// x86-64-v3 (AVX2 + FMA), picked at load time where the processor has it,
-// and for the baseline. Results differ from the row-by-row order only by
-// rounding.
-[[gnu::target_clones("arch=x86-64-v3", "default")]]
+// for AVX2 + FMA too (HYDRA_KERNEL_CLONES, as core's deep-water tables).
+// Results differ from the row-by-row order only by rounding.
+HYDRA_KERNEL_CLONES
 void Chebyshev2::evaluate(double t, double s, double& f, double& f_t, double& f_s) const {
   double Tt[32], dTt[32], Ts[32], dTs[32], w[32] = {}, w_t[32] = {};
   // T_k' = k U_{k-1} (U: second kind), two independent recurrences.
