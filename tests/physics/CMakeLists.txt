@@ -1,9 +1,16 @@
 # Physics validation: analytic and published references (slower than unit
-# tests; run by scripts/test, not under the sanitizers).
+# tests; run by scripts/test, under the sanitizers by scripts/test --sanitize --all
+# and, a few, --tsan).
 # COST: ctest -j starts the costliest first; a fresh build dir (CI) has no
 # measured times, and these tests, started last, left one core idle for a
 # minute while the longest ran alone. Costs are rough seconds on 2 cores.
+# TIMEOUT guards against a hang. The sanitized builds (-O1, every access
+# checked) run these 5 to 25 times slower than Release (docs/testing.md):
+# there the limit is ten times longer.
 function(hydra_physics_test name timeout cost)
+  if(HYDRA_SANITIZE OR HYDRA_TSAN)
+    math(EXPR timeout "${timeout} * 10")
+  endif()
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hydra::core GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE ${hydra_test_definitions})
