@@ -244,13 +244,13 @@ std::vector<fs::path> record_files(const fs::path& directory) {
 Checkpoint::Checkpoint(const fs::path& output_directory, const std::string& fingerprint, bool resume)
     : directory_(output_directory / "checkpoint"), fingerprint_(fingerprint) {
   const fs::path run = directory_ / "run.json";
-  if (!fs::exists(run) || record_files(directory_).empty()) {  // nothing finished: nothing to keep
+  const std::vector<fs::path> files = fs::exists(run) ? record_files(directory_) : std::vector<fs::path>{};
+  if (files.empty()) {  // nothing finished: nothing to keep
     if (resume) spdlog::info("nothing to resume in {}: every frequency is solved", output_directory.string());
     std::error_code ec;
     fs::remove_all(directory_, ec);
     return;
   }
-  const std::vector<fs::path> files = record_files(directory_);
   if (!resume)
     throw InputError(SourceLocation{run.string()},
                      fmt::format("an unfinished run left {} finished frequencies here; continue it with "
@@ -285,9 +285,9 @@ const FrequencyRecord* Checkpoint::find(const std::string& green, double omega, 
   return &it->second;
 }
 
-std::optional<FrequencyRecord> Checkpoint::take(const std::string& green, double omega, bool need_pressures) {
-  if (!find(green, omega, need_pressures)) return std::nullopt;
+std::optional<FrequencyRecord> Checkpoint::take(const std::string& green, double omega) {
   auto node = records_.extract({green, omega});
+  if (node.empty()) return std::nullopt;
   return std::move(node.mapped());
 }
 

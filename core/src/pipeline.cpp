@@ -628,14 +628,16 @@ std::vector<PendingFrequency> pending_frequencies(const std::vector<double>& ome
 }
 
 // Adds the records of `green` to the results in the config's frequency
-// order: from the checkpoint or the sweep; a frequency that failed or was
-// not started is missing.
-void collect_records(const std::vector<double>& omegas, const std::string& green, Checkpoint& checkpoint,
-                     bool need_pressures, SweepRecords& solved, RunResults& results) {
-  std::size_t next_solved = 0;
-  for (double omega : omegas) {
-    std::optional<FrequencyRecord> kept = checkpoint.take(green, omega, need_pressures);
-    std::optional<FrequencyRecord>& r = kept ? kept : solved[next_solved++];
+// order: a pending frequency's from the sweep (solved[k] is pending[k]'s),
+// the others' from the checkpoint; a frequency that failed or was not
+// started is missing.
+void collect_records(const std::vector<double>& omegas, const std::string& green,
+                     const std::vector<PendingFrequency>& pending, Checkpoint& checkpoint, bool need_pressures,
+                     SweepRecords& solved, RunResults& results) {
+  std::size_t next = 0;
+  for (std::size_t i = 0; i < omegas.size(); ++i) {
+    const bool was_pending = next < pending.size() && pending[next].index == i;
+    std::optional<FrequencyRecord> r = was_pending ? std::move(solved[next++]) : checkpoint.take(green, omegas[i]);
     if (!r) continue;
     results.metadata.timings.push_back(r->timing);
     results.frequencies.push_back(std::move(r->frequency));
@@ -713,7 +715,7 @@ std::unique_ptr<Checkpoint> solve_frequencies(const RunConfig& config, const Plu
                            : sweep_serially(sweep, pending[g], progress);
     }
     solved.resize(pending[g].size());  // none solved if interrupted before this Green function
-    collect_records(config.omegas, green, *checkpoint, need_pressures, solved, results);
+    collect_records(config.omegas, green, pending[g], *checkpoint, need_pressures, solved, results);
   }
   results.metadata.failures = progress.failures();
   results.metadata.interrupted_by = interrupt_signal();

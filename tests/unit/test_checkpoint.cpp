@@ -165,8 +165,9 @@ TEST(Checkpoint, ResumesOnlyTheSameInputsAndNeverOverwritesWithoutBeingAsked) {
   EXPECT_NE(resumed.find("deep_water", 1.5, true), nullptr);
   EXPECT_EQ(resumed.find("deep_water", 2.0, false), nullptr);
   EXPECT_EQ(resumed.find("finite_depth", 1.5, false), nullptr);
-  EXPECT_TRUE(resumed.take("deep_water", 1.5, false).has_value());
+  EXPECT_TRUE(resumed.take("deep_water", 1.5).has_value());
   EXPECT_EQ(resumed.find("deep_water", 1.5, false), nullptr);
+  EXPECT_FALSE(resumed.take("deep_water", 1.5).has_value());
   resumed.remove();
   EXPECT_FALSE(fs::exists(out / "checkpoint"));
 }

@@ -54,8 +54,9 @@ class Checkpoint {
   // The finished frequency of `green` at exactly `omega`, if any (with panel
   // pressures when `need_pressures`).
   const FrequencyRecord* find(const std::string& green, double omega, bool need_pressures) const;
-  // The same, moved out of the checkpoint (find no longer finds it).
-  std::optional<FrequencyRecord> take(const std::string& green, double omega, bool need_pressures);
+  // The record of `green` at exactly `omega`, moved out of the checkpoint
+  // (find no longer finds it); none if the checkpoint holds none.
+  std::optional<FrequencyRecord> take(const std::string& green, double omega);
   std::size_t size() const { return records_.size(); }
 
   // Writes one finished frequency (safe to call from several threads).
