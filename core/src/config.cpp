@@ -471,14 +471,29 @@ std::vector<double> frequency_values(const Node& n) {
   return range_values(n, 0.0);
 }
 
+// A frequency listed twice would be solved twice and written twice, and a
+// resumed run could not tell its records apart. (A range's values differ.)
+void require_distinct(const Node& list, const std::vector<double>& omegas) {
+  if (!list.is_sequence()) return;
+  for (std::size_t i = 1; i < omegas.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (omegas[i] == omegas[j])
+        list.at(i).fail(fmt::format("{} is the frequency of entry [{}] too; list each frequency once",
+                                    list.at(i).scalar(), j));
+}
+
 std::vector<double> frequencies(const Node& n) {
   n.allow_keys({"omega", "period"});
   const auto omega = n.get("omega"), period = n.get("period");
   if (omega.has_value() == period.has_value()) n.fail("give exactly one of 'omega' (rad/s) or 'period' (s)");
-  if (omega) return frequency_values(*omega);
-  // WAMIT's convention: period 0 is infinite frequency, infinite period zero frequency.
   std::vector<double> w;
-  for (double T : frequency_values(*period)) w.push_back(T == 0.0 ? kInf : T == kInf ? 0.0 : 2.0 * std::numbers::pi / T);
+  if (omega) {
+    w = frequency_values(*omega);
+  } else {
+    // WAMIT's convention: period 0 is infinite frequency, infinite period zero frequency.
+    for (double T : frequency_values(*period)) w.push_back(T == 0.0 ? kInf : T == kInf ? 0.0 : 2.0 * std::numbers::pi / T);
+  }
+  require_distinct(omega ? *omega : *period, w);
   return w;
 }
 
