@@ -98,24 +98,19 @@ int cmd_describe(const PluginRegistry& registry, const std::string& name) {
 
 // The exit code of a finished run_pipeline: 0 if every frequency was
 // solved, else one line saying what is missing and how to get it.
-int run_exit_code(const RunConfig& config, const RunResults& results, const std::string& config_file,
-                  const std::vector<std::string>& overrides) {
+int run_exit_code(const RunConfig& config, const RunResults& results) {
   const RunMetadata& m = results.metadata;
   const std::size_t total = config.omegas.size() * config.greens.size(), written = results.frequencies.size();
-  std::string resume = "`hydra run " + config_file;
-  for (const auto& o : overrides) resume += " --set " + o;
-  resume += " --resume`";
   if (m.interrupted_by != 0) {
     fmt::print(stderr, "hydra: error: interrupted by {}: {} holds the {} of {} frequencies finished; {} solves the "
-               "others\n", sigabbrev_np(m.interrupted_by) ? fmt::format("SIG{}", sigabbrev_np(m.interrupted_by))
-                                                           : fmt::format("signal {}", m.interrupted_by),
-               config.outputs.directory.string(), written, total, resume);
+               "others\n", signal_name(m.interrupted_by), config.outputs.directory.string(), written, total,
+               resume_command(m));
     return 128 + m.interrupted_by;
   }
   if (!m.failures.empty()) {
     fmt::print(stderr, "hydra: error: {} of {} frequencies failed (logged above); {} holds the other {}; fix the "
                "cause, then {} solves only the failed ones\n", m.failures.size(), total,
-               config.outputs.directory.string(), written, resume);
+               config.outputs.directory.string(), written, resume_command(m));
     return 3;
   }
   return 0;
@@ -365,7 +360,7 @@ int main(int argc, char** argv) {
       metadata.overrides = overrides;
       catch_interrupts();
       const RunResults results = run_pipeline(config, registry, std::move(metadata), RunOptions{resume});
-      return run_exit_code(config, results, config_file, overrides);
+      return run_exit_code(config, results);
     }
     if (*check) return cmd_check(registry, config_file, overrides);
     registry.load_all();

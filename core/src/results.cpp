@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <cstring>
 #include <map>
 #include <numbers>
 #include <tuple>
@@ -263,6 +264,17 @@ struct CsvCell {
 };
 
 }  // namespace
+
+std::string signal_name(int signal) {
+  const char* abbreviation = sigabbrev_np(signal);
+  return abbreviation ? fmt::format("SIG{}", abbreviation) : fmt::format("signal {}", signal);
+}
+
+std::string resume_command(const RunMetadata& metadata) {
+  std::string command = "`hydra run " + (metadata.config_file.empty() ? std::string("CONFIG") : metadata.config_file);
+  for (const auto& o : metadata.overrides) command += " --set " + o;
+  return command + " --resume`";
+}
 
 std::string csv_text(const Table& table) {
   std::string out;

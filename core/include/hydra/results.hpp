@@ -131,6 +131,13 @@ struct RunMetadata {
   int interrupted_by = 0;
 };
 
+// What the app's last line and report.html say of an incomplete run: the
+// signal that stopped it ("SIGINT"; "signal N" for one without a name), and
+// the command that continues it, "`hydra run CONFIG --set K=V ... --resume`"
+// with the config file and overrides of the metadata (CONFIG if it has none).
+std::string signal_name(int signal);
+std::string resume_command(const RunMetadata& metadata);
+
 struct RunResults {
   std::string name;
   Environment environment;

@@ -213,11 +213,12 @@ void incomplete_section(Page& page, const hydra::RunResults& r) {
   if (m.failures.empty() && m.interrupted_by == 0) return;
   page.heading(2, "incomplete", "Incomplete run");
   if (m.interrupted_by != 0)
-    page.paragraph(fmt::format("The run was interrupted (signal {}) before every frequency was solved: the report "
-                               "shows the {} finished; `hydra run CONFIG --resume` solves the others.",
-                               m.interrupted_by, r.frequencies.size()));
+    page.paragraph(fmt::format("The run was interrupted by {} before every frequency was solved: the report shows "
+                               "the {} finished; {} solves the others.",
+                               hydra::signal_name(m.interrupted_by), r.frequencies.size(), hydra::resume_command(m)));
   if (m.failures.empty()) return;
-  page.paragraph("These frequencies failed and are missing from every table and plot:");
+  page.paragraph(fmt::format("These frequencies failed and are missing from every table and plot; fix the cause, "
+                             "then {} solves only them:", hydra::resume_command(m)));
   std::vector<std::vector<std::string>> rows;
   for (const auto& f : m.failures) rows.push_back({f.green, number(f.omega), f.message});
   page.table({"green", "omega [rad/s]", "why"}, rows);

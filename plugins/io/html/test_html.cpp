@@ -1,6 +1,7 @@
 // The html report writer, loaded through the registry like any plugin: the
 // page's structure and numbers (parsed as XML), its size for a large run, and
 // its rendering in headless Chromium (no console message, every plot drawn).
+#include <algorithm>
 #include <sys/wait.h>
 
 #include <array>
@@ -234,15 +235,21 @@ TEST_F(HtmlReport, IncompleteRunListsWhatIsMissingFirst) {
   hydra::RunResults r = synthetic_run(1, 2, {"deep_water"});
   r.metadata.failures = {{"deep_water", 1.5, "the damping is not finite (NaN or infinity)"}};
   r.metadata.interrupted_by = 2;
+  r.metadata.config_file = "run.yaml";
+  r.metadata.overrides = {"headings=[0]"};
   const XmlElement root = parse_page(write(r, "incomplete"));
   const auto h2 = root.all("h2");
   ASSERT_FALSE(h2.empty());
   EXPECT_EQ(h2[0]->attribute("id"), "incomplete");
   EXPECT_EQ(cell_after(root, "deep_water"), "1.5");
   EXPECT_TRUE(contains(texts(root, "td"), "the damping is not finite (NaN or infinity)"));
-  bool signal_named = false;
-  for (const auto& p : texts(root, "p")) signal_named = signal_named || p.find("interrupted (signal 2)") != std::string::npos;
-  EXPECT_TRUE(signal_named);
+  const std::vector<std::string> paragraphs = texts(root, "p");
+  auto said = [&](const std::string& s) {
+    return std::any_of(paragraphs.begin(), paragraphs.end(), [&](const std::string& p) { return p.find(s) != p.npos; });
+  };
+  EXPECT_TRUE(said("interrupted by SIGINT before every frequency was solved"));
+  EXPECT_TRUE(said("`hydra run run.yaml --set headings=[0] --resume` solves the others"));
+  EXPECT_TRUE(said("`hydra run run.yaml --set headings=[0] --resume` solves only them"));
   const XmlElement complete = parse_page(write(synthetic_run(1, 2, {"deep_water"}), "complete"));
   for (const auto* h : complete.all("h2")) EXPECT_NE(h->attribute("id"), "incomplete");
 }
