@@ -72,6 +72,17 @@ bodies:
   }
 };
 
+// The floating 256-panel hemisphere of Sweep writing CSV to out/, with
+// `rest` (frequencies, drift methods, ...) after it.
+std::string hemisphere_run(const std::string& rest) {
+  return R"(bodies:
+  - name: hemi
+    mesh: {generator: hemisphere, radius: 1.0, panels: 256}
+    mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
+outputs: {directory: out, formats: [csv]}
+)" + rest;
+}
+
 // The CSV files a run wrote, sorted.
 std::vector<std::string> csv_files(const fs::path& dir) {
   std::vector<std::string> files;
@@ -219,14 +230,8 @@ TEST(CliParallelFrequencies, ForcedConcurrencyAboveTheCrossoverAgreesToRoundOff)
 // fail (Error). Both modes name the same three, write the other three
 // frequencies' files bit for bit alike, and exit 3 (docs/errors.md).
 TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
-  const std::string sweep = R"(bodies:
-  - name: hemi
-    mesh: {generator: hemisphere, radius: 1.0, panels: 256}
-    mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
-outputs: {directory: out, formats: [csv]}
-frequencies: {omega: [0.5, 1.0, 3.5, 4.0, 1.5, 5.0]}
-drift: [{plugin: far_field, directions: 16}]
-)";
+  const std::string sweep = hemisphere_run("frequencies: {omega: [0.5, 1.0, 3.5, 4.0, 1.5, 5.0]}\n"
+                                            "drift: [{plugin: far_field, directions: 16}]\n");
   // The error lines without their "[i/n]" (the order frequencies finish in).
   const auto failures = [](const Result& r) {
     std::set<std::string> lines;
@@ -261,14 +266,8 @@ drift: [{plugin: far_field, directions: 16}]
 // (InputError, the config's fault): both modes stop with the serial sweep's
 // error, the lowest frequency named, exit 2, and write nothing.
 TEST(CliParallelFrequencies, AnInputErrorAtAFrequencyStopsTheRunAsInTheSerialSweep) {
-  const std::string config = R"(bodies:
-  - name: hemi
-    mesh: {generator: hemisphere, radius: 1.0, panels: 256}
-    mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
-outputs: {directory: out, formats: [csv]}
-frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}
-drift: [{plugin: middle_field, radius: 0.9}]
-)";
+  const std::string config = hemisphere_run("frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}\n"
+                                            "drift: [{plugin: middle_field, radius: 0.9}]\n");
   const std::string error = "hydra: error: deep_water at omega = 0.5 rad/s (frequency 1 of 4): middle_field: body "
                             "'hemi': the control surface";
   std::string first;
@@ -290,13 +289,7 @@ drift: [{plugin: middle_field, radius: 0.9}]
 // runs them concurrently, one per thread, by the automatic rule.
 TEST(CliParallelFrequencies, ThreadsFollowTheConfigElseOmpNumThreads) {
   const Scratch dir("threads");
-  const std::string body = R"(bodies:
-  - name: hemi
-    mesh: {generator: hemisphere, radius: 1.0, panels: 256}
-    mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
-frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}
-outputs: {directory: out, formats: [csv]}
-)";
+  const std::string body = hemisphere_run("frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}\n");
   const auto automatic = dir.write("automatic.yaml", body);
   auto r = hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
