@@ -4,9 +4,9 @@
 # COST: ctest -j starts the costliest first; a fresh build dir (CI) has no
 # measured times, and these tests, started last, left one core idle for a
 # minute while the longest ran alone. Costs are rough seconds on 2 cores.
-# TIMEOUT guards against a hang. The sanitized builds (-O1, every access
-# checked) run these 5 to 25 times slower than Release (docs/testing.md):
-# there the limit is ten times longer.
+# TIMEOUT guards against a hang, with room for a loaded machine. The
+# sanitized builds (-O1, every access checked) run these 8 to 16 times as
+# long as Release (docs/testing.md): there the limit is ten times longer.
 function(hydra_physics_test name timeout cost)
   if(HYDRA_SANITIZE OR HYDRA_TSAN)
     math(EXPR timeout "${timeout} * 10")
