@@ -258,8 +258,10 @@ TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
   }
   EXPECT_EQ(failures(hydra("run failing.yaml --resume", serial.dir())).size(), 3u);  // only those tried again
   ASSERT_EQ(csv_files(serial.dir()), csv_files(concurrent.dir()));
-  for (const auto& f : csv_files(serial.dir()))
-    if (f != "checkpoint") EXPECT_TRUE(read(serial.dir() / "out" / f) == read(concurrent.dir() / "out" / f)) << f;
+  for (const auto& f : csv_files(serial.dir())) {
+    if (f == "checkpoint") continue;
+    EXPECT_TRUE(read(serial.dir() / "out" / f) == read(concurrent.dir() / "out" / f)) << f;
+  }
 }
 
 // A middle_field control surface inside the body fails at every frequency
