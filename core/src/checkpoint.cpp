@@ -16,7 +16,10 @@
 #include "hydra/error.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/registry.hpp"
+#include "hydra/util/kernel_clones.hpp"
 #include "hydra/version.hpp"
+
+extern "C" char* openblas_get_corename(void);
 
 namespace hydra {
 
@@ -93,6 +96,25 @@ void write_atomically(const fs::path& file, const std::string& content) {
 
 bool is_temporary(const fs::path& file) { return file.filename().string().find(".tmp.") != std::string::npos; }
 
+// The fingerprint's "processor": the kernels' clone and OpenBLAS's kernels
+// for this CPU. Results solved on another processor differ by rounding
+// only, so a checkpoint from one is resumed, with a warning: the resumed
+// files are then not bit for bit an uninterrupted run's.
+json processor() {
+  const char* openblas = openblas_get_corename();
+  return {{"kernels", kernel_clone_target()}, {"openblas", openblas ? openblas : "unknown"}};
+}
+
+void warn_if_other_processor(json& old_inputs, json& new_inputs, const fs::path& run) {
+  const json old_processor = old_inputs.value("processor", json()), new_processor = new_inputs.value("processor", json());
+  old_inputs.erase("processor");
+  new_inputs.erase("processor");
+  if (old_processor != new_processor)
+    spdlog::warn("{}: the finished frequencies were solved on another processor ({}; this one: {}): the files will "
+                 "differ from an uninterrupted run's by rounding", run.string(), old_processor.dump(),
+                 new_processor.dump());
+}
+
 // The first top-level key whose value differs between two fingerprints.
 std::string first_difference(const json& old_inputs, const json& new_inputs) {
   for (const auto& [key, value] : new_inputs.items())
@@ -163,7 +185,8 @@ std::string run_fingerprint(const RunConfig& config, const PluginRegistry& regis
       {"solver", {{"method", static_cast<int>(ls.method)}, {"tolerance", ls.tolerance},
                   {"max_iterations", ls.max_iterations}, {"preconditioner", static_cast<int>(ls.preconditioner)},
                   {"restart", ls.restart}, {"block_size", ls.block_size}}},
-      {"kochin_directions", config.outputs.kochin_directions}}
+      {"kochin_directions", config.outputs.kochin_directions},
+      {"processor", processor()}}
       .dump();
 }
 
@@ -256,14 +279,20 @@ Checkpoint::Checkpoint(const fs::path& output_directory, const std::string& fing
                      fmt::format("an unfinished run left {} finished frequencies here; continue it with "
                                  "`hydra run CONFIG --resume`, or delete {} to start over",
                                  files.size(), directory_.string()));
+  const auto unreadable = [&](const std::string& why) {
+    return InputError(SourceLocation{run.string()},
+                      fmt::format("not a readable checkpoint ({}); delete {} to start over", why, directory_.string()));
+  };
   json old_inputs;
   try {
     old_inputs = json::parse(text::read_file(run, "checkpoint"));
   } catch (const json::exception& e) {
-    throw InputError(SourceLocation{run.string()}, fmt::format("not a readable checkpoint ({}); delete {} to start "
-                                                               "over", e.what(), directory_.string()));
+    throw unreadable(e.what());
   }
-  const std::string key = first_difference(old_inputs, json::parse(fingerprint));
+  if (!old_inputs.is_object()) throw unreadable("not a JSON object");
+  json new_inputs = json::parse(fingerprint);
+  warn_if_other_processor(old_inputs, new_inputs, run);
+  const std::string key = first_difference(old_inputs, new_inputs);
   if (!key.empty())
     throw InputError(SourceLocation{run.string()},
                      fmt::format("the checkpoint was written for other inputs: '{}' differs from the config's; "

@@ -238,6 +238,9 @@ TEST(Resume, CrashInOneFrequencyKeepsTheFinishedOnes) {
     EXPECT_EQ(text.rfind("{\n \"added_mass\"", 0), 0u) << f;
     EXPECT_EQ(text.back(), '\n') << f;
   }
+  // The processor the records were solved on (resumed elsewhere with a warning: docs/config.md).
+  EXPECT_NE(read(dir / "out" / "checkpoint" / "run.json").find("\"processor\": {\n  \"kernels\": \"x86-64"),
+            std::string::npos);
 }
 
 // What --resume refuses, and what it allows: a checkpoint is never

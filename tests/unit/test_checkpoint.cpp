@@ -184,3 +184,27 @@ TEST(Checkpoint, BrokenRecordIsNamedWithWhatToDo) {
   EXPECT_EQ(m.rfind(file.string() + ": not a readable checkpoint record", 0), 0u) << m;
   EXPECT_NE(m.find("delete the file to solve that frequency again"), std::string::npos) << m;
 }
+
+// Results solved on another processor (other kernel clones, other OpenBLAS
+// kernels) differ by rounding only: such a checkpoint is resumed (with a
+// warning), whatever else differs is refused. A run.json that is not a JSON
+// object is named with what to do.
+TEST(Checkpoint, AnotherProcessorIsResumedAndABrokenRunJsonNamed) {
+  const fs::path out = scratch_directory("hydra_checkpoint_processor") / "out";
+  fs::remove_all(out);
+  std::mt19937_64 rng(9);
+  Checkpoint(out, R"({"bodies": [], "processor": {"kernels": "x86-64", "openblas": "Haswell"}})", false)
+      .save(record(0.5, rng, false));
+  EXPECT_EQ(Checkpoint(out, R"({"bodies": [], "processor": {"kernels": "x86-64-v3", "openblas": "Zen"}})", true).size(),
+            1u);
+  EXPECT_EQ(Checkpoint(out, R"({"bodies": []})", true).size(), 1u);  // a checkpoint of an older HydRA
+  EXPECT_NE(message_of([&] {
+              Checkpoint(out, R"({"bodies": [1], "processor": {"kernels": "x86-64", "openblas": "Haswell"}})", true);
+            }).find("'bodies' differs from the config's"),
+            std::string::npos);
+  std::ofstream(out / "checkpoint" / "run.json") << "[1, 2]";
+  const std::string m = message_of([&] { Checkpoint(out, R"({"bodies": []})", true); });
+  EXPECT_EQ(m.rfind((out / "checkpoint" / "run.json").string() + ": not a readable checkpoint (not a JSON object)", 0),
+            0u)
+      << m;
+}

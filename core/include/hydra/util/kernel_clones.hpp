@@ -18,3 +18,20 @@
 #else
 #define HYDRA_KERNEL_CLONES [[gnu::target_clones("arch=x86-64-v3", "default")]]
 #endif
+
+namespace hydra {
+
+// The clone this processor runs: "x86-64-v3" or "x86-64" (what the loader's
+// resolver picks), "generic" where the kernels have a single version.
+inline const char* kernel_clone_target() {
+#if defined(HYDRA_NO_KERNEL_CLONES) || !defined(__x86_64__)
+  return "generic";
+#elif defined(__clang__)  // clang 14 knows neither the "x86-64-v3" level by that name nor all its features
+  const bool v3 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2");
+  return v3 ? "x86-64-v3" : "x86-64";
+#else
+  return __builtin_cpu_supports("x86-64-v3") ? "x86-64-v3" : "x86-64";
+#endif
+}
+
+}  // namespace hydra
