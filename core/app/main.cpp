@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <numbers>
 #include <iostream>

@@ -688,15 +688,15 @@ std::unique_ptr<Checkpoint> solve_frequencies(const RunConfig& config, const Plu
     pending.push_back(pending_frequencies(config.omegas, choice.plugin, *checkpoint, need_pressures));
     total += pending.back().size();
   }
+  const std::size_t all = config.omegas.size() * config.greens.size();
   if (resume && checkpoint->size() > 0)
-    spdlog::info("{} of {} frequencies from the checkpoint, {} to solve", config.omegas.size() * config.greens.size() - total,
-                 config.omegas.size() * config.greens.size(), total);
+    spdlog::info("{} of {} frequencies from the checkpoint, {} to solve", all - total, all, total);
   const int threads = run_threads(config.parallel);
   const ThreadCounts all_threads(threads, threads);  // OpenMP's for the Rankine parts; OpenBLAS's set per sweep
   Progress progress(total);
   for (std::size_t g = 0; g < config.greens.size(); ++g) {
     const std::string& green = config.greens[g].plugin;
-    SweepRecords solved;
+    SweepRecords solved(pending[g].size());  // none solved if interrupted before this Green function
     if (!pending[g].empty() && !interrupt_signal()) {
       const FirstOrderSolver solver(bodies, config.environment, greens[g], options);
       spdlog::info("{}: {} panels, frequency-independent influence in {:.2f} s", green,
@@ -714,7 +714,6 @@ std::unique_ptr<Checkpoint> solve_frequencies(const RunConfig& config, const Plu
                                                 std::min(workers, static_cast<int>(pending[g].size())), progress)
                            : sweep_serially(sweep, pending[g], progress);
     }
-    solved.resize(pending[g].size());  // none solved if interrupted before this Green function
     collect_records(config.omegas, green, pending[g], *checkpoint, need_pressures, solved, results);
   }
   results.metadata.failures = progress.failures();
