@@ -24,10 +24,10 @@
 
 #include <omp.h>
 
-#include "hydra/bem/lid.hpp"
-#include "hydra/bem/solver.hpp"
+#include "bem/lid.hpp"
+#include "bem/solver.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 extern "C" {
 void openblas_set_num_threads(int);
@@ -107,7 +107,7 @@ int main(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto sol = solver.solve(std::sqrt(9.81), {0.0});  // ka = 1
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    if (total < best_total) best_total = total, best = sol.timings();
+    if (total < best_total) best_total = total, best = hydra::FirstOrderAccess::timings(sol);
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);

@@ -21,11 +21,11 @@
 
 #include <omp.h>
 
-#include "hydra/bem/linear_solve.hpp"
+#include "bem/linear_solve.hpp"
 #include "hydra/bem/waves.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 extern "C" {
 void openblas_set_num_threads(int);

@@ -26,10 +26,10 @@
 #include <omp.h>
 #include <spdlog/spdlog.h>
 
-#include "hydra/bem/solver.hpp"
-#include "hydra/config/config.hpp"
-#include "hydra/pipeline.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "bem/solver.hpp"
+#include "config/config.hpp"
+#include "run/pipeline.hpp"
+#include "plugin/registry.hpp"
 
 namespace fs = std::filesystem;
 

@@ -29,7 +29,10 @@ function(hydra_add_plugin kind name)
   if(P_TESTS AND HYDRA_BUILD_TESTS)
     set(test test_${name})
     add_executable(${test} ${P_TESTS})
-    target_link_libraries(${test} PRIVATE hydra::core GTest::gtest_main ${P_LIBRARIES})
+    # In this tree the plugin tests also reach core's own headers (the
+    # solver, the registry) to set up their cases; the plugin itself sees
+    # the SDK only.
+    target_link_libraries(${test} PRIVATE hydra::core_internal GTest::gtest_main ${P_LIBRARIES})
     target_compile_definitions(${test} PRIVATE
       HYDRA_PLUGIN_DIR="${out}"
       HYDRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

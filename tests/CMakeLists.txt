@@ -21,7 +21,7 @@ add_executable(test_core
   unit/test_linear_solve.cpp
   unit/test_parallel.cpp
   unit/test_checkpoint.cpp)
-target_link_libraries(test_core PRIVATE hydra::core GTest::gtest_main)
+target_link_libraries(test_core PRIVATE hydra::core_internal GTest::gtest_main)
 target_compile_definitions(test_core PRIVATE ${hydra_test_definitions})
 target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # scratch.hpp
 add_dependencies(test_core ${hydra_plugins} hydra_test_plugins)
@@ -30,11 +30,11 @@ gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # The deep-water wave-term kernel against an independent PV quadrature (Boost.Math).
 add_executable(test_deep_water_wave_term unit/greens/test_deep_water_wave_term.cpp)
 target_include_directories(test_deep_water_wave_term PRIVATE ${PROJECT_SOURCE_DIR}/core/src/greens)
-target_link_libraries(test_deep_water_wave_term PRIVATE hydra::core Boost::headers GTest::gtest_main)
+target_link_libraries(test_deep_water_wave_term PRIVATE hydra::core_internal Boost::headers GTest::gtest_main)
 gtest_discover_tests(test_deep_water_wave_term DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(test_cli cli/test_cli.cpp cli/test_parallel_frequencies.cpp cli/test_resume.cpp)
-target_link_libraries(test_cli PRIVATE hydra::core GTest::gtest_main)
+target_link_libraries(test_cli PRIVATE hydra::core_internal GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE ${hydra_test_definitions})
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_cli hydra ${hydra_plugins} hydra_test_plugins)
@@ -49,3 +49,21 @@ gtest_discover_tests(test_bad_input DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit
 if(HYDRA_BUILD_PHYSICS_TESTS)  # not run under the sanitizers: not built there either
   add_subdirectory(physics)
 endif()
+
+# The SDK boundary (docs/architecture.md): every header under
+# core/include/hydra compiles alone, with the SDK's include path only (so it
+# includes nothing of core/src) ...
+file(GLOB_RECURSE hydra_sdk_headers CONFIGURE_DEPENDS RELATIVE ${PROJECT_SOURCE_DIR}/core/include
+     ${PROJECT_SOURCE_DIR}/core/include/hydra/*.hpp)
+set(hydra_sdk_header_sources)
+foreach(header IN LISTS hydra_sdk_headers)
+  string(MAKE_C_IDENTIFIER ${header} stem)
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/sdk_headers/${stem}.cpp)
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include \"${header}\"\n")
+  list(APPEND hydra_sdk_header_sources ${source})
+endforeach()
+add_library(test_sdk_headers OBJECT ${hydra_sdk_header_sources})
+target_link_libraries(test_sdk_headers PRIVATE hydra::core)
+# ... and the plugin ABI version changed with the last change of those headers.
+add_test(NAME Sdk.AbiVersionFollowsTheHeaders COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-abi)
+set_tests_properties(Sdk.AbiVersionFollowsTheHeaders PROPERTIES LABELS unit)

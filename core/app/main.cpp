@@ -17,17 +17,17 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "hydra/compare.hpp"
-#include "hydra/config/config.hpp"
+#include "compare/compare.hpp"
+#include "config/config.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/io/text.hpp"
-#include "hydra/mesh/checks.hpp"
-#include "hydra/pipeline.hpp"
-#include "hydra/plot/comparison_plot.hpp"
-#include "hydra/plugin/registry.hpp"
-#include "hydra/util/interrupt.hpp"
+#include "mesh/checks.hpp"
+#include "run/pipeline.hpp"
+#include "compare/comparison_plot.hpp"
+#include "plugin/registry.hpp"
+#include "util/interrupt.hpp"
 #include "hydra/version.hpp"
 
 namespace fs = std::filesystem;

@@ -10,11 +10,12 @@
 
 #include <fmt/format.h>
 
+#include "hydra/dofs.hpp"
+
 namespace hydra {
 
 namespace {
 
-constexpr const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
 
 // hydrostatics.csv: body,quantity,value (SI units; docs/config.md lists the quantities).
 Table hydrostatics_table(const RunResults& results) {
@@ -52,8 +53,8 @@ Table coefficient_table(const RunResults& results, const std::string& name,
     const Eigen::MatrixXd& m = f.*matrix;
     for (Eigen::Index i = 0; i < m.rows(); ++i)
       for (Eigen::Index j = 0; j < m.cols(); ++j)
-        t.rows.push_back({f.green, f.omega, results.bodies[i / 6].name, std::string(kDofNames[i % 6]),
-                          results.bodies[j / 6].name, std::string(kDofNames[j % 6]), m(i, j)});
+        t.rows.push_back({f.green, f.omega, results.bodies[i / 6].name, dof_name(i % 6),
+                          results.bodies[j / 6].name, dof_name(j % 6), m(i, j)});
   }
   return t;
 }
@@ -74,7 +75,7 @@ Table excitation_table(const RunResults& results) {
       for (Eigen::Index i = 0; i < f.excitation.rows(); ++i)
         for (const auto& [component, member] : parts) {
           std::vector<Cell> row = {f.green, f.omega, results.headings_deg[h], results.bodies[i / 6].name,
-                                   std::string(kDofNames[i % 6]), std::string(component)};
+                                   dof_name(i % 6), std::string(component)};
           for (auto& c : complex_cells((f.*member)(i, h))) row.push_back(c);
           t.rows.push_back(std::move(row));
         }
@@ -88,7 +89,7 @@ Table rao_table(const RunResults& results) {
     for (Eigen::Index h = 0; h < f.rao.cols(); ++h)
       for (Eigen::Index i = 0; i < f.rao.rows(); ++i) {
         std::vector<Cell> row = {f.green, f.omega, results.headings_deg[h], results.bodies[i / 6].name,
-                                 std::string(kDofNames[i % 6])};
+                                 dof_name(i % 6)};
         for (auto& c : complex_cells(f.rao(i, h))) row.push_back(c);
         t.rows.push_back(std::move(row));
       }
@@ -113,7 +114,7 @@ Table drift_table(const RunResults& results) {
   for (const auto& d : results.drift)
     if (d.term == "total")
       t.rows.push_back({d.green, d.method, d.omega, d.heading_deg, results.bodies[d.body].name,
-                        std::string(kDofNames[d.dof]), d.value});
+                        dof_name(d.dof), d.value});
   return t;
 }
 
@@ -121,7 +122,7 @@ Table drift_terms_table(const RunResults& results) {
   Table t{"drift_terms", {"green", "omega", "heading_deg", "body", "dof", "term", "value"}, {}};
   for (const auto& d : results.drift)
     if (d.term != "total")
-      t.rows.push_back({d.green, d.omega, d.heading_deg, results.bodies[d.body].name, std::string(kDofNames[d.dof]),
+      t.rows.push_back({d.green, d.omega, d.heading_deg, results.bodies[d.body].name, dof_name(d.dof),
                         d.term, d.value});
   return t;
 }
@@ -130,7 +131,7 @@ Table drift_comparison_table(const RunResults& results) {
   Table t{"drift_comparison",
           {"green", "body", "dof", "method_a", "method_b", "max_absolute_difference", "max_relative_difference"}, {}};
   for (const auto& c : compare_drift(results))
-    t.rows.push_back({c.green, results.bodies[c.body].name, std::string(kDofNames[c.dof]), c.method_a, c.method_b,
+    t.rows.push_back({c.green, results.bodies[c.body].name, dof_name(c.dof), c.method_a, c.method_b,
                       c.max_absolute, c.max_relative});
   return t;
 }
@@ -188,7 +189,7 @@ Table green_comparison_table(const RunResults& results) {
   Table t{"green_comparison",
           {"quantity", "body", "dof", "green_a", "green_b", "max_absolute_difference", "max_relative_difference"}, {}};
   for (const auto& c : compare_greens(results))
-    t.rows.push_back({c.quantity, results.bodies[c.body].name, std::string(kDofNames[c.dof]), c.green_a, c.green_b,
+    t.rows.push_back({c.quantity, results.bodies[c.body].name, dof_name(c.dof), c.green_a, c.green_b,
                       c.max_absolute, c.max_relative});
   return t;
 }

@@ -233,6 +233,11 @@ std::vector<Case> cases() {
        {},
        "--plugin-path " + quote(fixture + "/abi_mismatch") + " plugins",
        {"abi_mismatch/libhydra_plugin_testabi.so: plugin was built against HydRA plugin ABI", "rebuild the plugin"}},
+      {"plugin_built_with_other_eigen_alignment",
+       {},
+       "--plugin-path " + quote(fixture + "/align_mismatch") + " plugins",
+       {"align_mismatch/libhydra_plugin_testalign.so: plugin was built with EIGEN_MAX_ALIGN_BYTES = 64 but this "
+        "hydra with ", "rebuild the plugin with the compiler, Eigen and flags this hydra was built with"}},
       {"missing_config",
        {},
        "check nowhere.yaml",

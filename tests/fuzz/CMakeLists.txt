@@ -11,7 +11,7 @@ endforeach()
 
 function(hydra_fuzz_harness name source)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE hydra::core)
+  target_link_libraries(${name} PRIVATE hydra::core_internal)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(${name} PRIVATE HYDRA_PLUGIN_DIR="${HYDRA_BIN_DIR}"

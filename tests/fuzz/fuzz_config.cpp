@@ -9,7 +9,7 @@
 #include <filesystem>
 
 #include "fuzz_support.hpp"
-#include "hydra/config/config.hpp"
+#include "config/config.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   hydra::fuzz::registry();

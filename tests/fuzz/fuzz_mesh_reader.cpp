@@ -9,7 +9,7 @@
 #include "fuzz_support.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/mesh/checks.hpp"
+#include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 
 namespace {

@@ -20,7 +20,7 @@
 #include <system_error>
 
 #include "hydra/error.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "hydra/util/log.hpp"
 
 namespace hydra::fuzz {

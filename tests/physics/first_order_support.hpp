@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "../unit/test_support.hpp"
-#include "hydra/bem/solver.hpp"
+#include "bem/solver.hpp"
 #include "hydra/greens/green_function.hpp"
 
 namespace hydra::test {

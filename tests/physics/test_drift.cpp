@@ -6,7 +6,7 @@
 #include <cstdio>
 
 #include "first_order_support.hpp"
-#include "hydra/bem/motions.hpp"
+#include "bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 

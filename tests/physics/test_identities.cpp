@@ -4,7 +4,7 @@
 #include <cstdio>
 
 #include "first_order_support.hpp"
-#include "hydra/bem/motions.hpp"
+#include "bem/motions.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 
 using namespace hydra;

@@ -8,11 +8,11 @@
 #include <filesystem>
 
 #include "first_order_support.hpp"
-#include "hydra/bem/lid.hpp"
-#include "hydra/bem/motions.hpp"
+#include "bem/lid.hpp"
+#include "bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/pipeline.hpp"
+#include "run/pipeline.hpp"
 
 using namespace hydra;
 using namespace hydra::test;

@@ -11,7 +11,7 @@
 #include <cstdio>
 
 #include "first_order_support.hpp"
-#include "hydra/bem/lid.hpp"
+#include "bem/lid.hpp"
 #include "hydra/util/log.hpp"
 
 using namespace hydra;
@@ -70,11 +70,11 @@ Outcome compare_with_lu(const Case& c, LinearMethod method, double tolerance = 1
   double lu_seconds = 0.0;
   for (double omega : c.omegas) {
     const auto s = solver.solve(omega, c.headings), r = reference.solve(omega, c.headings);
-    for (const auto& t : r.timings().linear_solves) {
+    for (const auto& t : FirstOrderAccess::timings(r).linear_solves) {
       EXPECT_EQ(t.method, LinearMethod::lu);
       lu_seconds += t.seconds;
     }
-    const auto& stats = s.timings().linear_solves;
+    const auto& stats = FirstOrderAccess::timings(s).linear_solves;
     out.solves.insert(out.solves.end(), stats.begin(), stats.end());
     double d = column_difference(s.panel_potential(), r.panel_potential());
     d = std::max(d, entry_difference(s.added_mass(), r.added_mass()));

@@ -1,7 +1,7 @@
 // The checkpoint (checkpoint.hpp): a frequency's record reads back bit for
 // bit, an existing checkpoint is never overwritten without --resume, one of
 // other inputs is refused naming what differs, and a broken record is named.
-#include "hydra/checkpoint.hpp"
+#include "run/checkpoint.hpp"
 
 #include <bit>
 #include <cmath>

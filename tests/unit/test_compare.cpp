@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "hydra/compare.hpp"
-#include "hydra/plot/comparison_plot.hpp"
+#include "compare/compare.hpp"
+#include "compare/comparison_plot.hpp"
 
 using namespace hydra;
 using Complex = std::complex<double>;

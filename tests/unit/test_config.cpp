@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "hydra/config/config.hpp"
+#include "config/config.hpp"
 #include "test_support.hpp"
 #include "scratch.hpp"
 

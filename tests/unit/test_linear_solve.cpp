@@ -11,7 +11,7 @@
 #include <Eigen/QR>
 #include <gtest/gtest.h>
 
-#include "hydra/bem/linear_solve.hpp"
+#include "bem/linear_solve.hpp"
 #include "hydra/error.hpp"
 #include "hydra/util/log.hpp"
 

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "box_mesh.hpp"
-#include "hydra/mesh/checks.hpp"
+#include "mesh/checks.hpp"
 #include "test_support.hpp"
 
 using hydra::Mesh;

@@ -2,7 +2,7 @@
 // docs/performance.md "Frequencies in parallel").
 #include <gtest/gtest.h>
 
-#include "hydra/pipeline.hpp"
+#include "run/pipeline.hpp"
 
 using hydra::concurrent_frequencies;
 using hydra::ConcurrentFrequencies;

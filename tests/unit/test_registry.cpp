@@ -62,6 +62,35 @@ TEST(Registry, AbiMismatchIsRefusedNamingTheLibrary) {
                       "this hydra has ABI " + std::to_string(hydra::kAbiVersion), "rebuild"});
 }
 
+TEST(Registry, OtherEigenAlignmentIsRefusedNamingBothValues) {
+  PluginRegistry r;
+  r.add_search_path(test_plugins + "/align_mismatch");
+  // As above, the descriptor traps: the fingerprint comes first.
+  const int core_align = hydra::build_fingerprint().eigen_max_align_bytes;
+  ASSERT_NE(core_align, 64) << "core itself is built with EIGEN_MAX_ALIGN_BYTES=64: this case tests nothing";
+  expect_input_error([&] { r.load_all(); },
+                     {"libhydra_plugin_testalign.so", "plugin was built with EIGEN_MAX_ALIGN_BYTES = 64",
+                      "but this hydra with " + std::to_string(core_align), "rebuild the plugin"});
+}
+
+TEST(Registry, TheFingerprintNamesThisBuild) {
+  const auto f = hydra::build_fingerprint();
+  const std::string compiler = f.compiler, library = f.standard_library;
+#if defined(__clang__)
+  EXPECT_EQ(compiler, "clang " + std::to_string(__clang_major__));
+#else
+  EXPECT_EQ(compiler, "gcc " + std::to_string(__GNUC__));
+#endif
+  EXPECT_EQ(library, "libstdc++ " + std::to_string(_GLIBCXX_RELEASE));
+  EXPECT_EQ(f.eigen_version[0], EIGEN_WORLD_VERSION);
+  EXPECT_EQ(f.eigen_version[1], EIGEN_MAJOR_VERSION);
+#ifdef NDEBUG
+  EXPECT_EQ(f.ndebug, 1);
+#else
+  EXPECT_EQ(f.ndebug, 0);
+#endif
+}
+
 TEST(Registry, MissingEntrySymbolIsRefused) {
   PluginRegistry r;
   r.add_search_path(test_plugins + "/no_entry");

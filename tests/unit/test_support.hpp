@@ -6,7 +6,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 namespace hydra::test {
 

@@ -10,16 +10,10 @@
 #include <variant>
 #include <vector>
 
+#include "hydra/environment.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 
 namespace hydra {
-
-struct Environment {
-  double rho = 1025.0;                                   // kg/m^3
-  double g = 9.81;                                       // m/s^2
-  double depth = std::numeric_limits<double>::infinity();  // m; infinity: deep water
-  bool deep() const { return depth == std::numeric_limits<double>::infinity(); }
-};
 
 struct BodyResults {
   std::string name;

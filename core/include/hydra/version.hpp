@@ -1,15 +1,17 @@
 #pragma once
 // HydRA version and plugin ABI version.
 //
-// kAbiVersion changes whenever a public interface a plugin compiles against
-// (plugin/, greens/, drift/, io/, mesh/, results.hpp) changes layout or
-// virtual-function order. A plugin built against another ABI version is
+// kAbiVersion changes whenever a file of the SDK (core/include/hydra/, this
+// file aside) changes: scripts/check-abi, run by scripts/test, fails when one
+// did and kAbiVersion did not (core/abi.txt records each version's digest).
+// A plugin built against another ABI version, or with another compiler,
+// standard library, Eigen or NDEBUG (plugin/build_fingerprint.hpp), is
 // refused at load time with an error naming its library file.
 
 namespace hydra {
 
 inline constexpr const char* kVersion = "0.1.0";
-inline constexpr int kAbiVersion = 7;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
+inline constexpr int kAbiVersion = 8;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
                                        // 4: IoPlugin::read_results, RunResults::length_scale,
                                        //    PluginDescriptor::readable_result_formats/reader_params;
                                        // 5: DriftInput::external
@@ -17,5 +19,8 @@ inline constexpr int kAbiVersion = 7;  // 2: GreenFunction::supports_frequency; 
                                        //    RunResults::metadata (RunMetadata)
                                        // 7: RunMetadata::failures, interrupted_by; FirstOrderSolution's
                                        //    PanelOrbits (panel_flow by symmetry)
+                                       // 8: the SDK is core/include/hydra alone (solver, registry, config,
+                                       //    pipeline moved to core/src); FirstOrderSolution without solver
+                                       //    bookkeeping; Environment in environment.hpp; hydra_plugin_build
 
 }  // namespace hydra

@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "../../../tests/physics/first_order_support.hpp"
-#include "hydra/bem/motions.hpp"
+#include "bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 
@@ -294,7 +294,7 @@ TEST(FarField, FiniteDepthFormulasTendToDeepWater) {
   depth.depth = 15.0 / K;
   auto geometry = std::make_shared<const BemGeometry>(deep.geometry());
   const FirstOrderSolution s(geometry, depth, omega, deep.headings(), deep.panel_potential(),
-                             deep.panel_normal_velocity(), {});
+                             deep.panel_normal_velocity());
   EXPECT_NEAR(s.kochin_factor() / K, 1.0, 1e-11);
   const auto a = drift(deep, fixed(deep), 0), b = drift(s, fixed(s), 0);
   EXPECT_NEAR(b.fx, a.fx, 1e-9 * std::abs(a.fx));

@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "../../../tests/physics/first_order_support.hpp"
-#include "hydra/bem/motions.hpp"
+#include "bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 

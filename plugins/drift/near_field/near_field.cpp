@@ -1,7 +1,7 @@
 // near_field: mean wave drift force and moment by direct integration of the
 // second-order pressure over the mean wetted surface and the waterline
 // (Pinkster & van Oortmerssen 1977; Pinkster 1980, PhD thesis Delft, ch. 3,
-// eq. 3.23 ff.; /work/shared/docs/formulas.md sec. 4, there for e^{-i omega t}).
+// eq. 3.23 ff., written there for e^{-i omega t}).
 //
 // Derivation in our convention (docs/conventions.md: e^{+i omega t}, n out of
 // the body into the fluid, F = -∫ p N dS over the instantaneous wetted

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "../../../tests/physics/first_order_support.hpp"
-#include "hydra/bem/motions.hpp"
+#include "bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/util/log.hpp"

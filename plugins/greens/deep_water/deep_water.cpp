@@ -1,5 +1,5 @@
 // The "deep_water" Green-function plugin: panel influence coefficients of the
-// infinite-depth pulsating source (wave_term.hpp for the kernel).
+// infinite-depth pulsating source (hydra/greens/deep_water_wave_term.hpp for the kernel).
 //
 //   Rankine part (frequency independent): 1/r + 1/r', integrated exactly over
 //     each flat panel (Newman 1986 closed forms, core's hydra::bem::rankine),

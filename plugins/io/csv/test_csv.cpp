@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 namespace {
 

@@ -17,7 +17,7 @@
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;

@@ -9,9 +9,9 @@
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/mesh/checks.hpp"
+#include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "../../../tests/mesh_reader_fixture.hpp"
 
 namespace fs = std::filesystem;

@@ -12,7 +12,7 @@
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "../../../tests/mesh_reader_fixture.hpp"
 
 namespace fs = std::filesystem;

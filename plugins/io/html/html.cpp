@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "hydra/dofs.hpp"
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/plot/svg_plot.hpp"
@@ -26,7 +27,7 @@ using hydra::plot::Plot;
 using hydra::plot::Series;
 using hydra::plot::xml_escape;
 
-constexpr const char* kDofNames[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
+using hydra::kDofNames;
 constexpr int kPlotWidth = 600, kPlotHeight = 360;
 constexpr int kCouplings = 4;  // off-diagonal added mass and damping terms plotted per run
 // Below this fraction of the largest value of its kind a dof is round-off

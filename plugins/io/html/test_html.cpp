@@ -16,7 +16,7 @@
 #include <gtest/gtest.h>
 
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "xml_check.hpp"
 
 namespace fs = std::filesystem;

@@ -19,8 +19,8 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/mesh/checks.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "mesh/checks.hpp"
+#include "plugin/registry.hpp"
 
 namespace {
 

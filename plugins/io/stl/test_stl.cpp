@@ -16,13 +16,13 @@
 
 #include <fmt/format.h>
 
-#include "hydra/bem/lid.hpp"
+#include "bem/lid.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/mesh/checks.hpp"
+#include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "hydra/util/log.hpp"
 #include "../../../tests/mesh_reader_fixture.hpp"
 

@@ -10,10 +10,10 @@
 
 #include <gtest/gtest.h>
 
-#include "hydra/bem/solver.hpp"
-#include "hydra/config/config.hpp"
+#include "bem/solver.hpp"
+#include "config/config.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/pipeline.hpp"
+#include "run/pipeline.hpp"
 #include "scratch.hpp"
 #include "xml_check.hpp"
 

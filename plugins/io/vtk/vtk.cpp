@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "hydra/dofs.hpp"
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/io/text.hpp"
@@ -131,12 +132,11 @@ void add_pressure(std::vector<CellField>& fields, const std::string& name, const
 // The fields of body b at one frequency: every radiation mode of every body
 // (they all press on b's panels), then every heading's diffraction.
 std::vector<CellField> pressure_fields(const hydra::RunResults& r, const hydra::PanelPressures& p, std::size_t b) {
-  static const char* dofs[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   const auto& bodies = r.panel_fields.bodies;
   const Eigen::Index first = r.panel_fields.first_row(b), count = static_cast<Eigen::Index>(bodies[b].panels.size());
   std::vector<CellField> fields = geometry_fields(bodies[b].panels);
   for (std::size_t j = 0; j < 6 * bodies.size(); ++j) {
-    const std::string mode = bodies.size() == 1 ? dofs[j] : bodies[j / 6].body + "_" + dofs[j % 6];
+    const std::string mode = bodies.size() == 1 ? hydra::dof_name(j) : bodies[j / 6].body + "_" + hydra::dof_name(j);
     add_pressure(fields, "pressure_radiation_" + mode, p.radiation, static_cast<Eigen::Index>(j), first, count);
   }
   for (std::size_t h = 0; h < r.headings_deg.size(); ++h)

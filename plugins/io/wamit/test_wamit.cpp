@@ -14,10 +14,10 @@
 
 #include <limits>
 
-#include "hydra/compare.hpp"
+#include "compare/compare.hpp"
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 namespace fs = std::filesystem;
 

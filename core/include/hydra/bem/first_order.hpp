@@ -15,11 +15,10 @@
 
 #include <Eigen/Core>
 
-#include "hydra/bem/linear_solve.hpp"
 #include "hydra/bem/waves.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/results.hpp"
+#include "hydra/environment.hpp"
 
 namespace hydra {
 
@@ -42,29 +41,11 @@ struct FlowValues {
   std::array<Eigen::MatrixXcd, 3> velocity;  // x, y, z components of grad phi
 };
 
-// The panels as orbits of the vertical symmetry planes a solver reduced its
-// problems by (solver.hpp): lets panel_flow() evaluate the influences at the
-// fundamental hull panels' centroids only, 1/|G| of them.
-struct PanelOrbits {
-  std::vector<int> reflections;                 // masks (mesh.hpp) of the group, identity first
-  std::array<std::vector<int>, 4> hull_images;  // hull_images[g][f]: the hull panel reflection g makes of fundamental f
-  std::array<std::vector<int>, 4> image_of;     // image_of[g][k]: the panel (hulls', then lids') g makes of panel k
-};
-
-struct SolveTimings {
-  double assembly = 0.0;        // s, influence matrices at this frequency
-  double factorization = 0.0;   // s, LU factorisations, or the whole mixed-precision or GMRES solves
-  double solve = 0.0;           // s, triangular solves and post-processing
-  // Each linear system's method, iterations and times, in the order solved
-  // (potential system, then the source system; per symmetry class).
-  std::vector<LinearSolveStats> linear_solves;
-};
-
 class FirstOrderSolution {
  public:
   FirstOrderSolution(std::shared_ptr<const BemGeometry> geometry, Environment environment, double omega,
                      std::vector<double> headings_rad, Eigen::MatrixXcd potential,
-                     Eigen::MatrixXcd normal_velocity, SolveTimings timings);
+                     Eigen::MatrixXcd normal_velocity);
 
   double omega() const { return omega_; }
   double wavenumber() const { return k_; }
@@ -77,7 +58,6 @@ class FirstOrderSolution {
   int problem_count() const { return static_cast<int>(potential_.cols()); }
   int radiation_problem(int body, int dof) const { return 6 * body + dof; }
   int diffraction_problem(int heading) const { return radiation_count() + heading; }
-  const SolveTimings& timings() const { return timings_; }
 
   // Potential on the panels (panels x problems), at the panel centroids, and
   // the normal velocity dphi/dn it satisfies there (the boundary condition).
@@ -109,10 +89,10 @@ class FirstOrderSolution {
   // ~ one assembly for as many points as panels); its results are kept with
   // the solution (and its copies) for the points asked, so that a drift
   // method called once per heading, or several methods, pay it once.
-  bool has_velocities() const { return sources_.size() > 0; }
+  bool has_velocities() const;
   // Source strengths (problems in columns): the hull's panels (geometry().panels),
   // then, with an irregular-frequency lid, the lid's panels (solver.hpp).
-  const Eigen::MatrixXcd& panel_sources() const { return sources_; }
+  const Eigen::MatrixXcd& panel_sources() const;
   // grad phi at the panel centroids (the limit from the fluid side).
   FlowValues panel_flow() const;
   // phi and grad phi at points in the fluid (off the hull).
@@ -157,22 +137,18 @@ class FirstOrderSolution {
   std::vector<double> headings_;
   Eigen::MatrixXcd potential_;
   Eigen::MatrixXcd normal_velocity_;
-  Eigen::MatrixXcd sources_;
-  std::shared_ptr<const GreenFunction> green_;
-  SolveTimings timings_;
+  // What the solver leaves beside the physics (source strengths, the Green
+  // function they radiate through, symmetry orbits, timings): core-only
+  // (core/src/bem/first_order_internal.hpp), so that a drift method or a
+  // writer never compiles against solver bookkeeping.
+  struct SolverState;
+  friend struct FirstOrderAccess;
+  std::shared_ptr<const SolverState> solver_;
   struct FlowCache;  // first_order.cpp: field_flow() results by their points
   std::shared_ptr<FlowCache> flow_cache_;
-  std::shared_ptr<const PanelOrbits> orbits_;  // null: no symmetry used
   FlowValues cached_flow(const std::vector<Vec3>& points, bool hull_centroids) const;
   FlowValues evaluate_field_flow(const std::vector<Vec3>& points) const;
   FlowValues evaluate_centroid_flow_by_symmetry() const;
-
- public:
-  // Set by the solver with the source formulation's strengths ((hull + lid
-  // panels) x problems), `green` prepared with the same panels in that order;
-  // `orbits` when the solver used symmetry planes (the mesh has them).
-  void set_sources(Eigen::MatrixXcd sources, std::shared_ptr<const GreenFunction> green,
-                   std::shared_ptr<const PanelOrbits> orbits = nullptr);
 };
 
 }  // namespace hydra

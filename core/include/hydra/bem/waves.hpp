@@ -11,7 +11,7 @@
 #include <Eigen/Core>
 
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/results.hpp"
+#include "hydra/environment.hpp"
 
 namespace hydra {
 

@@ -1,3 +1,4 @@
+#pragma once
 // Infinite-depth free-surface pulsating-source Green function: value and gradient.
 //
 // ---------------------------------------------------------------------------------
@@ -49,7 +50,6 @@
 //  J.N. Newman (1984) Approximations for the Bessel and Struve functions. Math. Comp. 43, 551-556.
 //  NIST DLMF, chapters 6 (Ei), 10 (Bessel, 10.17 Hankel expansions), 11 (Struve, 11.5.2).
 // ---------------------------------------------------------------------------------
-#pragma once
 
 #include <Eigen/Core>
 

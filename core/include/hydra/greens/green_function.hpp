@@ -22,7 +22,7 @@
 
 #include "hydra/mesh/mesh.hpp"
 #include "hydra/plugin/plugin.hpp"
-#include "hydra/results.hpp"
+#include "hydra/environment.hpp"
 
 namespace hydra {
 

@@ -11,7 +11,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/greens/green_function.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "hydra/greens/deep_water_wave_term.hpp"
 
 using hydra::Vec3;

@@ -6,9 +6,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "hydra/bem/solver.hpp"
+#include "bem/solver.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 3) return std::fprintf(stderr, "usage: bench_finite_depth PANELS DEPTH\n"), 2;
@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
       const auto t0 = std::chrono::steady_clock::now();
       const auto sol = solver.solve(omega, {0.0});
       total = std::min(total, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-      best = std::min(best, sol.timings().assembly);
+      best = std::min(best, hydra::FirstOrderAccess::timings(sol).assembly);
     }
     std::printf("%-12s panels %zu: rankine (once) %.3f s, per frequency: assembly %.3f s, total %.3f s\n",
                 name.c_str(), mesh.size(), solver.rankine_assembly_seconds(), best, total);

@@ -16,7 +16,7 @@
 #include "../../../../tests/physics/first_order_support.hpp"
 #include "hydra/bem/rankine.hpp"
 #include "hydra/greens/green_function.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 using hydra::Vec3;
 

@@ -1,4 +1,4 @@
-#include "hydra/bem/linear_solve.hpp"
+#include "bem/linear_solve.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,13 +1,17 @@
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <optional>
 #include <sstream>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
+#include <fmt/format.h>
 
 #include "hydra/error.hpp"
+#include "hydra/plugin/build_fingerprint.hpp"
 #include "hydra/util/suggest.hpp"
 
 namespace fs = std::filesystem;
@@ -29,6 +33,36 @@ std::vector<std::string> names_of(const std::vector<LoadedPlugin>& plugins) {
 
 [[noreturn]] void throw_plugin_error(const fs::path& library, const std::string& what) {
   throw InputError(SourceLocation{library.string()}, what);
+}
+
+[[noreturn]] void throw_missing_symbol(const fs::path& library, const char* symbol) {
+  throw_plugin_error(library, std::string("not a HydRA plugin: entry symbol '") + symbol +
+                                  "' is missing; a plugin must use HYDRA_PLUGIN(describe, create)");
+}
+
+// The first difference between a plugin's build and core's, named with both values.
+std::optional<std::string> build_mismatch(const BuildFingerprint& plugin, const BuildFingerprint& core) {
+  const auto text = [](const char (&s)[32]) { return std::string(s, strnlen(s, sizeof s)); };
+  const auto differs = [](const std::string& what, const std::string& p, const std::string& c) {
+    return "plugin was built with " + what + " " + p + " but this hydra with " + c;
+  };
+  if (text(plugin.compiler) != text(core.compiler))
+    return differs("compiler", text(plugin.compiler), text(core.compiler));
+  if (text(plugin.standard_library) != text(core.standard_library))
+    return differs("standard library", text(plugin.standard_library), text(core.standard_library));
+  const auto eigen = [](const BuildFingerprint& f) {
+    return fmt::format("{}.{}.{}", f.eigen_version[0], f.eigen_version[1], f.eigen_version[2]);
+  };
+  if (eigen(plugin) != eigen(core)) return differs("Eigen", eigen(plugin), eigen(core));
+  if (plugin.eigen_max_align_bytes != core.eigen_max_align_bytes)
+    return differs("EIGEN_MAX_ALIGN_BYTES =", std::to_string(plugin.eigen_max_align_bytes),
+                   std::to_string(core.eigen_max_align_bytes) + " (-march or Eigen alignment flags differ)");
+  if (plugin.ndebug != core.ndebug) {
+    const auto mode = [](int ndebug) { return std::string(ndebug ? "NDEBUG defined" : "NDEBUG undefined"); };
+    return "plugin was built with " + mode(plugin.ndebug) + " but this hydra with " + mode(core.ndebug) +
+           " (a Debug plugin for a Release core, or the reverse)";
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -75,18 +109,19 @@ void PluginRegistry::load_library(const fs::path& file) {
   lib->load(path, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
   if (ec) throw_plugin_error(path, "cannot load plugin library (" + ec.message() +
                                        "); rebuild it or remove it from the plugin path");
-  for (const char* symbol : {HYDRA_PLUGIN_ABI_SYMBOL, HYDRA_PLUGIN_DESCRIPTOR_SYMBOL,
-                             HYDRA_PLUGIN_CREATE_SYMBOL})
-    if (!lib->has(symbol))
-      throw_plugin_error(path, std::string("not a HydRA plugin: entry symbol '") + symbol +
-                                   "' is missing; a plugin must use HYDRA_PLUGIN(describe, create)");
-
   // The ABI version is read before any C++ type crosses the boundary.
+  if (!lib->has(HYDRA_PLUGIN_ABI_SYMBOL)) throw_missing_symbol(path, HYDRA_PLUGIN_ABI_SYMBOL);
   const int abi = lib->get<int()>(HYDRA_PLUGIN_ABI_SYMBOL)();
   if (abi != kAbiVersion)
     throw_plugin_error(path, "plugin was built against HydRA plugin ABI " + std::to_string(abi) +
                                  " but this hydra has ABI " + std::to_string(kAbiVersion) +
                                  "; rebuild the plugin against this version of core");
+  for (const char* symbol : {HYDRA_PLUGIN_BUILD_SYMBOL, HYDRA_PLUGIN_DESCRIPTOR_SYMBOL, HYDRA_PLUGIN_CREATE_SYMBOL})
+    if (!lib->has(symbol)) throw_missing_symbol(path, symbol);
+  // Then the build (a plain struct), before the descriptor's C++ types.
+  static constexpr BuildFingerprint core_build = build_fingerprint();
+  if (const auto what = build_mismatch(*lib->get<const BuildFingerprint*()>(HYDRA_PLUGIN_BUILD_SYMBOL)(), core_build))
+    throw_plugin_error(path, *what + "; rebuild the plugin with the compiler, Eigen and flags this hydra was built with");
 
   LoadedPlugin plugin;
   plugin.descriptor = *lib->get<const PluginDescriptor*()>(HYDRA_PLUGIN_DESCRIPTOR_SYMBOL)();

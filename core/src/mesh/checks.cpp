@@ -1,4 +1,4 @@
-#include "hydra/mesh/checks.hpp"
+#include "mesh/checks.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,7 @@
 #include "hydra/bem/first_order.hpp"
 
+#include "bem/first_order_internal.hpp"
+
 #include <cmath>
 #include <deque>
 #include <mutex>
@@ -12,7 +14,7 @@ namespace hydra {
 
 FirstOrderSolution::FirstOrderSolution(std::shared_ptr<const BemGeometry> geometry, Environment environment,
                                        double omega, std::vector<double> headings_rad, Eigen::MatrixXcd potential,
-                                       Eigen::MatrixXcd normal_velocity, SolveTimings timings)
+                                       Eigen::MatrixXcd normal_velocity)
     : geometry_(std::move(geometry)),
       environment_(environment),
       omega_(omega),
@@ -20,7 +22,11 @@ FirstOrderSolution::FirstOrderSolution(std::shared_ptr<const BemGeometry> geomet
       headings_(std::move(headings_rad)),
       potential_(std::move(potential)),
       normal_velocity_(std::move(normal_velocity)),
-      timings_(timings) {}
+      solver_(std::make_shared<const SolverState>()) {}
+
+bool FirstOrderSolution::has_velocities() const { return solver_->sources.size() > 0; }
+
+const Eigen::MatrixXcd& FirstOrderSolution::panel_sources() const { return solver_->sources; }
 
 Eigen::MatrixXcd FirstOrderSolution::pressure_integral(const Eigen::MatrixXcd& potentials) const {
   const auto& panels = geometry_->panels;
@@ -100,12 +106,20 @@ struct FirstOrderSolution::FlowCache {
   }
 };
 
-void FirstOrderSolution::set_sources(Eigen::MatrixXcd sources, std::shared_ptr<const GreenFunction> green,
-                                     std::shared_ptr<const PanelOrbits> orbits) {
-  sources_ = std::move(sources);
-  green_ = std::move(green);
-  orbits_ = std::move(orbits);
-  flow_cache_ = std::make_shared<FlowCache>();  // flows of other sources do not apply
+void FirstOrderAccess::set_state(FirstOrderSolution& s, FirstOrderSolution::SolverState state) {
+  s.solver_ = std::make_shared<const FirstOrderSolution::SolverState>(std::move(state));
+  s.flow_cache_ = std::make_shared<FirstOrderSolution::FlowCache>();
+}
+
+void FirstOrderAccess::set_sources(FirstOrderSolution& s, Eigen::MatrixXcd sources,
+                                   std::shared_ptr<const GreenFunction> green,
+                                   std::shared_ptr<const PanelOrbits> orbits) {
+  auto state = std::make_shared<FirstOrderSolution::SolverState>(*s.solver_);
+  state->sources = std::move(sources);
+  state->green = std::move(green);
+  state->orbits = std::move(orbits);
+  s.solver_ = std::move(state);
+  s.flow_cache_ = std::make_shared<FirstOrderSolution::FlowCache>();
 }
 
 Eigen::MatrixXcd FirstOrderSolution::panel_pressure() const {
@@ -128,24 +142,25 @@ FlowValues FirstOrderSolution::field_flow(const std::vector<Vec3>& points) const
 FlowValues FirstOrderSolution::cached_flow(const std::vector<Vec3>& points, bool hull_centroids) const {
   if (!has_velocities()) throw Error("fluid velocities were not solved for (SolverOptions::velocities)");
   if (auto kept = flow_cache_->find(points)) return *kept;
-  auto f = std::make_shared<const FlowValues>(hull_centroids && orbits_ ? evaluate_centroid_flow_by_symmetry()
+  auto f = std::make_shared<const FlowValues>(hull_centroids && solver_->orbits ? evaluate_centroid_flow_by_symmetry()
                                                                         : evaluate_field_flow(points));
   flow_cache_->add(points, f);
   return *f;
 }
 
 FlowValues FirstOrderSolution::evaluate_field_flow(const std::vector<Vec3>& points) const {
+  const SolverState& solver = *solver_;
   // Every source: the hull's panels, then a lid's (the Green function's panel list).
-  const auto n = static_cast<int>(sources_.rows());
+  const auto n = static_cast<int>(solver.sources.rows());
   const auto m = static_cast<int>(points.size());
-  FlowValues f = zero_flow(m, sources_.cols());
+  FlowValues f = zero_flow(m, solver.sources.cols());
 #pragma omp parallel for schedule(dynamic, 4)
   for (int i = 0; i < m; ++i)
     for (int j = 0; j < n; ++j) {
-      PanelInfluence w = green_->influence_rankine(j, points[i]);
-      w += green_->influence_wave(j, points[i], omega_);
-      f.potential.row(i) += w.single_layer * sources_.row(j);
-      for (int c = 0; c < 3; ++c) f.velocity[c].row(i) += w.gradient[c] * sources_.row(j);
+      PanelInfluence w = solver.green->influence_rankine(j, points[i]);
+      w += solver.green->influence_wave(j, points[i], omega_);
+      f.potential.row(i) += w.single_layer * solver.sources.row(j);
+      for (int c = 0; c < 3; ++c) f.velocity[c].row(i) += w.gradient[c] * solver.sources.row(j);
     }
   return f;
 }
@@ -158,27 +173,28 @@ FlowValues FirstOrderSolution::evaluate_field_flow(const std::vector<Vec3>& poin
 // (R_g: the reflection's sign on x and y): one influence evaluation serves
 // every image, 1/|G| of evaluate_field_flow's at all centroids.
 FlowValues FirstOrderSolution::evaluate_centroid_flow_by_symmetry() const {
-  const PanelOrbits& o = *orbits_;
+  const SolverState& solver = *solver_;
+  const PanelOrbits& o = *solver.orbits;
   const auto& panels = geometry_->panels;
   const auto fundamental = static_cast<int>(o.hull_images[0].size());
-  const auto n = static_cast<int>(sources_.rows());
+  const auto n = static_cast<int>(solver.sources.rows());
   const auto order = static_cast<int>(o.reflections.size());
   std::vector<FlowValues> part;  // per reflection: the sums above at the fundamental centroids
-  for (int r = 0; r < order; ++r) part.push_back(zero_flow(fundamental, sources_.cols()));
+  for (int r = 0; r < order; ++r) part.push_back(zero_flow(fundamental, solver.sources.cols()));
 #pragma omp parallel for schedule(dynamic, 4)
   for (int f = 0; f < fundamental; ++f) {
     const Vec3& x = panels[static_cast<std::size_t>(o.hull_images[0][static_cast<std::size_t>(f)])].centroid;
     for (int k = 0; k < n; ++k) {
-      PanelInfluence w = green_->influence_rankine(k, x);
-      w += green_->influence_wave(k, x, omega_);
+      PanelInfluence w = solver.green->influence_rankine(k, x);
+      w += solver.green->influence_wave(k, x, omega_);
       for (int r = 0; r < order; ++r) {
-        const auto sigma = sources_.row(o.image_of[static_cast<std::size_t>(o.reflections[r])][static_cast<std::size_t>(k)]);
+        const auto sigma = solver.sources.row(o.image_of[static_cast<std::size_t>(o.reflections[r])][static_cast<std::size_t>(k)]);
         part[r].potential.row(f) += w.single_layer * sigma;
         for (int c = 0; c < 3; ++c) part[r].velocity[c].row(f) += w.gradient[c] * sigma;
       }
     }
   }
-  FlowValues out = zero_flow(static_cast<Eigen::Index>(panels.size()), sources_.cols());
+  FlowValues out = zero_flow(static_cast<Eigen::Index>(panels.size()), solver.sources.cols());
   for (int r = 0; r < order; ++r) {
     const int g = o.reflections[r];
     const double sign[3] = {g & kReflectX ? -1.0 : 1.0, g & kReflectY ? -1.0 : 1.0, 1.0};
@@ -201,7 +217,7 @@ FlowValues FirstOrderSolution::panel_flow() const {
   FlowValues f = cached_flow(centroids, true);
   for (std::size_t i = 0; i < panels.size(); ++i)
     for (int c = 0; c < 3; ++c)
-      f.velocity[c].row(static_cast<Eigen::Index>(i)) -= 2.0 * std::numbers::pi * panels[i].normal[c] * sources_.row(static_cast<Eigen::Index>(i));
+      f.velocity[c].row(static_cast<Eigen::Index>(i)) -= 2.0 * std::numbers::pi * panels[i].normal[c] * solver_->sources.row(static_cast<Eigen::Index>(i));
   f.potential = potential_;  // the potential formulation's, the more accurate
   return f;
 }

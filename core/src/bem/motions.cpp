@@ -1,4 +1,4 @@
-#include "hydra/bem/motions.hpp"
+#include "bem/motions.hpp"
 
 #include <Eigen/LU>
 

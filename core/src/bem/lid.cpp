@@ -1,4 +1,4 @@
-#include "hydra/bem/lid.hpp"
+#include "bem/lid.hpp"
 
 #include <algorithm>
 #include <cmath>

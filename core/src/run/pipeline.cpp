@@ -1,4 +1,4 @@
-#include "hydra/pipeline.hpp"
+#include "run/pipeline.hpp"
 
 #include <unistd.h>
 
@@ -22,16 +22,17 @@
 
 #include <spdlog/spdlog.h>
 
-#include "hydra/bem/lid.hpp"
-#include "hydra/bem/motions.hpp"
-#include "hydra/bem/solver.hpp"
-#include "hydra/checkpoint.hpp"
+#include "bem/lid.hpp"
+#include "bem/motions.hpp"
+#include "bem/solver.hpp"
+#include "run/checkpoint.hpp"
 #include "hydra/drift/drift_method.hpp"
+#include "hydra/dofs.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/mesh/checks.hpp"
-#include "hydra/util/interrupt.hpp"
+#include "mesh/checks.hpp"
+#include "util/interrupt.hpp"
 #include "hydra/version.hpp"
 
 namespace fs = std::filesystem;
@@ -392,7 +393,7 @@ struct FrequencyOutcome {
 
 FrequencyOutcome solve_frequency(const Sweep& s, double omega) {
   const FirstOrderSolution solution = s.solver.solve(omega, s.headings);
-  const SolveTimings& t = solution.timings();
+  const SolveTimings& t = FirstOrderAccess::timings(solution);
   FrequencyOutcome out{{frequency_results(s.green, solution, s.dynamics), {},
                         {s.green, omega, t.assembly, t.factorization, t.solve}, std::nullopt}, t};
   FrequencyRecord& r = out.record;
@@ -723,18 +724,16 @@ std::unique_ptr<Checkpoint> solve_frequencies(const RunConfig& config, const Plu
 
 // The printed summary of drift_comparison.csv.
 void log_drift_comparison(const RunResults& results) {
-  constexpr const char* dofs[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   const auto rows = compare_drift(results);
   if (rows.empty()) return;
   spdlog::info("mean drift, largest difference over frequency and heading between methods:");
   for (const auto& c : rows)
     spdlog::info("  {} {} {:<5} {:>12} vs {:<12}: {:10.4g} (absolute), {:6.2f}% of the peak", c.green,
-                 results.bodies[c.body].name, dofs[c.dof], c.method_a, c.method_b, c.max_absolute, 100.0 * c.max_relative);
+                 results.bodies[c.body].name, dof_name(c.dof), c.method_a, c.method_b, c.max_absolute, 100.0 * c.max_relative);
 }
 
 // The printed summary of green_comparison.csv: each quantity's worst dof per pair.
 void log_green_comparison(const RunResults& results) {
-  constexpr const char* dofs[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   const auto rows = compare_greens(results);
   if (rows.empty()) return;
   spdlog::info("first order, largest difference over frequency between Green functions (worst dof):");
@@ -745,7 +744,7 @@ void log_green_comparison(const RunResults& results) {
   }
   for (const auto& [key, c] : worst)
     spdlog::info("  {:<10} {} vs {}: {:6.3f}% of the peak ({} {})", c->quantity, c->green_a, c->green_b,
-                 100.0 * c->max_relative, results.bodies[c->body].name, dofs[c->dof]);
+                 100.0 * c->max_relative, results.bodies[c->body].name, dof_name(c->dof));
 }
 
 

@@ -1,4 +1,4 @@
-#include "hydra/bem/solver.hpp"
+#include "bem/solver.hpp"
 
 #include <sys/mman.h>
 
@@ -99,8 +99,6 @@ void solve_system(Eigen::MatrixXcd& matrix, Eigen::MatrixXcd& rhs, std::span<con
   timings.factorization += timings.linear_solves.back().factorization();
 }
 
-// chi_s(g) of symmetry class s for reflection g (both masks of planes): -1
-// for each plane the class is antisymmetric about and g reflects in.
 // Asks the kernel to back a fresh matrix with transparent huge pages (2 MiB)
 // before its first touch: a per-frequency matrix of 4096 panels is 268 MB,
 // 65k page faults of 4 KiB otherwise (measured ~10% of the assembly on this
@@ -147,6 +145,8 @@ void for_each_wave_influence(const GreenFunction& green, int n, double omega, Po
   });
 }
 
+// chi_s(g) of symmetry class s for reflection g (both masks of planes): -1
+// for each plane the class is antisymmetric about and g reflects in.
 double character(int symmetry_class, int reflection) {
   return std::popcount(static_cast<unsigned>(symmetry_class & reflection)) % 2 ? -1.0 : 1.0;
 }
@@ -377,8 +377,8 @@ FirstOrderSolution FirstOrderSolver::factor_and_solve(Eigen::MatrixXcd& lhs, Eig
                  options_.linear, timings);
   }
   timings.solve = seconds_since(t0) - timings.factorization;
-  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q), timings);
-  if (options_.velocities) solution.set_sources(std::move(sources), green_);
+  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q));
+  FirstOrderAccess::set_state(solution, {std::move(sources), options_.velocities ? green_ : nullptr, nullptr, std::move(timings)});
   return solution;
 }
 
@@ -511,8 +511,9 @@ FirstOrderSolution FirstOrderSolver::solve_symmetric(double omega, const std::ve
     }
   }
   timings.solve = seconds_since(t0) - timings.factorization;
-  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q), timings);
-  if (velocities) solution.set_sources(std::move(sources), green_, plan.orbits);
+  FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q));
+  FirstOrderAccess::set_state(solution, {std::move(sources), velocities ? green_ : nullptr,
+                                         velocities ? plan.orbits : nullptr, std::move(timings)});
   return solution;
 }
 

@@ -1,4 +1,4 @@
-#include "hydra/util/interrupt.hpp"
+#include "util/interrupt.hpp"
 
 #include <unistd.h>
 

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "hydra/compare.hpp"
+#include "compare/compare.hpp"
 #include "hydra/plot/svg_plot.hpp"
 
 namespace hydra::plot {

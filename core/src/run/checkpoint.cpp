@@ -1,4 +1,4 @@
-#include "hydra/checkpoint.hpp"
+#include "run/checkpoint.hpp"
 
 #include <unistd.h>
 
@@ -15,7 +15,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/text.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "hydra/util/kernel_clones.hpp"
 #include "hydra/version.hpp"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "hydra/bem/linear_solve.hpp"
+#include "bem/linear_solve.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/plugin/params.hpp"

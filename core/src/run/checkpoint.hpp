@@ -20,9 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "hydra/bem/motions.hpp"
-#include "hydra/bem/solver.hpp"
-#include "hydra/config/config.hpp"
+#include "bem/motions.hpp"
+#include "bem/solver.hpp"
+#include "config/config.hpp"
 #include "hydra/results.hpp"
 
 namespace hydra {

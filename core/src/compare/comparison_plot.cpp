@@ -1,8 +1,10 @@
-#include "hydra/plot/comparison_plot.hpp"
+#include "compare/comparison_plot.hpp"
 
 #include <cmath>
 
 #include <fmt/format.h>
+
+#include "hydra/dofs.hpp"
 
 namespace hydra::plot {
 
@@ -11,9 +13,8 @@ namespace {
 bool rotation(int dof) { return (dof - 1) % 6 >= 3; }
 
 // "heave", or "body 2 heave" past the first body (WAMIT numbering I = 6 (body - 1) + dof).
-std::string dof_name(int dof) {
-  static const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-  const std::string name = names[(dof - 1) % 6];
+std::string wamit_dof_name(int dof) {
+  const std::string name = hydra::dof_name(dof - 1);
   return dof <= 6 ? name : fmt::format("body {} {}", (dof - 1) / 6 + 1, name);
 }
 
@@ -53,9 +54,9 @@ Series curve(const std::string& label, const std::vector<double>& omega,
 Plot comparison_plot(const ComparisonRow& row, const ComparisonSeries& series) {
   const bool matrix = row.j > 0;
   const bool headed = row.quantity != "added_mass" && row.quantity != "damping";
-  std::string title = matrix ? fmt::format("{}, dofs {}, {} ({}, {})", row.quantity, row.i, row.j, dof_name(row.i),
-                                           dof_name(row.j))
-                             : fmt::format("{}, dof {} ({})", row.quantity, row.i, dof_name(row.i));
+  std::string title = matrix ? fmt::format("{}, dofs {}, {} ({}, {})", row.quantity, row.i, row.j, wamit_dof_name(row.i),
+                                           wamit_dof_name(row.j))
+                             : fmt::format("{}, dof {} ({})", row.quantity, row.i, wamit_dof_name(row.i));
   if (headed) title += fmt::format(", beta = {:g} deg", series.heading_deg);
   const std::string symbol = symbol_and_unit(row);
   title += ": " + symbol;

@@ -1,6 +1,6 @@
 // YAML run configuration: parsing and validation. Every error names the file,
 // line and column of the offending node and says what is expected.
-#include "hydra/config/config.hpp"
+#include "config/config.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -14,7 +14,7 @@
 #include <Eigen/Eigenvalues>
 #include <yaml-cpp/yaml.h>
 
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "hydra/util/suggest.hpp"
 
 namespace fs = std::filesystem;

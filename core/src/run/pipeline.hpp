@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "hydra/config/config.hpp"
+#include "config/config.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "plugin/registry.hpp"
 #include "hydra/results.hpp"
 
 namespace hydra {
