@@ -26,6 +26,20 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${HYDRA_BIN_DIR})
 set(CMAKE_BUILD_RPATH "${HYDRA_BIN_DIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN")
 
+# Installed (cmake --install, cpack): bin/hydra, lib/libhydra_core.so,
+# include/hydra/, the plugins in lib/hydra/plugins (searched by the installed
+# executable, relative to itself) and the CMake package in lib/cmake/Hydra
+# (find_package(Hydra), docs/plugins.md). RPATHs are relative ($ORIGIN), so
+# the tree can be moved (a scratch prefix, the .deb's /usr).
+include(GNUInstallDirs)
+set(HYDRA_INSTALL_PLUGINDIR ${CMAKE_INSTALL_LIBDIR}/hydra/plugins)
+set(HYDRA_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/Hydra)
+# $ORIGIN-relative paths between the installed folders.
+file(RELATIVE_PATH HYDRA_BIN_TO_LIB ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+file(RELATIVE_PATH HYDRA_BIN_TO_PLUGINS ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${HYDRA_INSTALL_PLUGINDIR})
+file(RELATIVE_PATH HYDRA_PLUGINS_TO_LIB ${CMAKE_INSTALL_PREFIX}/${HYDRA_INSTALL_PLUGINDIR} ${CMAKE_INSTALL_FULL_LIBDIR})
+file(RELATIVE_PATH HYDRA_LIB_TO_PLUGINS ${CMAKE_INSTALL_FULL_LIBDIR} ${CMAKE_INSTALL_PREFIX}/${HYDRA_INSTALL_PLUGINDIR})
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-restrict)  # GCC 12 false positive in std::string (PR 105329)

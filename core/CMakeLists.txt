@@ -47,12 +47,24 @@ endif()
 if(NOT (CMAKE_CXX_COMPILER_ID STREQUAL "Clang" AND (HYDRA_SANITIZE OR HYDRA_TSAN OR HYDRA_FUZZ)))
   target_link_options(hydra_core PRIVATE -Wl,--no-undefined)
 endif()
-target_include_directories(hydra_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/greens)
+target_include_directories(hydra_core
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/greens)
+target_compile_features(hydra_core PUBLIC cxx_std_20)  # the SDK headers are C++20 (out-of-tree plugins too)
+# The installed executable's plugin folder, relative to its own (registry.cpp).
+set_property(SOURCE src/registry.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+             HYDRA_INSTALLED_PLUGIN_DIR_FROM_EXE="${HYDRA_BIN_TO_PLUGINS}")
+set_target_properties(hydra_core PROPERTIES EXPORT_NAME core)
 target_compile_definitions(hydra_core PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(hydra_core
   PUBLIC Eigen3::Eigen Boost::headers fmt::fmt
   PUBLIC OpenMP::OpenMP_CXX
   PRIVATE yaml-cpp spdlog::spdlog nlohmann_json::nlohmann_json LAPACK::LAPACK BLAS::BLAS ${CMAKE_DL_LIBS})
 
+if(HYDRA_BUILD_TESTS)
+  add_subdirectory(testing)  # hydra::testing, the plugin tests' fixtures (needs GoogleTest)
+endif()
+
 add_executable(hydra app/main.cpp)
 target_link_libraries(hydra PRIVATE hydra::core CLI11::CLI11 spdlog::spdlog yaml-cpp)
+set_target_properties(hydra PROPERTIES INSTALL_RPATH "$ORIGIN/${HYDRA_BIN_TO_LIB}")

@@ -1,0 +1,11 @@
+#pragma once
+// Shared by the sources of hydra::testing (not installed).
+#include "hydra/plugin/registry.hpp"
+#include "hydra/testing/plugins.hpp"
+
+namespace hydra::testing {
+
+// The loaded registry of `dirs` (plugins.cpp).
+const PluginRegistry& registry_of(const PluginDirectories& dirs);
+
+}  // namespace hydra::testing
