@@ -44,8 +44,19 @@ void PluginRegistry::add_search_path(const fs::path& directory) {
     search_paths_.push_back(p);
 }
 
+#ifndef HYDRA_INSTALLED_PLUGIN_DIR_FROM_EXE
+#define HYDRA_INSTALLED_PLUGIN_DIR_FROM_EXE "../lib/hydra/plugins"
+#endif
+
 void PluginRegistry::add_default_search_paths() {
-  add_search_path(boost::dll::program_location().parent_path());
+  const fs::path exe_dir = boost::dll::program_location().parent_path();
+  add_search_path(exe_dir);
+  // An installed hydra (cmake --install, the .deb): bin/hydra finds the
+  // plugins in lib/hydra/plugins (CMakeLists.txt); absent in the build tree,
+  // where they sit next to the executable, and then not searched.
+  std::error_code ec;
+  const fs::path installed = exe_dir / HYDRA_INSTALLED_PLUGIN_DIR_FROM_EXE;
+  if (fs::is_directory(installed, ec)) add_search_path(installed);
   if (const char* env = std::getenv("HYDRA_PLUGIN_PATH")) {
     std::stringstream list(env);
     std::string entry;

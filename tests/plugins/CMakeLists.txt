@@ -1,10 +1,11 @@
 # Deliberately broken or special plugins for the loader tests, each in its
-# own directory so that none of them is on the default plugin path.
+# own directory so that none of them is on the default plugin path; none is
+# installed.
 set(tp ${CMAKE_BINARY_DIR}/test_plugins)
-hydra_add_plugin(io testabi SOURCES abi_mismatch/abi_mismatch.cpp OUTPUT_DIRECTORY ${tp}/abi_mismatch)
-hydra_add_plugin(io duplicate_csv SOURCES duplicate/duplicate.cpp OUTPUT_DIRECTORY ${tp}/duplicate)
-hydra_add_plugin(drift fixture SOURCES fixture/fixture.cpp OUTPUT_DIRECTORY ${tp}/fixture)
-hydra_add_plugin(drift faulty SOURCES faulty/faulty.cpp OUTPUT_DIRECTORY ${tp}/faulty)
+hydra_add_plugin(io testabi SOURCES abi_mismatch/abi_mismatch.cpp OUTPUT_DIRECTORY ${tp}/abi_mismatch NO_INSTALL)
+hydra_add_plugin(io duplicate_csv SOURCES duplicate/duplicate.cpp OUTPUT_DIRECTORY ${tp}/duplicate NO_INSTALL)
+hydra_add_plugin(drift fixture SOURCES fixture/fixture.cpp OUTPUT_DIRECTORY ${tp}/fixture NO_INSTALL)
+hydra_add_plugin(drift faulty SOURCES faulty/faulty.cpp OUTPUT_DIRECTORY ${tp}/faulty NO_INSTALL)
 # A shared library with the plugin file name but none of the entry points.
 add_library(hydra_plugin_noentry MODULE no_entry/no_entry.cpp)
 set_target_properties(hydra_plugin_noentry PROPERTIES PREFIX "lib" LIBRARY_OUTPUT_DIRECTORY ${tp}/no_entry)

@@ -1,8 +1,8 @@
 #pragma once
 // Finds, loads and instantiates plugins (Boost.DLL).
 //
-// Search order (docs/plugins.md): the directory of the hydra executable, then
-// each entry of HYDRA_PLUGIN_PATH (colon separated), then the config's
+// Search order (docs/plugins.md): the directory of the hydra executable (and,
+// installed, its ../lib/hydra/plugins), then each entry of HYDRA_PLUGIN_PATH (colon separated), then the config's
 // plugins.paths. Every file named libhydra_plugin_*.so in those directories is
 // loaded. A library stays loaded as long as the registry or any object
 // created from it lives.
@@ -38,7 +38,7 @@ class PluginRegistry {
 
   // Adds a directory to search (ignored if already present). Call before load_all().
   void add_search_path(const std::filesystem::path& directory);
-  // The default search path: the executable's directory, then HYDRA_PLUGIN_PATH.
+  // The default search path: the executable's directory, ../lib/hydra/plugins from it if it exists, then HYDRA_PLUGIN_PATH.
   void add_default_search_paths();
   const std::vector<std::filesystem::path>& search_paths() const { return search_paths_; }
 
