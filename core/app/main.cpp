@@ -276,6 +276,8 @@ int main(int argc, char** argv) {
   CLI::App app{"HydRA: Hydrodynamic Response Analysis, a potential-flow panel code"};
   app.set_version_flag("--version", std::string("hydra ") + kVersion);
   app.require_subcommand(1);
+  // Global options after the subcommand too: `hydra plugins --plugin-path DIR`.
+  app.fallthrough();
   int verbosity = 0;
   bool quiet = false;
   std::vector<std::string> plugin_paths;
