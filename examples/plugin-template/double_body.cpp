@@ -1,0 +1,104 @@
+// The "double_body" Green-function plugin (HydRA's out-of-tree plugin
+// template, docs/plugins.md): the zero-frequency Green function
+//
+//   G(x, xi) = 1/|x - xi| + 1/|x - xi'| ,   xi' = (xi, eta, -zeta) ,
+//
+// a source and its image in the free surface z = 0, so that dG/dz = 0 on
+// z = 0: the free surface as a rigid wall, the omega -> 0 limit of the linear
+// free-surface condition dG/dz - K G = 0 (K = omega^2 / g). Its potential is
+// also the double-body flow of forward-speed theory (the hull and its mirror
+// image in unbounded fluid). It has no wave part, so it solves omega = 0
+// only: added mass at zero frequency, no damping, no waves (radiation only).
+//
+// Panel integrals: core's exact Rankine integrals (hydra/bem/rankine.hpp)
+// over each panel and over its mirror image (the image relations there:
+// ∫_P 1/r' dS is the source integral of the mirrored panel, its dipole the
+// mirrored panel's own), with the multipole expansion beyond `far_ratio`
+// panel diameters, as the deep_water plugin does for its Rankine part.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "hydra/bem/rankine.hpp"
+#include "hydra/greens/green_function.hpp"
+
+namespace {
+
+using hydra::PanelInfluence;
+using hydra::Vec3;
+using Cd = std::complex<double>;
+
+class DoubleBody final : public hydra::GreenFunction {
+ public:
+  explicit DoubleBody(double far_ratio) : far_ratio_(far_ratio) {}
+
+  // A sea bed would add images of its own: deep water only.
+  bool supports(const hydra::Environment& env, std::string& reason) const override {
+    if (env.deep()) return true;
+    reason = "double_body: only in deep water (environment.depth: infinite); a sea bed needs its own images";
+    return false;
+  }
+
+  bool supports_frequency(const hydra::Environment& env, double omega, std::string& reason) const override {
+    if (!supports(env, reason)) return false;
+    if (omega == 0.0) return true;
+    reason = "double_body: the rigid free surface is the omega -> 0 limit, not omega = " + std::to_string(omega) +
+             " rad/s; give frequencies: {omega: [0]} (or use deep_water for waves)";
+    return false;
+  }
+
+  hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double) const override {
+    const Vec3 image(xi.x(), xi.y(), -xi.z());
+    const Vec3 d = x - xi, e = x - image;
+    const double r = d.norm(), s = e.norm();
+    hydra::GreenValue v;
+    v.value = 1.0 / r + 1.0 / s;
+    v.gradient = (-d / (r * r * r) - e / (s * s * s)).cast<Cd>();
+    return v;
+  }
+
+  void prepare(const std::vector<hydra::Panel>& panels, const hydra::Environment&) override {
+    direct_.clear();
+    image_.clear();
+    for (const auto& p : panels) {
+      direct_.push_back(hydra::bem::make_panel_geometry(p));
+      image_.push_back(hydra::bem::make_panel_geometry(hydra::bem::mirrored_in_free_surface(p)));
+    }
+  }
+
+  PanelInfluence influence_rankine(int panel, const Vec3& x) const override {
+    const auto i = static_cast<std::size_t>(panel);
+    const auto direct = hydra::bem::rankine(direct_[i], x, far_ratio_);
+    const auto image = hydra::bem::rankine(image_[i], x, far_ratio_);
+    PanelInfluence f;
+    f.single_layer = direct.source + image.source;
+    f.double_layer = direct.dipole + image.dipole;
+    f.gradient = (direct.source_gradient + image.source_gradient).cast<Cd>();
+    return f;
+  }
+
+  // No wave part: G does not depend on the frequency.
+  PanelInfluence influence_wave(int, const Vec3&, double) const override { return {}; }
+
+ private:
+  double far_ratio_;
+  std::vector<hydra::bem::PanelGeometry> direct_, image_;
+};
+
+hydra::PluginDescriptor describe() {
+  hydra::PluginDescriptor d;
+  d.name = "double_body";
+  d.kind = hydra::PluginKind::green;
+  d.version = "1.0.0";
+  d.summary = "zero-frequency (rigid free surface) source 1/r + 1/r', the double-body flow; omega = 0 only "
+              "(out-of-tree template)";
+  d.params = {hydra::ParamSpec{"far_ratio", hydra::ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0,
+                               {}, "exact panel integrals nearer than this many panel diameters, multipole beyond"}};
+  return d;
+}
+
+hydra::Plugin* create(const hydra::ParamSet& p) { return new DoubleBody(p.real("far_ratio")); }
+
+}  // namespace
+
+HYDRA_PLUGIN(describe, create)
