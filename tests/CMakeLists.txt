@@ -49,3 +49,5 @@ gtest_discover_tests(test_bad_input DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit
 if(HYDRA_BUILD_PHYSICS_TESTS)  # not run under the sanitizers: not built there either
   add_subdirectory(physics)
 endif()
+# HydRA installed and consumed as a package (find_package(Hydra), cpack).
+add_subdirectory(sdk)
