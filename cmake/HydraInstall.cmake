@@ -31,3 +31,25 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/HydraConfigVersion.
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/HydraConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/HydraConfigVersion.cmake
               cmake/HydraPlugin.cmake
         DESTINATION ${HYDRA_INSTALL_CMAKEDIR} COMPONENT devel)
+
+# cpack: a Debian package of the install tree (/usr/bin/hydra, /usr/lib/...),
+# made into any folder with `cpack --config build/CPackConfig.cmake -B DIR`
+# (tests/sdk/cpack.cmake). Its dependencies are the Debian -dev packages of
+# what the SDK headers expose and hydra::testing links (Eigen, fmt, Boost,
+# GoogleTest; OpenMP is GCC's own) and those of the libraries core and the
+# plugins link (their -dev packages: the runtime libraries' names change
+# between Debian releases). Named hydra-bem: Debian's package "hydra" is
+# another program, with a /usr/bin/hydra of its own.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME hydra-bem)
+set(CPACK_PACKAGE_VENDOR "HydRA developers")
+set(CPACK_PACKAGE_CONTACT "HydRA developers <hydra-maintainers@example.org>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "HydRA: potential-flow panel code for wave loads on floating bodies, with its plugin SDK")
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_DEBIAN_PACKAGE_MAINTAINER "${CPACK_PACKAGE_CONTACT}")
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "libeigen3-dev (>= 3.3), libfmt-dev, libboost-dev (>= 1.74), libgtest-dev, libyaml-cpp-dev, libspdlog-dev, libopenblas-dev, libnetcdf-dev")
+set(CPACK_DEBIAN_PACKAGE_CONFLICTS hydra)
+include(CPack)

@@ -1,7 +1,7 @@
 # HydRA consumed as a package, as fmt's test/find-package-test and deal.II's
 # examples are: the current build installed into a scratch prefix, and
-# examples/plugin-template built against it out of tree (find_package.cmake).
-# It reads the build
+# examples/plugin-template built against it out of tree (find_package.cmake);
+# the Debian package of the install tree (cpack.cmake). Both read the build
 # tree (every installed target built: the default build, scripts/test) and
 # write only under their scratch folder, outside the source tree, one per
 # build tree. Not in the sanitizer builds: the consumer is configured with
@@ -25,3 +25,8 @@ add_test(NAME Sdk.FindPackageBuildsThePluginTemplate
     -P ${CMAKE_CURRENT_SOURCE_DIR}/find_package.cmake)
 # COST: started first by ctest -j (it compiles the template: ~30 s cold).
 set_tests_properties(Sdk.FindPackageBuildsThePluginTemplate PROPERTIES LABELS "unit;sdk" TIMEOUT 600 COST 30)
+
+add_test(NAME Sdk.DebianPackageHoldsTheInstallTree
+  COMMAND ${CMAKE_COMMAND} -DHYDRA_BINARY_DIR=${CMAKE_BINARY_DIR} -DSCRATCH=${scratch}/cpack -DCPACK=${CMAKE_CPACK_COMMAND}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cpack.cmake)
+set_tests_properties(Sdk.DebianPackageHoldsTheInstallTree PROPERTIES LABELS "unit;sdk" TIMEOUT 300 COST 5)
