@@ -12,11 +12,13 @@
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/plugin/registry.hpp"
-#include "../../../tests/mesh_reader_fixture.hpp"
+#include "hydra/testing/mesh_reader.hpp"
+#include "hydra/testing/scratch.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
+using hydra::testing::MeshReader;
+using hydra::testing::scratch_directory;
 
 namespace {
 

@@ -2,6 +2,3 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET netcdf)
 hydra_add_plugin(io netcdf SOURCES netcdf.cpp LIBRARIES PkgConfig::NETCDF TESTS test_netcdf.cpp)
-if(HYDRA_BUILD_TESTS)
-  target_include_directories(test_netcdf PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # scratch.hpp
-endif()

@@ -12,23 +12,15 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
-#include "hydra/plugin/registry.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/plugins.hpp"
+#include "hydra/testing/scratch.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::shared_ptr<hydra::IoPlugin> writer() {
-  static hydra::PluginRegistry* registry = [] {
-    auto* r = new hydra::PluginRegistry();  // lives for the whole test run
-    r->add_search_path(HYDRA_PLUGIN_DIR);
-    r->load_all();
-    return r;
-  }();
-  return registry->create_as<hydra::IoPlugin>(registry->result_format("netcdf"), hydra::ParamSet{});
-}
+std::shared_ptr<hydra::IoPlugin> writer() { return hydra::testing::io_plugin("netcdf"); }
 
 // Two bodies, two headings, two regular frequencies and the infinite one,
 // with distinct numbers everywhere (a transposed or conjugated entry shows).
@@ -136,7 +128,7 @@ class NetcdfWriter : public ::testing::Test {
   void SetUp() override {
     std::srand(7);  // Eigen's Random: the same numbers every run
     results = two_bodies();
-    dir = scratch_directory("hydra_test_netcdf");  // this process's: ctest -j runs the tests at once
+    dir = hydra::testing::scratch_directory("hydra_test_netcdf");  // this process's: ctest -j runs the tests at once
     writer()->write_results(results, dir, "netcdf");
   }
   hydra::RunResults results;

@@ -14,12 +14,13 @@
 #include "hydra/config/config.hpp"
 #include "hydra/io/io_plugin.hpp"
 #include "hydra/pipeline.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/scratch.hpp"
 #include "xml_check.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
+using hydra::testing::scratch_directory;
 using cd = std::complex<double>;
 
 const char* kConfig = R"(name: hemisphere
