@@ -7,13 +7,16 @@
 #include <map>
 #include <numbers>
 
-#include "../../../tests/physics/first_order_support.hpp"
 #include "hydra/bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/first_order.hpp"
+#include "hydra/testing/meshes.hpp"
+#include "hydra/testing/plugins.hpp"
 
 using namespace hydra;
-using namespace hydra::test;
+using namespace hydra::testing;
 
 namespace {
 
@@ -22,11 +25,7 @@ constexpr double kRho = 1000.0, kG = 9.81;
 
 // directions = 0: automatic (the default).
 std::shared_ptr<DriftMethod> far_field(long long directions = 0) {
-  auto& r = shipped_plugins();
-  const auto& p = r.get("far_field", PluginKind::drift);
-  ParamSet params = ParamSet::defaults(p.descriptor.params);
-  params.set("directions", directions);
-  return r.create_as<DriftMethod>(p, params);
+  return drift_method("far_field", {{"directions", directions}});
 }
 
 struct Drift {
@@ -91,13 +90,13 @@ EnergyForm energy_form(const FirstOrderSolution& s, const Eigen::MatrixXcd& rao,
 }
 
 Mesh deep_cylinder(long long panels) {
-  return generate("cylinder", {{"radius", 1.0}, {"draft", 6.0}, {"panels", panels}});
+  return generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 6.0}, {"panels", panels}});
 }
 
 }  // namespace
 
 TEST(FarField, DescribesItself) {
-  const auto& p = shipped_plugins().get("far_field", PluginKind::drift);
+  const struct { const PluginDescriptor& descriptor; } p{plugin_descriptor("far_field")};
   EXPECT_EQ(p.descriptor.version, "1.0.0");
   ASSERT_EQ(p.descriptor.params.size(), 1u);
   EXPECT_EQ(p.descriptor.params[0].name, "directions");
@@ -117,7 +116,7 @@ TEST(FarField, FixedDeepCylinderMatchesHavelock) {
   const std::vector<double> kas = {0.5, 1.0, 2.0};
   std::map<long long, std::vector<double>> fx;
   for (long long panels : {600LL, 1500LL}) {
-    const FirstOrderSolver solver({body("cyl", deep_cylinder(panels))}, water(), deep_water());
+    const FirstOrderFixture solver({body("cyl", deep_cylinder(panels))}, water(), green_function("deep_water"));
     for (double ka : kas) {
       const auto s = solver.solve(omega_for(ka), {0.0});
       const Drift d = drift(s, fixed(s), 0);
@@ -149,8 +148,8 @@ TEST(FarField, FixedDeepCylinderMatchesHavelock) {
 // 1% of the scattered-power force scale P/C. A wrong constant (factor 2, sign)
 // would be off by 100%.
 TEST(FarField, InterferenceTermSatisfiesTheOpticalTheoremForAFixedBody) {
-  const Mesh barge = generate("barge", {{"length", 2.0}, {"beam", 1.0}, {"draft", 0.5}, {"panels", 800LL}});
-  const FirstOrderSolver solver({body("barge", barge)}, water(), deep_water());
+  const Mesh barge = generate_mesh("barge", {{"length", 2.0}, {"beam", 1.0}, {"draft", 0.5}, {"panels", 800LL}});
+  const FirstOrderFixture solver({body("barge", barge)}, water(), green_function("deep_water"));
   for (double omega : {2.0, 3.5, 5.0}) {
     const auto s = solver.solve(omega, {0.0, kPi / 6, kPi / 2});
     for (int h = 0; h < 3; ++h) {
@@ -174,13 +173,13 @@ TEST(FarField, InterferenceTermSatisfiesTheOpticalTheoremForAFixedBody) {
 // 1% of (P_s + P_abs) / C.
 TEST(FarField, InterferenceTermAccountsForAbsorbedPower) {
   const double a = 1.0, V = 2.0 / 3.0 * kPi;
-  const Mesh m = generate("hemisphere", {{"radius", a}, {"panels", 800LL}});
+  const Mesh m = generate_mesh("hemisphere", {{"radius", a}, {"panels", 800LL}});
   MassProperties mp;
   mp.mass = kRho * V;
   mp.cog = Vec3(0, 0, -0.2);
   mp.inertia = mp.mass * Vec3(0.26, 0.26, 0.4).asDiagonal();
   const Hydrostatics hs = compute_hydrostatics(m, mp, kRho, kG, mp.cog);
-  const FirstOrderSolver solver({body("hemi", m, mp.cog)}, water(), deep_water());
+  const FirstOrderFixture solver({body("hemi", m, mp.cog)}, water(), green_function("deep_water"));
   for (double omega : {2.5, 3.5}) {
     const double beta = kPi / 6;
     const auto s = solver.solve(omega, {beta});
@@ -206,10 +205,10 @@ TEST(FarField, InterferenceTermAccountsForAbsorbedPower) {
 // and at r = (0.7, -0.4, -0.2): the forces are the same and
 // Mz(r) = Mz(0) - (x_r Fy - y_r Fx), to round-off (1e-9 of Fx times the length).
 TEST(FarField, YawMomentMovesWithTheReferencePoint) {
-  const Mesh barge = generate("barge", {{"length", 2.0}, {"beam", 1.0}, {"draft", 0.5}, {"panels", 800LL}});
+  const Mesh barge = generate_mesh("barge", {{"length", 2.0}, {"beam", 1.0}, {"draft", 0.5}, {"panels", 800LL}});
   const Vec3 r(0.7, -0.4, -0.2);
-  const FirstOrderSolver at_origin({body("barge", barge)}, water(), deep_water());
-  const FirstOrderSolver shifted({body("barge", barge, r)}, water(), deep_water());
+  const FirstOrderFixture at_origin({body("barge", barge)}, water(), green_function("deep_water"));
+  const FirstOrderFixture shifted({body("barge", barge, r)}, water(), green_function("deep_water"));
   const double omega = 3.5;
   const auto s0 = at_origin.solve(omega, {kPi / 6});
   const auto s1 = shifted.solve(omega, {kPi / 6});
@@ -235,10 +234,10 @@ TEST(FarField, YawMomentMovesWithTheReferencePoint) {
 // of the polygonal mesh, whose symmetry group does not contain the reflection
 // about the 30 deg line: 1e-3 of |F| a.
 TEST(FarField, YawMomentOfAnOffsetCylinderIsTheMomentOfItsForce) {
-  const Mesh m = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 600LL}});
+  const Mesh m = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 600LL}});
   const double x0 = 1.5, y0 = -0.8, omega = 3.0;
-  const FirstOrderSolver centred({body("cyl", m)}, water(), deep_water());
-  const FirstOrderSolver offset({body("cyl", m.translated(Vec3(x0, y0, 0)))}, water(), deep_water());
+  const FirstOrderFixture centred({body("cyl", m)}, water(), green_function("deep_water"));
+  const FirstOrderFixture offset({body("cyl", m.translated(Vec3(x0, y0, 0)))}, water(), green_function("deep_water"));
   for (double beta : {0.0, kPi / 6, 2.0}) {
     const auto sc = centred.solve(omega, {beta});
     const auto so = offset.solve(omega, {beta});
@@ -259,7 +258,7 @@ TEST(FarField, YawMomentOfAnOffsetCylinderIsTheMomentOfItsForce) {
 // scattered wave is O((ka)^2) for a fixed body, its power O((ka)^4)). Fixed
 // hemisphere a = 1 at ka = 0.05: |Fx| < 1e-3 rho g a.
 TEST(FarField, DriftVanishesInLongWaves) {
-  const FirstOrderSolver solver({body("hemi", generate("hemisphere", {{"panels", 512LL}}))}, water(), deep_water());
+  const FirstOrderFixture solver({body("hemi", generate_mesh("hemisphere", {{"panels", 512LL}}))}, water(), green_function("deep_water"));
   const auto s = solver.solve(omega_for(0.05), {0.0});
   const Drift d = drift(s, fixed(s), 0);
   std::printf("ka 0.05: Fx/(rho g a) %.2e\n", d.fx / (kRho * kG));
@@ -269,9 +268,9 @@ TEST(FarField, DriftVanishesInLongWaves) {
 
 // Several bodies: the far field sees only their total drift; refused.
 TEST(FarField, RefusesSeveralBodies) {
-  const Mesh m = generate("hemisphere", {{"panels", 128LL}});
-  const FirstOrderSolver solver({body("a", m), body("b", m.translated(Vec3(5, 0, 0)), Vec3(5, 0, 0))}, water(),
-                                deep_water());
+  const Mesh m = generate_mesh("hemisphere", {{"panels", 128LL}});
+  const FirstOrderFixture solver({body("a", m), body("b", m.translated(Vec3(5, 0, 0)), Vec3(5, 0, 0))}, water(),
+                                green_function("deep_water"));
   const auto s = solver.solve(2.0, {0.0});
   try {
     drift(s, fixed(s), 0);
@@ -287,7 +286,7 @@ TEST(FarField, RefusesSeveralBodies) {
 // gives the deep-water drift to 1e-9. (The physics in intermediate depth is
 // checked against MacCamy-Fuchs with the finite_depth Green function.)
 TEST(FarField, FiniteDepthFormulasTendToDeepWater) {
-  const FirstOrderSolver solver({body("a", generate("hemisphere", {{"panels", 128LL}}))}, water(), deep_water());
+  const FirstOrderFixture solver({body("a", generate_mesh("hemisphere", {{"panels", 128LL}}))}, water(), green_function("deep_water"));
   const double omega = 2.0, K = omega * omega / kG;
   const auto deep = solver.solve(omega, {0.3});
   Environment depth = water();
@@ -308,8 +307,8 @@ TEST(FarField, FiniteDepthFormulasTendToDeepWater) {
 // (K r = 4 x 100 > 360/4). The automatic count resolves it, and agrees with a
 // generous fixed grid (the trapezoidal rule is spectrally accurate: round-off).
 TEST(FarField, RefusesAnUnresolvedKochinFunction) {
-  const Mesh m = generate("hemisphere", {{"panels", 128LL}}).translated(Vec3(100, 0, 0));
-  const FirstOrderSolver solver({body("a", m, Vec3(100, 0, 0))}, water(), deep_water());
+  const Mesh m = generate_mesh("hemisphere", {{"panels", 128LL}}).translated(Vec3(100, 0, 0));
+  const FirstOrderFixture solver({body("a", m, Vec3(100, 0, 0))}, water(), green_function("deep_water"));
   const auto s = solver.solve(std::sqrt(4 * kG), {0.0});
   const Drift automatic = drift(s, fixed(s), 0), generous = drift(s, fixed(s), 0, 4096);
   EXPECT_GT(std::abs(generous.fx), 0.0);

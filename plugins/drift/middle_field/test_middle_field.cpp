@@ -8,24 +8,23 @@
 #include <string>
 #include <tuple>
 
-#include "../../../tests/physics/first_order_support.hpp"
 #include "hydra/bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/first_order.hpp"
+#include "hydra/testing/meshes.hpp"
+#include "hydra/testing/plugins.hpp"
 
 using namespace hydra;
-using namespace hydra::test;
+using namespace hydra::testing;
 
 namespace {
 
 constexpr double kRho = 1000.0, kG = 9.81;
 
 std::shared_ptr<DriftMethod> method(const std::vector<std::pair<std::string, ParamValue>>& values = {}) {
-  auto& r = shipped_plugins();
-  const auto& p = r.get("middle_field", PluginKind::drift);
-  ParamSet params = ParamSet::defaults(p.descriptor.params);
-  for (const auto& [k, v] : values) params.set(k, v);
-  return r.create_as<DriftMethod>(p, params);
+  return drift_method("middle_field", values);
 }
 
 // Havelock (1940), deep water, fixed vertical cylinder of infinite draft
@@ -61,9 +60,9 @@ struct FixedCase {
 };
 
 FixedCase fixed_case(const Mesh& mesh, const Vec3& reference, double omega, const std::vector<double>& headings) {
-  SolverBody b = body("cyl", mesh, reference);
+  TestBody b = body("cyl", mesh, reference);
   b.fixed = true;
-  const FirstOrderSolver solver({b}, water(), deep_water(), SolverOptions{true});
+  const FirstOrderFixture solver({b}, water(), green_function("deep_water"), FirstOrderOptions{true});
   FirstOrderSolution sol = solver.solve(omega, headings);
   const std::vector<MassProperties> mass(1);
   std::vector<Hydrostatics> hs{compute_hydrostatics(mesh, mass[0], kRho, kG, reference)};
@@ -71,7 +70,7 @@ FixedCase fixed_case(const Mesh& mesh, const Vec3& reference, double omega, cons
 }
 
 Mesh deep_cylinder(long long panels) {
-  return generate("cylinder", {{"radius", 1.0}, {"draft", 6.0}, {"panels", panels}});
+  return generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 6.0}, {"panels", panels}});
 }
 
 // The shared-validation solutions, solved once per (panels, ka) for all tests.
@@ -165,7 +164,7 @@ TEST(MiddleField, SymmetricCylinderHasNoSwayOrYaw) {
 // round-off: the test checks the lever arm about the reference point.)
 TEST(MiddleField, OffCentreCylinderMomentIsLeverArmOfForce) {
   const double x0 = 3.0, y0 = -2.0, heading = 30.0 * std::numbers::pi / 180;
-  const Mesh m = generate("cylinder", {{"radius", 1.0}, {"draft", 2.0}, {"panels", 900LL}}).translated(Vec3(x0, y0, 0));
+  const Mesh m = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 2.0}, {"panels", 900LL}}).translated(Vec3(x0, y0, 0));
   const FixedCase c = fixed_case(m, Vec3::Zero(), omega_of(1.0, 1.0), {heading});
   const auto f = totals(method()->compute(c.input(), 0));
   const double lever = x0 * f.at(1) - y0 * f.at(0), scale = std::hypot(x0, y0) * std::hypot(f.at(0), f.at(1));
@@ -184,12 +183,12 @@ TEST(MiddleField, OffCentreCylinderMomentIsLeverArmOfForce) {
 // momentum flux, whose separate parts are O(rho g a) at the surface.
 TEST(MiddleField, FreeHemisphereInLongWavesHasNoDrift) {
   const double a = 1.0, ka = 0.05;
-  const Mesh mesh = generate("hemisphere", {{"radius", a}, {"panels", 800LL}});
+  const Mesh mesh = generate_mesh("hemisphere", {{"radius", a}, {"panels", 800LL}});
   MassProperties mp;
   mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * a * a * a;
   mp.cog = Vec3(0, 0, -0.2 * a);  // below the metacentre (the sphere centre): stable in roll and pitch
   mp.inertia = Mat3::Identity() * 0.4 * mp.mass * a * a;
-  const FirstOrderSolver solver({body("hemi", mesh, mp.cog)}, water(), deep_water(), SolverOptions{true});
+  const FirstOrderFixture solver({body("hemi", mesh, mp.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
   const FirstOrderSolution sol = solver.solve(omega_of(ka, a), {0.0});
   const Hydrostatics hs = compute_hydrostatics(mesh, mp, kRho, kG, mp.cog);
   BodyDynamics dyn;
@@ -209,9 +208,9 @@ TEST(MiddleField, FreeHemisphereInLongWavesHasNoDrift) {
 
 // A control surface must contain its own body only.
 TEST(MiddleField, RefusesControlSurfaceThatCutsAnotherBody) {
-  const Mesh m = generate("hemisphere", {{"panels", 200LL}});
-  const FirstOrderSolver solver({body("a", m), body("b", m.translated(Vec3(3.0, 0, 0)), Vec3(3.0, 0, 0))}, water(),
-                                deep_water(), SolverOptions{true});
+  const Mesh m = generate_mesh("hemisphere", {{"panels", 200LL}});
+  const FirstOrderFixture solver({body("a", m), body("b", m.translated(Vec3(3.0, 0, 0)), Vec3(3.0, 0, 0))}, water(),
+                                green_function("deep_water"), FirstOrderOptions{true});
   const FirstOrderSolution sol = solver.solve(1.0, {0.0});
   const Eigen::MatrixXcd rao = Eigen::MatrixXcd::Zero(12, 1);
   const std::vector<MassProperties> mass(2);
@@ -229,9 +228,7 @@ namespace {
 // (one influence evaluation), which both headings of a case then share.
 std::shared_ptr<DriftMethod> near_field() {
   static const std::shared_ptr<DriftMethod> instance = [] {
-    auto& r = shipped_plugins();
-    const auto& p = r.get("near_field", PluginKind::drift);
-    return r.create_as<DriftMethod>(p, ParamSet::defaults(p.descriptor.params));
+    return drift_method("near_field");
   }();
   return instance;
 }
@@ -244,8 +241,8 @@ const FixedCase& vertical_case(const std::string& shape, long long panels, doubl
   static std::map<std::tuple<std::string, long long, double>, std::unique_ptr<FixedCase>> cache;
   auto& c = cache[{shape, panels, ka}];
   if (!c) {
-    const Mesh mesh = shape == "cylinder" ? generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}})
-                                          : generate("hemisphere", {{"radius", 1.0}, {"panels", panels}});
+    const Mesh mesh = shape == "cylinder" ? generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}})
+                                          : generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", panels}});
     c = std::make_unique<FixedCase>(fixed_case(mesh, Vec3::Zero(), omega_of(ka, 1.0), {0.0, kDeg30}));
   }
   return *c;
@@ -399,12 +396,12 @@ TEST(MiddleField, TranslatingHemisphereVerticalAgreesWithNearField) {
   const double a = 1.0, ka = 1.0;
   std::map<std::pair<long long, bool>, double> difference;
   for (long long panels : {600LL, 1500LL}) {
-    const Mesh mesh = generate("hemisphere", {{"radius", a}, {"panels", panels}});
+    const Mesh mesh = generate_mesh("hemisphere", {{"radius", a}, {"panels", panels}});
     MassProperties mp;
     mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * a * a * a;
     mp.cog = Vec3(0, 0, -0.2 * a);
     mp.inertia = Mat3::Identity() * 0.4 * mp.mass * a * a;
-    const FirstOrderSolver solver({body("hemi", mesh, Vec3::Zero())}, water(), deep_water(), SolverOptions{true});
+    const FirstOrderFixture solver({body("hemi", mesh, Vec3::Zero())}, water(), green_function("deep_water"), FirstOrderOptions{true});
     const FirstOrderSolution sol = solver.solve(omega_of(ka, a), {0.0});
     const Hydrostatics hs = compute_hydrostatics(mesh, mp, kRho, kG, Vec3::Zero());
     BodyDynamics dyn;
@@ -442,7 +439,7 @@ namespace {
 // solution, the body's mass matrix and hydrostatic restoring about `reference`.
 FixedCase floating_case(const Mesh& mesh, const MassProperties& mp, const Vec3& reference, double omega,
                         const std::vector<double>& headings) {
-  const FirstOrderSolver solver({body("free", mesh, reference)}, water(), deep_water(), SolverOptions{true});
+  const FirstOrderFixture solver({body("free", mesh, reference)}, water(), green_function("deep_water"), FirstOrderOptions{true});
   FirstOrderSolution sol = solver.solve(omega, headings);
   const Hydrostatics hs = compute_hydrostatics(mesh, mp, kRho, kG, reference);
   BodyDynamics dyn;
@@ -467,7 +464,7 @@ const FixedCase& floating_hemisphere(long long panels, double ka) {
   auto& c = cache[{panels, ka}];
   if (!c) {
     const MassProperties mp = hemisphere_mass();
-    c = std::make_unique<FixedCase>(floating_case(generate("hemisphere", {{"radius", 1.0}, {"panels", panels}}), mp,
+    c = std::make_unique<FixedCase>(floating_case(generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", panels}}), mp,
                                                   mp.cog, omega_of(ka, 1.0), {0.0}));
   }
   return *c;

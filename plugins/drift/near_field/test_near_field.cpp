@@ -6,27 +6,23 @@
 #include <map>
 #include <numbers>
 
-#include "../../../tests/physics/first_order_support.hpp"
 #include "hydra/bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/util/log.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/first_order.hpp"
+#include "hydra/testing/meshes.hpp"
+#include "hydra/testing/plugins.hpp"
 
 using namespace hydra;
-using namespace hydra::test;
+using namespace hydra::testing;
 
 namespace {
 
 constexpr double kRho = 1000.0, kG = 9.81, kPi = std::numbers::pi;
 
-std::shared_ptr<DriftMethod> near_field() {
-  static PluginRegistry registry;
-  static const LoadedPlugin* plugin = [] {
-    registry.load_library(std::string(HYDRA_PLUGIN_DIR) + "/libhydra_plugin_near_field.so");
-    return &registry.get("near_field", PluginKind::drift);
-  }();
-  return registry.create_as<DriftMethod>(*plugin, ParamSet::defaults(plugin->descriptor.params));
-}
+std::shared_ptr<DriftMethod> near_field() { return drift_method("near_field"); }
 
 // Havelock (1940) deep-water mean drift of a fixed vertical cylinder of
 // infinite draft, heading 0 (formulas.md sec. 2, kh -> infinity):
@@ -92,7 +88,7 @@ DriftTable tabulate(const std::vector<DriftValue>& values, int body = 0) {
 }
 
 // Near-field drift of fixed bodies (zero RAO) at one frequency and heading.
-DriftTable fixed_drift(const FirstOrderSolver& solver, double omega, double heading_rad) {
+DriftTable fixed_drift(const FirstOrderFixture& solver, double omega, double heading_rad) {
   const auto sol = solver.solve(omega, {heading_rad});
   const Eigen::MatrixXcd rao = Eigen::MatrixXcd::Zero(sol.radiation_count(), 1);
   const std::vector<MassProperties> mass(static_cast<std::size_t>(sol.body_count()));
@@ -135,7 +131,7 @@ struct Floating {
 // horizontal, 2/5 m a^2 vertical); GM = I_wp / V = 3/8 m > 0.
 Floating hemisphere(long long panels) {
   Floating f;
-  f.mesh = generate("hemisphere", {{"radius", 1.0}, {"panels", panels}});
+  f.mesh = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", panels}});
   f.mass.mass = kRho * 2.0 / 3.0 * kPi;
   f.mass.cog = Vec3(0, 0, -0.375);
   f.mass.inertia = f.mass.mass * Vec3(83.0 / 320, 83.0 / 320, 0.4).asDiagonal();
@@ -166,7 +162,7 @@ TEST(NearField, FixedCylinderMatchesHavelock) {
   for (const Grid& grid : {Grid{32, 12, 0.12}, Grid{64, 20, 0.06}}) {
     const auto t0 = std::chrono::steady_clock::now();
     const Mesh m = graded_cylinder(1.0, 6.0, grid.n_theta, grid.n_z, grid.h0, 3);
-    const FirstOrderSolver solver({body("cyl", m)}, water(), deep_water(), SolverOptions{true});
+    const FirstOrderFixture solver({body("cyl", m)}, water(), green_function("deep_water"), FirstOrderOptions{true});
     errors.emplace_back();
     for (double ka : kas) {
       const DriftTable t = fixed_drift(solver, std::sqrt(ka * kG), 0.0);
@@ -188,8 +184,8 @@ TEST(NearField, FixedCylinderMatchesHavelock) {
 // y = 0 makes Fy, Mx and Mz zero to round-off (1e-9 of Fx); Fz is the finite
 // mean (suction) force on the bottom and the waterline flare of the mesh.
 TEST(NearField, FixedBodyHasOnlyWaterlineAndVelocityTerms) {
-  const FirstOrderSolver solver({body("cyl", graded_cylinder(1.0, 2.0, 32, 12, 0.08, 3))}, water(), deep_water(),
-                                SolverOptions{true});
+  const FirstOrderFixture solver({body("cyl", graded_cylinder(1.0, 2.0, 32, 12, 0.08, 3))}, water(), green_function("deep_water"),
+                                FirstOrderOptions{true});
   const DriftTable t = fixed_drift(solver, std::sqrt(kG), 0.0);
   for (int d = 0; d < 6; ++d)
     for (const char* term : {"motion_pressure_gradient", "rotation_inertia", "second_order_rotation"})
@@ -214,8 +210,8 @@ TEST(NearField, FixedBodyHasOnlyWaterlineAndVelocityTerms) {
 // (interior Dirichlet modes k = pi sqrt((m/L)^2 + (n/B)^2) with n = 2), which a
 // solver without a lid does not remove.
 TEST(NearField, BargeInShortBeamWavesApproachesTotalReflection) {
-  const Mesh m = generate("barge", {{"length", 10.0}, {"beam", 2.0}, {"draft", 2.0}, {"panels", 1500LL}});
-  const FirstOrderSolver solver({body("barge", m)}, water(), deep_water(), SolverOptions{true});
+  const Mesh m = generate_mesh("barge", {{"length", 10.0}, {"beam", 2.0}, {"draft", 2.0}, {"panels", 1500LL}});
+  const FirstOrderFixture solver({body("barge", m)}, water(), green_function("deep_water"), FirstOrderOptions{true});
   const double k = 4.0, full = 0.5 * kRho * kG * 10.0;
   const DriftTable t = fixed_drift(solver, std::sqrt(k * kG), kPi / 2);
   std::printf("barge %zu panels k %.1f: Fy / (rho g L / 2) = %.3f\n", m.size(), k, t.at({"total", 1}) / full);
@@ -232,7 +228,7 @@ TEST(NearField, BargeInShortBeamWavesApproachesTotalReflection) {
 // brief's bound, and each term (not only the sum) must be that small too.
 TEST(NearField, FloatingHemisphereDriftVanishesInLongWaves) {
   const Floating f = hemisphere(800);
-  const FirstOrderSolver solver({body("hemi", f.mesh, f.mass.cog)}, water(), deep_water(), SolverOptions{true});
+  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
   const double omega = std::sqrt(0.05 * kG);
   const auto sol = solver.solve(omega, {0.0});
   Mat6 springs = Mat6::Zero();
@@ -255,7 +251,7 @@ TEST(NearField, FloatingHemisphereDriftVanishesInLongWaves) {
 // at ka = 0.5, 7% at 0.92): 10%.
 TEST(NearField, SurgeHeaveHemisphereMatchesFarField) {
   const Floating f = hemisphere(400);
-  const FirstOrderSolver solver({body("hemi", f.mesh, f.mass.cog)}, water(), deep_water(), SolverOptions{true});
+  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
   Mat6 springs = Mat6::Zero();
   springs.diagonal() << 0, 1e12, 0, 1e12, 1e12, 1e12;
   for (double ka : {0.5, 0.92}) {
@@ -273,7 +269,7 @@ TEST(NearField, SurgeHeaveHemisphereMatchesFarField) {
 // The far-field constant of maruo_fx (used above) against Havelock: the
 // Kochin route is independent of the near-field terms; 3% on 480 panels.
 TEST(NearField, MaruoReferenceMatchesHavelock) {
-  const FirstOrderSolver solver({body("cyl", graded_cylinder(1.0, 6.0, 32, 12, 0.12, 3))}, water(), deep_water());
+  const FirstOrderFixture solver({body("cyl", graded_cylinder(1.0, 6.0, 32, 12, 0.12, 3))}, water(), green_function("deep_water"));
   const auto sol = solver.solve(std::sqrt(kG), {0.0});
   EXPECT_NEAR(maruo_fx(sol, Eigen::MatrixXcd::Zero(6, 1), 0), havelock_fx(1.0, 1.0), 0.03 * havelock_fx(1.0, 1.0));
 }
@@ -307,7 +303,7 @@ TEST(NearField, FreelyFloatingHemisphereMatchesFarField) {
   std::vector<std::vector<double>> errors;
   for (long long panels : {400LL, 800LL}) {
     const Floating f = hemisphere(panels);
-    const FirstOrderSolver solver({body("hemi", f.mesh, f.mass.cog)}, water(), deep_water(), SolverOptions{true});
+    const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
     errors.emplace_back();
     for (const Case& c : cases) {
       const double omega = std::sqrt(c.ka * kG);
@@ -356,9 +352,7 @@ TEST(NearField, FreelyFloatingHemisphereMatchesFarField) {
 // near - middle differences on 1500 panels, <= 1.7%, grow like h).
 // Another drift plugin's "total" values by dof, heading 0.
 std::map<int, double> drift_of(const char* name, const DriftInput& input) {
-  auto& r = shipped_plugins();
-  const auto& p = r.get(name, PluginKind::drift);
-  const auto method = r.create_as<DriftMethod>(p, ParamSet::defaults(p.descriptor.params));
+  const auto method = drift_method(name);
   std::map<int, double> out;
   for (const DriftValue& v : method->compute(input, 0))
     if (v.term == "total") out[v.dof] = v.value;
@@ -367,7 +361,7 @@ std::map<int, double> drift_of(const char* name, const DriftInput& input) {
 
 TEST(NearField, MooredHemisphereAgreesWithFarAndMiddleField) {
   const Floating f = hemisphere(800);
-  const FirstOrderSolver solver({body("hemi", f.mesh, f.mass.cog)}, water(), deep_water(), SolverOptions{true});
+  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
   const double k = 2e4, zp = -0.5;
   ExternalForces moorings;
   moorings.stiffness(0, 0) = k;
@@ -420,8 +414,8 @@ TEST(NearField, ReferencePointOnlyShiftsTheMeanPosition) {
   const Floating f = hemisphere(400);
   const Vec3 r = f.mass.cog, r2(0.3, 0.0, 0.0);
   const double omega = std::sqrt(0.9 * kG);
-  const FirstOrderSolver s1({body("hemi", f.mesh, r)}, water(), deep_water(), SolverOptions{true});
-  const FirstOrderSolver s2({body("hemi", f.mesh, r2)}, water(), deep_water(), SolverOptions{true});
+  const FirstOrderFixture s1({body("hemi", f.mesh, r)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+  const FirstOrderFixture s2({body("hemi", f.mesh, r2)}, water(), green_function("deep_water"), FirstOrderOptions{true});
   const auto sol1 = s1.solve(omega, {0.0}), sol2 = s2.solve(omega, {0.0});
   const Eigen::MatrixXcd rao1 = solve_motions(
       omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, Mat6::Zero(), Mat6::Zero(), false}},
@@ -466,8 +460,8 @@ TEST(NearField, WarnsOnceAboutSharpEdges) {
   const auto previous = log::set_sink([&](log::Level level, const std::string& m) {
     if (level == log::Level::warning) warnings.push_back(m);
   });
-  const Mesh barge = generate("barge", {{"length", 2.0}, {"beam", 1.0}, {"draft", 0.5}, {"panels", 200LL}});
-  const FirstOrderSolver sharp({body("pontoon", barge)}, water(), deep_water(), SolverOptions{true});
+  const Mesh barge = generate_mesh("barge", {{"length", 2.0}, {"beam", 1.0}, {"draft", 0.5}, {"panels", 200LL}});
+  const FirstOrderFixture sharp({body("pontoon", barge)}, water(), green_function("deep_water"), FirstOrderOptions{true});
   const auto method = near_field();
   for (double omega : {2.0, 3.0}) {
     const auto sol = sharp.solve(omega, {0.0});
@@ -495,8 +489,8 @@ TEST(NearField, WarnsOnceAboutSharpEdges) {
 
   warnings.clear();
   for (const char* smooth : {"hemisphere", "ellipsoid"}) {
-    const FirstOrderSolver solver({body(smooth, generate(smooth, {{"panels", 300LL}}))}, water(), deep_water(),
-                                  SolverOptions{true});
+    const FirstOrderFixture solver({body(smooth, generate_mesh(smooth, {{"panels", 300LL}}))}, water(), green_function("deep_water"),
+                                  FirstOrderOptions{true});
     const auto sol = solver.solve(2.0, {0.0});
     const Eigen::MatrixXcd rao = Eigen::MatrixXcd::Zero(sol.radiation_count(), 1);
     const std::vector<MassProperties> mass(1);

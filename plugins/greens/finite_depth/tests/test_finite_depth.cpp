@@ -13,10 +13,12 @@
 #include <boost/math/special_functions/bessel.hpp>
 #include <gtest/gtest.h>
 
-#include "../../../../tests/physics/first_order_support.hpp"
 #include "hydra/bem/rankine.hpp"
 #include "hydra/greens/green_function.hpp"
-#include "hydra/plugin/registry.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/first_order.hpp"
+#include "hydra/testing/meshes.hpp"
+#include "hydra/testing/plugins.hpp"
 
 using hydra::Vec3;
 
@@ -24,11 +26,7 @@ namespace {
 
 constexpr double kG = 9.81;
 
-std::shared_ptr<hydra::GreenFunction> load(hydra::PluginRegistry& r, const std::string& name) {
-  r.load_library(std::string(HYDRA_PLUGIN_DIR) + "/libhydra_plugin_" + name + ".so");
-  const auto& p = r.get(name);
-  return r.create_as<hydra::GreenFunction>(p, hydra::ParamSet::defaults(p.descriptor.params));
-}
+std::shared_ptr<hydra::GreenFunction> load(const std::string& name) { return hydra::testing::green_function(name); }
 
 hydra::Environment depth(double h) {
   hydra::Environment e;
@@ -141,8 +139,7 @@ Errors compare(const hydra::GreenFunction& green, double R, double z, double zet
 // source depths from near z = 0 to the sea bed, Kh in [0.01, 50]. The
 // reference's own accuracy (checked by halving its steps) is ~1e-10.
 TEST(finiteDepth, PointValuesMatchIntegralRepresentation) {
-  hydra::PluginRegistry r;
-  auto green = load(r, "finite_depth");
+  auto green = load("finite_depth");
   const double h = 1.0;
   const bool long_run = std::getenv("HYDRA_LONG_TESTS") != nullptr;
   green->prepare({}, depth(h));
@@ -241,8 +238,7 @@ const hydra::Mesh& two_panels() {
 // ~ -z/(2h²) + O(R²/h³): an O(1/h²) depth effect, not an error, below 1e-4 of
 // G only for |z| <= 0.6 m, R <= 1 m and h >= 100 m, which is what is compared.
 TEST(finiteDepth, DeepWaterLimit) {
-  hydra::PluginRegistry r;
-  auto fd = load(r, "finite_depth"), deep = load(r, "deep_water");
+  auto fd = load("finite_depth"), deep = load("deep_water");
   double worst_point = 0, worst_panel = 0;
   for (auto [K, h] : std::vector<std::pair<double, double>>{{0.2, 100.0}, {0.5, 100.0}, {0.2, 250.0}}) {
     const double omega = std::sqrt(K * kG);
@@ -280,8 +276,7 @@ TEST(finiteDepth, DeepWaterLimit) {
 // test: beyond 3 D with κ D <= 0.5 the midpoint rule errs by
 // ((D/R)^2 + (κ D)^2)/24 (twice that allowed); the Gauss rules < 1e-3.
 TEST(finiteDepth, WaveInfluenceMatchesFineQuadrature) {
-  hydra::PluginRegistry r;
-  auto green = load(r, "finite_depth");
+  auto green = load("finite_depth");
   double worst = 0;
   for (double h : {1.0, 3.0}) {
     green->prepare(two_panels().panels(), depth(h));
@@ -315,11 +310,10 @@ TEST(finiteDepth, WaveInfluenceMatchesFineQuadrature) {
 // index and input line; panels touching it (bottom-mounted bodies) work, the
 // bed image of such a panel lying next to it.
 TEST(finiteDepth, SeaBedChecksAndBottomMountedPanels) {
-  hydra::PluginRegistry r;
-  auto green = load(r, "finite_depth");
+  auto green = load("finite_depth");
   std::vector<hydra::Panel> panels = two_panels().panels();
   panels[1] = hydra::make_panel({Vec3(0, -0.1, -1.2), Vec3(0, 0.1, -1.2), Vec3(0, 0.1, -1.0), Vec3(0, -0.1, -1.0)}, 4, 17);
-  hydra::test::expect_input_error([&] { green->prepare(panels, depth(1.1)); },
+  hydra::testing::expect_input_error([&] { green->prepare(panels, depth(1.1)); },
                                   {"panel 1", "line 17", "deepen environment.depth or fix the mesh"});
   // Touching z = -h exactly (vertical panel from the bed up): finite, and the
   // Rankine part including the bed image equals the direct integral over the
@@ -350,8 +344,7 @@ TEST(finiteDepth, SeaBedChecksAndBottomMountedPanels) {
 
 // Requirement 5.
 TEST(finiteDepth, SupportsFiniteDepthOnly) {
-  hydra::PluginRegistry r;
-  auto green = load(r, "finite_depth");
+  auto green = load("finite_depth");
   std::string reason;
   EXPECT_TRUE(green->supports(depth(10.0), reason));
   EXPECT_FALSE(green->supports(hydra::Environment{}, reason));
@@ -363,8 +356,7 @@ TEST(finiteDepth, SupportsFiniteDepthOnly) {
 // The two limits: omega = infinity gives G = 0 on z = 0; omega = 0 dG/dz = 0
 // on z = 0 (and on the bed), both finite.
 TEST(finiteDepth, FrequencyLimits) {
-  hydra::PluginRegistry r;
-  auto green = load(r, "finite_depth");
+  auto green = load("finite_depth");
   green->prepare(two_panels().panels(), depth(2.0));
   for (double R : {0.2, 1.5, 3.0}) {
     const auto inf = green->evaluate(Vec3(R, 0, 0), Vec3(0, 0, -0.4), hydra::kInfiniteFrequency);
@@ -394,11 +386,9 @@ TEST(finiteDepth, FrequencyLimits) {
 // bottom is 11 m, ~ 3.5 wavelengths/2π at the lowest K = 0.5, above the bed).
 TEST(finiteDepth, CylinderApproachesDeepWater) {
   using namespace hydra;
-  using namespace hydra::test;
-  const Mesh mesh = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 400LL}});
-  auto& reg = shipped_plugins();
-  const auto& p = reg.get("finite_depth", PluginKind::green);
-  const FirstOrderSolver deep({body("cyl", mesh)}, water(), deep_water());
+  using namespace hydra::testing;
+  const Mesh mesh = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 400LL}});
+  const FirstOrderFixture deep({body("cyl", mesh)}, water(), green_function("deep_water"));
   std::printf("K [1/m], h: A33/A33deep-1, B33/B33deep-1, A11/A11deep-1, B11/B11deep-1\n");
   for (double K : {0.5, 1.0, 2.0}) {
     const double omega = std::sqrt(K * 9.81);
@@ -407,8 +397,7 @@ TEST(finiteDepth, CylinderApproachesDeepWater) {
     for (double h : {3.0, 6.0, 12.0}) {
       Environment env = water();
       env.depth = h;
-      const FirstOrderSolver fd({body("cyl", mesh)}, env,
-                                reg.create_as<GreenFunction>(p, ParamSet::defaults(p.descriptor.params)));
+      const FirstOrderFixture fd({body("cyl", mesh)}, env, green_function("finite_depth"));
       const auto s = fd.solve(omega, {});
       const double e[4] = {s.added_mass()(2, 2) / d.added_mass()(2, 2) - 1, s.damping()(2, 2) / d.damping()(2, 2) - 1,
                            s.added_mass()(0, 0) / d.added_mass()(0, 0) - 1, s.damping()(0, 0) / d.damping()(0, 0) - 1};
@@ -428,8 +417,7 @@ TEST(finiteDepth, CylinderApproachesDeepWater) {
 // points): 1e-13 of each influence's size, pairs near and far, panels small
 // and large, in shallow and deeper water, and at the limit omega = infinity.
 TEST(finiteDepth, PairOfInfluencesEqualsTwoCalls) {
-  hydra::PluginRegistry r;
-  auto green = load(r, "finite_depth");
+  auto green = load("finite_depth");
   std::vector<std::array<Vec3, 4>> quads;
   for (int k = 0; k < 6; ++k) {
     const double x = 0.3 + 0.35 * k, s = k < 4 ? 0.1 : 0.5, top = -0.05 - 0.2 * k;  // off both planes
