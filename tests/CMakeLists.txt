@@ -67,3 +67,5 @@ target_link_libraries(test_sdk_headers PRIVATE hydra::core)
 # ... and the plugin ABI version changed with the last change of those headers.
 add_test(NAME Sdk.AbiVersionFollowsTheHeaders COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-abi)
 set_tests_properties(Sdk.AbiVersionFollowsTheHeaders PROPERTIES LABELS unit)
+# HydRA installed and consumed as a package (find_package(Hydra), cpack).
+add_subdirectory(sdk)
