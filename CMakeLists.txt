@@ -25,6 +25,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${HYDRA_BIN_DIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${HYDRA_BIN_DIR})
 set(CMAKE_BUILD_RPATH "${HYDRA_BIN_DIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN")
+# The other codes' runs and published tables the tests compare with
+# (tests/data/reference/README.md), given to the test executables.
+set(HYDRA_REFERENCE_DATA "${PROJECT_SOURCE_DIR}/tests/data/reference")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")

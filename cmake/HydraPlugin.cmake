@@ -33,6 +33,7 @@ function(hydra_add_plugin kind name)
     target_compile_definitions(${test} PRIVATE
       HYDRA_PLUGIN_DIR="${out}"
       HYDRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+      HYDRA_REFERENCE_DATA="${HYDRA_REFERENCE_DATA}"
       HYDRA_BINARY_DIR="${CMAKE_BINARY_DIR}")
     add_dependencies(${test} ${target})
     gtest_discover_tests(${test} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;plugin")

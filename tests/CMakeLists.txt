@@ -6,6 +6,7 @@ set(hydra_test_definitions
   HYDRA_TEST_PLUGIN_DIR="${CMAKE_BINARY_DIR}/test_plugins"
   HYDRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HYDRA_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  HYDRA_REFERENCE_DATA="${HYDRA_REFERENCE_DATA}"
   HYDRA_EXE="$<TARGET_FILE:hydra>")
 
 add_executable(test_core

@@ -1,5 +1,5 @@
 # OC4 DeepCwind semi-submersible against HAMS (first order):
-# ../shared/refdata/hams_oc4_semi (HAMS CertTest/DeepCwind; README there).
+# tests/data/reference/hams_oc4_semi (HAMS CertTest/DeepCwind; README there).
 # Inputs as in Input/: the HAMS hull mesh HullMesh.pnl (half, y <= 0 given,
 # Y-Symmetry = 1) and its interior lid WaterplaneMesh.pnl
 # (If_remove_irr_freq = 1), depth 200 m, reference point (0, 0, 0), ULEN 1,
@@ -18,8 +18,8 @@ name: hams_oc4_semi
 environment: {rho: 1025, g: 9.80665, depth: 200}
 bodies:
   - name: oc4
-    mesh: {file: ../../../shared/refdata/hams_oc4_semi/Input/HullMesh.pnl}
-    lid: {file: ../../../shared/refdata/hams_oc4_semi/Input/WaterplaneMesh.pnl}
+    mesh: {file: ../../tests/data/reference/hams_oc4_semi/Input/HullMesh.pnl}
+    lid: {file: ../../tests/data/reference/hams_oc4_semi/Input/WaterplaneMesh.pnl}
     reference_point: [0, 0, 0]
     mass:
       mass: 1.40179e7

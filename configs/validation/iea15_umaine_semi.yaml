@@ -1,5 +1,5 @@
 # IEA-15-240-RWT UMaine VolturnUS-S semi-submersible against WAMIT 7.311
-# low order, first order: ../shared/refdata/iea15_umaine_semi (IEA Wind
+# low order, first order: tests/data/reference/iea15_umaine_semi (IEA Wind
 # Task 37; README there). Inputs as in wamit_inputs_1stOrder/ (.pot, .frc,
 # .cfg): the same half-hull GDF (ISY = 1) whose 228 panels on z = 0 are the
 # interior lid of IRR = 1 (lid: true takes them), depth 200 m,
@@ -14,7 +14,7 @@ name: iea15_umaine_semi
 environment: {rho: 1025, g: 9.80665, depth: 200}
 bodies:
   - name: volturnus
-    mesh: {file: ../../../shared/refdata/iea15_umaine_semi/wamit_inputs_1stOrder/IEA-15-240-RWT.gdf}
+    mesh: {file: ../../tests/data/reference/iea15_umaine_semi/wamit_inputs_1stOrder/IEA-15-240-RWT.gdf}
     lid: true
     fixed: true
     reference_point: [0, 0, 0]

@@ -1,6 +1,6 @@
 # IEA-15-240-RWT UMaine VolturnUS-S: mean drift against the pressure-integration
 # drift listed by WAMIT 6.1S in IEA-15-240-RWT-UMaineSemi_2ndOrder.out.wamit
-# (../shared/refdata/iea15_umaine_semi, README there). That run solved the
+# (tests/data/reference/iea15_umaine_semi, README there). That run solved the
 # higher-order B-spline geometry (IGDEF = 1); a low-order code takes the
 # first-order low-order GDF of the same hull (with its lid panels, IRR = 1).
 # Inputs from wamit_inputs_2ndOrder/ (.pot, .frc): depth 200 m, omega = 0.25
@@ -12,7 +12,7 @@ name: iea15_umaine_semi_drift
 environment: {rho: 1025, g: 9.80665, depth: 200}
 bodies:
   - name: volturnus
-    mesh: {file: ../../../shared/refdata/iea15_umaine_semi/wamit_inputs_1stOrder/IEA-15-240-RWT.gdf}
+    mesh: {file: ../../tests/data/reference/iea15_umaine_semi/wamit_inputs_1stOrder/IEA-15-240-RWT.gdf}
     lid: true
     reference_point: [0, 0, 0]
     mass:

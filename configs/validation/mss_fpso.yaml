@@ -1,5 +1,5 @@
 # 200 m FPSO (Lpp 200 m, B 44 m, T 12 m) against WAMIT 6.314 HIGHER order:
-# ../shared/refdata/mss_fpso (MSS, T. I. Fossen; README there). WAMIT solved
+# tests/data/reference/mss_fpso (MSS, T. I. Fossen; README there). WAMIT solved
 # the exact geometry (B-splines of an analytic hull, IGDEF = -11); HydRA
 # solves fpso_low.gdf, WAMIT's own low-order panel export of that geometry
 # (ILOWGDF = 5), so the comparison includes the panel discretisation.
@@ -16,7 +16,7 @@ name: mss_fpso
 environment: {rho: 1025, g: 9.81, depth: infinite}
 bodies:
   - name: fpso
-    mesh: {file: ../../../shared/refdata/mss_fpso/fpso_low.gdf}
+    mesh: {file: ../../tests/data/reference/mss_fpso/fpso_low.gdf}
     reference_point: [0, 0, 0]
     mass:
       mass: 100409922.5

@@ -1,5 +1,5 @@
 # 246 m tanker (Lpp 246 m, B 46 m, T 10 m) against WAMIT 6.314 low order:
-# ../shared/refdata/mss_tanker (MSS, T. I. Fossen; README there).
+# tests/data/reference/mss_tanker (MSS, T. I. Fossen; README there).
 # Inputs as in tanker.pot / tanker.frc / tanker.out: the same half-hull GDF
 # (ISY = 1), deep water, g = 9.80665, rho = 1025, irregular-frequency removal
 # (WAMIT IRR = 3: here the automatic lid), 58 periods plus zero and infinite
@@ -14,7 +14,7 @@ name: mss_tanker
 environment: {rho: 1025, g: 9.80665, depth: infinite}
 bodies:
   - name: tanker
-    mesh: {file: ../../../shared/refdata/mss_tanker/tanker.gdf}
+    mesh: {file: ../../tests/data/reference/mss_tanker/tanker.gdf}
     lid: true
     reference_point: [0, 0, 0]
     mass:

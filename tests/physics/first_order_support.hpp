@@ -31,14 +31,14 @@ inline SolverBody body(const std::string& name, Mesh mesh, const Vec3& reference
   return SolverBody{name, std::move(mesh), reference, false};
 }
 
-// Hulme (1982) table from shared/refdata: mode -> (ka, A_nd, B_nd) rows.
+// Hulme (1982) table from tests/data/reference: mode -> (ka, A_nd, B_nd) rows.
 struct HulmeRow {
   double ka, added_mass, damping;  // B may be NaN where the table has none
 };
 
 inline std::map<std::string, std::vector<HulmeRow>> hulme_table() {
   std::map<std::string, std::vector<HulmeRow>> table;
-  std::ifstream in(std::string(HYDRA_SOURCE_DIR) + "/../shared/refdata/hulme_hemisphere.csv");
+  std::ifstream in(HYDRA_REFERENCE_DATA "/hulme_hemisphere/hulme_hemisphere.csv");
   std::string line;
   while (std::getline(in, line)) {
     if (line.empty() || line[0] == '#' || line.rfind("mode,", 0) == 0) continue;

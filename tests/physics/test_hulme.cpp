@@ -65,7 +65,7 @@ Deviation hulme_deviation(long long panels, const std::vector<double>& kas) {
 
 TEST(Hulme, HemisphereWithin1PercentOn1000Panels) {
   const auto d = hulme_deviation(1024, {0.1, 0.2, 0.3, 0.5, 0.8, 1.0, 1.2, 1.6, 2.0});
-  if (std::isnan(d.heave_a)) GTEST_SKIP() << "shared/refdata/hulme_hemisphere.csv not found";
+  if (std::isnan(d.heave_a)) FAIL() << HYDRA_REFERENCE_DATA "/hulme_hemisphere/hulme_hemisphere.csv not found";
   EXPECT_LT(d.heave_a, 0.01);
   EXPECT_LT(d.heave_b, 0.01);
   EXPECT_LT(d.surge_a, 0.01);
@@ -76,7 +76,7 @@ TEST(Hulme, HemisphereWithin1PercentOn1000Panels) {
 // by the deviation tables printed by both tests.
 TEST(Hulme, HemisphereWithinHalfPercentOn4000Panels) {
   const auto d = hulme_deviation(4096, {0.1, 0.3, 0.5, 0.8, 1.0, 1.4, 2.0});
-  if (std::isnan(d.heave_a)) GTEST_SKIP() << "shared/refdata/hulme_hemisphere.csv not found";
+  if (std::isnan(d.heave_a)) FAIL() << HYDRA_REFERENCE_DATA "/hulme_hemisphere/hulme_hemisphere.csv not found";
   EXPECT_LT(d.heave_a, 0.005);
   EXPECT_LT(d.heave_b, 0.005);
   EXPECT_LT(d.surge_a, 0.005);

@@ -340,9 +340,9 @@ TEST(Irregular, LidLeavesVelocitiesAwayFromIrregularFrequencies) {
 // 456 free-surface panels in the full body. With `lid: true` they become
 // the lid; without, solving them as hull would be silently wrong: an error.
 TEST(Lid, PanelsOnTheFreeSurfaceOfAGdfAreItsLid) {
-  const fs::path gdf = fs::path(HYDRA_SOURCE_DIR) / ".." / "shared" / "refdata" / "iea15_umaine_semi" /
-                       "wamit_inputs_1stOrder" / "IEA-15-240-RWT.gdf";
-  if (!fs::exists(gdf)) GTEST_SKIP() << gdf << " not found";
+  const fs::path gdf = fs::path(HYDRA_REFERENCE_DATA) / "iea15_umaine_semi" / "wamit_inputs_1stOrder" /
+                       "IEA-15-240-RWT.gdf";
+  if (!fs::exists(gdf)) FAIL() << gdf << " not found";
   BodyConfig config;
   config.name = "semi";
   config.mesh.file = gdf;

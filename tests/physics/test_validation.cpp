@@ -23,7 +23,7 @@ namespace fs = std::filesystem;
 namespace {
 
 const fs::path kRoot = HYDRA_SOURCE_DIR;
-const fs::path kRefdata = kRoot / ".." / "shared" / "refdata";
+const fs::path kRefdata = HYDRA_REFERENCE_DATA;
 
 struct Row {
   std::string quantity;
@@ -58,10 +58,16 @@ std::vector<Row> read_comparison(const fs::path& csv) {
 }
 
 // Runs configs/validation/NAME.yaml with `sets` (--set KEY=VALUE) and
-// compares its WAMIT files with `references` (files under refdata) given
-// `options` for hydra compare. Returns the rows of comparison.csv.
+// compares its WAMIT files with `references` (files under tests/data/reference)
+// given `options` for hydra compare. Returns the rows of comparison.csv (none,
+// and a failure naming the file, if a reference is missing).
 std::vector<Row> validate(const std::string& name, const std::vector<std::string>& sets,
                           const std::vector<std::string>& references, const std::string& options = "") {
+  for (const auto& r : references)
+    if (!fs::exists(kRefdata / r)) {
+      ADD_FAILURE() << (kRefdata / r) << " not found";
+      return {};
+    }
   const fs::path out = scratch_directory("hydra_validation") / name;
   std::string args = "-q run " + quote((kRoot / "configs" / "validation" / (name + ".yaml")).string());
   for (const auto& s : sets) args += " --set " + quote(s);
@@ -100,8 +106,6 @@ void expect_within(const std::vector<Row>& rows, const std::map<std::string, dou
   }
 }
 
-bool have_refdata() { return fs::exists(kRefdata / "mss_tanker" / "tanker.1"); }
-
 }  // namespace
 
 // MSS tanker (WAMIT 6.314 low order, the same GDF, lid against WAMIT's
@@ -112,7 +116,6 @@ bool have_refdata() { return fs::exists(kRefdata / "mss_tanker" / "tanker.1"); }
 // below the reflection limit at short waves, where HydRA's two methods agree
 // with that limit); it is compared, not bounded.
 TEST(Validation, MssTankerAgainstWamit) {
-  if (!have_refdata()) GTEST_SKIP() << "../shared/refdata not found";
   const auto rows = validate("mss_tanker", {"frequencies.period=[8.63]", "headings={from: 0, to: 180, count: 7}"},
                              {"mss_tanker/tanker.1", "mss_tanker/tanker.3", "mss_tanker/tanker.4", "mss_tanker/tanker.hst",
                               "mss_tanker/tanker.out"},
@@ -129,7 +132,6 @@ TEST(Validation, MssTankerAgainstWamit) {
 // excitation by 2.7% (the exported panels facet the bilge and the transom,
 // which these weigh by their lever arms): bounded by those measured figures.
 TEST(Validation, MssFpsoAgainstWamitHigherOrder) {
-  if (!have_refdata()) GTEST_SKIP() << "../shared/refdata not found";
   const auto rows = validate("mss_fpso", {"frequencies.period=[10.44]", "headings={from: 0, to: 180, count: 7}"},
                              {"mss_fpso/fpso.1", "mss_fpso/fpso.3", "mss_fpso/fpso.4", "mss_fpso/fpso.hst", "mss_fpso/fpso.9"},
                              "--max-omega 0.9");
@@ -145,7 +147,6 @@ TEST(Validation, MssFpsoAgainstWamitHigherOrder) {
 // Damping and excitation at these wavenumbers (4 to 13 m waves on 1.9 m
 // panels) are discussed in docs/validation.md; Buoy.4 is off by rho g.
 TEST(Validation, Oc4SemiAgainstHams) {
-  if (!have_refdata()) GTEST_SKIP() << "../shared/refdata not found";
   const std::string d = "hams_oc4_semi/Output_Benchmark_Wamit_format/";
   const auto rows = validate("hams_oc4_semi", {"frequencies.omega=[2.2143452756966333, infinite]"},
                              {d + "Buoy.1", d + "Buoy.3"}, "--reference-first-column wavenumber --depth 200");
@@ -162,7 +163,6 @@ TEST(Validation, Oc4SemiAgainstHams) {
 // rad/s, where it was 24% before near_field's term VI, the rotation of the
 // external forces): bounded by the measured 5.8%.
 TEST(Validation, Iea15SemiAgainstWamit) {
-  if (!have_refdata()) GTEST_SKIP() << "../shared/refdata not found";
   const std::string s = "iea15_umaine_semi/IEA-15-240-RWT-UMaineSemi";
   const auto rows = validate("iea15_umaine_semi_drift", {"frequencies.omega=[0.45, 1.0]", "drift=[near_field]"},
                              {s + ".1", s + ".3", s + "_2ndOrder.out.wamit"}, "--depth 200");

@@ -26,7 +26,7 @@ using hydra::Vec3;
 namespace {
 
 const fs::path kData = fs::path(HYDRA_SOURCE_DIR) / "plugins" / "io" / "gdf" / "testdata";
-const fs::path kRefData = fs::path(HYDRA_SOURCE_DIR) / ".." / "shared" / "refdata";
+const fs::path kRefData = HYDRA_REFERENCE_DATA;
 
 // Loads only this plugin's library, so that a broken sibling plugin in the
 // same directory cannot fail these tests.
@@ -165,7 +165,7 @@ TEST(gdfRoundTrip, WritesWamitHeaderLines) {
 
 TEST(gdfRoundTrip, RealTankerSurvivesWriteAndRead) {
   const fs::path src = kRefData / "mss_tanker" / "tanker.gdf";
-  if (!fs::exists(src)) GTEST_SKIP() << "shared reference data not present: " << src;
+  if (!fs::exists(src)) FAIL() << "reference file not found: " << src;
   const Mesh mesh = read(src);
   const fs::path file = output_path("tanker_copy.gdf");
   gdf().write_mesh(mesh, file, "gdf");
@@ -363,10 +363,10 @@ TEST(gdfErrors, DirectoryInsteadOfFile) {
 }
 
 // ---------------------------------------------------------------------------
-// Real WAMIT GDFs from ../shared/refdata (see the README of each case).
+// Real WAMIT GDFs from tests/data/reference (see the README of each case).
 
 struct RealGdf {
-  const char* path;  // relative to refdata/
+  const char* path;  // relative to tests/data/reference/
   std::size_t npan;  // from the case README
   bool isx, isy;
   double volume;     // displaced volume from the README [m^3], 0 if not given
@@ -389,8 +389,7 @@ long long npan_on_line_4(const fs::path& file) {
 TEST_P(gdfRealFile, PanelCountAndSymmetryMatchTheFile) {
   const RealGdf& c = GetParam();
   const fs::path file = kRefData / c.path;
-  if (!fs::exists(kRefData)) GTEST_SKIP() << "shared reference data not present at " << kRefData;
-  if (!fs::exists(file)) GTEST_SKIP() << "reference file not present: " << file;
+  if (!fs::exists(file)) FAIL() << "reference file not found: " << file;
 
   const Mesh mesh = read(file);
   EXPECT_EQ(mesh.size(), c.npan);

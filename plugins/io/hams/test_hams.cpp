@@ -20,7 +20,7 @@ using hydra::Mesh;
 
 namespace {
 
-const fs::path kOc4 = fs::path(HYDRA_SOURCE_DIR) / ".." / "shared" / "refdata" / "hams_oc4_semi" / "Input";
+const fs::path kOc4 = fs::path(HYDRA_REFERENCE_DATA) / "hams_oc4_semi" / "Input";
 
 const MeshReader& reader() {
   static const MeshReader instance("hams", "hams_pnl");

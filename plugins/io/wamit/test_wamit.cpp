@@ -302,12 +302,12 @@ TEST(Wamit, MalformedFilesNameFileAndLine) {
   fs::remove_all(dir);
 }
 
-// ---- the public reference files (/work/shared/refdata, README there) -----------
+// ---- the public reference files (tests/data/reference, README there) ----------
 
-const fs::path refdata = HYDRA_REFDATA;
+const fs::path refdata = HYDRA_REFERENCE_DATA;
 
 #define NEED_REFDATA(path)                                               \
-  if (!fs::exists(refdata / path)) GTEST_SKIP() << (refdata / path) << " not found"
+  if (!fs::exists(refdata / path)) FAIL() << (refdata / path) << " not found"
 
 const hydra::FrequencyResults& at(const hydra::RunResults& r, double omega) {
   for (const auto& f : r.frequencies)
