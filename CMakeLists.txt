@@ -17,6 +17,7 @@ option(HYDRA_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; with HYDR
 option(HYDRA_BUILD_TESTS "Build the test suite" ON)
 option(HYDRA_BUILD_BENCH "Build the benchmarks" ON)
 option(HYDRA_BUILD_PHYSICS_TESTS "Build the physics validation tests (tests/physics)" ON)
+option(HYDRA_LONG_TESTS "Build the slow mesh-convergence tests (docs/testing.md)" OFF)
 
 # Everything (executable, core library, plugins) lands in one directory:
 # the executable finds its plugins next to itself.

@@ -314,8 +314,8 @@ TEST(MiddleField, FixedBodiesVerticalAgreeWithNearField) {
 // within 3% of |F_h| (Fz is itself a difference of O(|F_h|) parts; measured
 // 1.4, 1.1, 0.3% of |F_h|, i.e. 0.6, 2.9, 5.3% of Fz: the h^{1/3}
 // extrapolation of the corner-limited near_field is the uncertain part).
+#ifdef HYDRA_LONG_TESTS  // cmake -DHYDRA_LONG_TESTS=ON (~60 s)
 TEST(MiddleField, FixedBodiesVerticalConvergeWithNearField) {
-  if (!std::getenv("HYDRA_LONG_TESTS")) GTEST_SKIP() << "set HYDRA_LONG_TESTS to run (~60 s)";
   for (const char* shape : {"hemisphere", "cylinder"})
     for (double ka : {0.5, 1.0, 2.0}) {
       const FixedCase& coarse = vertical_case(shape, 600, ka);
@@ -338,6 +338,7 @@ TEST(MiddleField, FixedBodiesVerticalConvergeWithNearField) {
       EXPECT_NEAR(m, n, 0.03 * p2.horizontal()) << "ka " << ka;
     }
 }
+#endif
 
 // Conservation of momentum between two control surfaces (with the mean
 // excess weight of the fluid over the annulus between them, eq. 2): Fz from
@@ -538,8 +539,8 @@ TEST(MiddleField, FloatingHemisphereVerticalAgreesWithNearField) {
 // (d2 - r d1) / (1 - r) with r = sqrt(N1/N2), is the difference of the
 // converged values: measured <= 0.53% of S (Fz), <= 0.2% (My), ka = 0.3 .. 2;
 // claim 1%.
+#ifdef HYDRA_LONG_TESTS  // cmake -DHYDRA_LONG_TESTS=ON (~30 s)
 TEST(MiddleField, FloatingHemisphereVerticalConvergesWithNearField) {
-  if (!std::getenv("HYDRA_LONG_TESTS")) GTEST_SKIP() << "set HYDRA_LONG_TESTS to run (~30 s)";
   for (double ka : {0.3, 0.5, 1.0, 1.5, 2.0}) {
     const FixedCase& coarse = floating_hemisphere(600, ka);
     const FixedCase& fine = floating_hemisphere(1500, ka);
@@ -558,6 +559,7 @@ TEST(MiddleField, FloatingHemisphereVerticalConvergesWithNearField) {
     }
   }
 }
+#endif
 
 namespace {
 
@@ -626,8 +628,8 @@ TEST(MiddleField, FloatingEllipsoidPitchAgreesWithNearField) {
 // and their Richardson extrapolation (as for the hemisphere) is the
 // difference of the converged values: claim 1.5% of S for Fz (measured
 // <= 0.87%), 1% of the moment scale for My (measured <= 0.16%).
+#ifdef HYDRA_LONG_TESTS  // cmake -DHYDRA_LONG_TESTS=ON (~40 s)
 TEST(MiddleField, FloatingEllipsoidPitchConvergesWithNearField) {
-  if (!std::getenv("HYDRA_LONG_TESTS")) GTEST_SKIP() << "set HYDRA_LONG_TESTS to run (~40 s)";
   const std::vector<double> ks = {1.2, 1.8, 2.5};
   std::vector<Pair> coarse, fine;
   double scale = 0, r = 0;
@@ -650,6 +652,7 @@ TEST(MiddleField, FloatingEllipsoidPitchConvergesWithNearField) {
       EXPECT_LT(std::abs(extrapolated), (dof == 2 ? 0.015 : 0.01) * s) << "k " << ks[i] << " dof " << dof;
     }
 }
+#endif
 
 // Conservation of momentum between two control surfaces for rotating bodies:
 // the body terms (eqs. 3-5) do not depend on the control surface, the flux
