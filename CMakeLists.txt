@@ -17,6 +17,7 @@ option(HYDRA_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang; with HYDR
 option(HYDRA_BUILD_TESTS "Build the test suite" ON)
 option(HYDRA_BUILD_BENCH "Build the benchmarks" ON)
 option(HYDRA_BUILD_PHYSICS_TESTS "Build the physics validation tests (tests/physics)" ON)
+option(HYDRA_LONG_TESTS "Build the slow mesh-convergence tests (docs/testing.md)" OFF)
 
 # Everything (executable, core library, plugins) lands in one directory:
 # the executable finds its plugins next to itself.
@@ -25,6 +26,9 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${HYDRA_BIN_DIR})
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${HYDRA_BIN_DIR})
 set(CMAKE_BUILD_RPATH "${HYDRA_BIN_DIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN")
+# The other codes' runs and published tables the tests compare with
+# (tests/data/reference/README.md), given to the test executables.
+set(HYDRA_REFERENCE_DATA "${PROJECT_SOURCE_DIR}/tests/data/reference")
 
 # Installed (cmake --install, cpack): bin/hydra, lib/libhydra_core.so,
 # include/hydra/, the plugins in lib/hydra/plugins (searched by the installed
