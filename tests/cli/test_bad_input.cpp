@@ -167,6 +167,12 @@ std::vector<Case> cases() {
        {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {period: [0, 6, 0]}\n"}},
        "check c.yaml",
        {"c.yaml:4:30", "frequencies.period[2]: 0 is the frequency of entry [0] too; list each frequency once"}},
+      // It ran hydrostatics only, without a word.
+      {"empty_frequency_list",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {omega: []}\n"}},
+       "check c.yaml",
+       {"c.yaml:4:22", "frequencies.omega: the list is empty; give at least one frequency, or leave out "
+                       "'frequencies' for hydrostatics only"}},
       {"deep_water_green_in_shallow_water",
        {{"c.yaml", "environment: {depth: 10}\n" + hemisphere(hemisphere_mass) +
                        "green: deep_water\nfrequencies: {omega: [1.0, 2.0]}\n"}},

@@ -464,6 +464,10 @@ std::vector<double> range_values(const Node& n, double min) {
 std::vector<double> frequency_values(const Node& n) {
   std::vector<double> v;
   if (n.is_sequence()) {
+    // An empty list would run hydrostatics only without a word: absent
+    // 'frequencies' says that, an empty list is a mistake.
+    if (n.size() == 0)
+      n.fail("the list is empty; give at least one frequency, or leave out 'frequencies' for hydrostatics only");
     for (std::size_t i = 0; i < n.size(); ++i) v.push_back(frequency_value(n.at(i)));
     return v;
   }
