@@ -74,6 +74,12 @@ include(cmake/HydraPlugin.cmake)
 
 add_subdirectory(core)
 add_subdirectory(plugins)
+# What `hydra run` needs, the executable and every shipped plugin, without
+# the tests and benchmarks: scripts/hydra builds this (a fresh build dir
+# compiles a sixth of the targets), scripts/test everything.
+get_property(hydra_runtime_plugins GLOBAL PROPERTY HYDRA_PLUGIN_TARGETS)
+add_custom_target(hydra_runtime)
+add_dependencies(hydra_runtime hydra ${hydra_runtime_plugins})
 if(HYDRA_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
