@@ -179,6 +179,15 @@ std::vector<Case> cases() {
        "check c.yaml",
        {"c.yaml:5:8", "deep_water: at omega = 1 rad/s the depth 10 m is 0.16 wavelengths",
         "use the finite_depth Green function, or depth: infinite"}},
+      // Deep enough for the wave (K h = 20 >= 6 pi), not for the body (10 m
+      // across): hydra check passed it, the run refused it inside the sweep
+      // without a place.
+      {"deep_water_green_body_large_against_depth",
+       {{"c.yaml", "environment: {depth: 50}\nbodies:\n  - mesh: {generator: hemisphere, radius: 5, panels: 64}\n"
+                   "    fixed: true\ngreen: deep_water\nfrequencies: {omega: [2.0]}\n"}},
+       "check c.yaml",
+       {"c.yaml:5:8", "deep_water: the depth 50 m is 5.0 times the bodies' size 10 m",
+        "use the finite_depth Green function, or depth: infinite"}},
       {"headings_as_text",
        {{"c.yaml", hemisphere(hemisphere_mass) + "headings: [0, ninety]\n"}},
        "check c.yaml",

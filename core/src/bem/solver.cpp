@@ -296,15 +296,13 @@ FirstOrderSolver::FirstOrderSolver(const std::vector<SolverBody>& bodies, const 
       green_(std::move(green)),
       options_(options),
       lid_panels_(lid_panels(bodies)) {
-  std::string reason;
-  if (!green_->supports(environment_, reason)) throw InputError("green function: " + reason);
-  if (lid_panels_.empty()) {
-    green_->prepare(geometry_->panels, environment_);
-  } else {
-    std::vector<Panel> all = geometry_->panels;
-    all.insert(all.end(), lid_panels_.begin(), lid_panels_.end());
-    green_->prepare(all, environment_);
-  }
+  // The run has validated the Green function before any work (run/prepare.hpp);
+  // a solver made otherwise refuses here, as it would.
+  std::vector<Panel> all = geometry_->panels;
+  all.insert(all.end(), lid_panels_.begin(), lid_panels_.end());
+  if (const auto refusals = green_->validate(environment_, all, {}); !refusals.empty())
+    throw InputError("green function: " + refusals.front());
+  green_->prepare(all, environment_);
   const Symmetry planes = common_symmetry(bodies);
   if (options_.symmetry && reflection_mask(planes) != 0) symmetry_ = make_symmetry_plan(bodies, planes);
   assemble_rankine();
@@ -319,8 +317,8 @@ void FirstOrderSolver::assemble_rankine() {
 }
 
 FirstOrderSolution FirstOrderSolver::solve(double omega, const std::vector<double>& headings_rad) const {
-  std::string reason;
-  if (!green_->supports_frequency(environment_, omega, reason)) throw InputError("green function: " + reason);
+  if (const auto refusals = green_->validate(environment_, {}, {omega}); !refusals.empty())
+    throw InputError("green function: " + refusals.front());
   SolveTimings timings;
   const int n = geometry_->panel_count();
   const bool limit = omega == 0.0 || !std::isfinite(omega);

@@ -309,17 +309,21 @@ Eigen::MatrixXcd total_kochin(const FirstOrderSolution& solution, const Eigen::M
   return H;
 }
 
+// The first refusal of `green` (GreenFunction::validate), at the config's
+// location of the plugin; the others are logged.
+void refuse(const PluginChoice& choice, const std::vector<std::string>& refusals) {
+  if (refusals.empty()) return;
+  for (std::size_t i = 1; i < refusals.size(); ++i) spdlog::debug("{}: also: {}", choice.plugin, refusals[i]);
+  throw InputError(choice.where, refusals.front());
+}
+
 // The configured Green functions, each checked to serve the environment at
 // every frequency: refused with the config's location before any work is done.
 std::vector<std::shared_ptr<GreenFunction>> checked_greens(const RunConfig& config, const PluginRegistry& registry) {
   std::vector<std::shared_ptr<GreenFunction>> greens;
   for (const auto& choice : config.greens) {
     greens.push_back(registry.create_as<GreenFunction>(registry.get(choice.plugin, PluginKind::green), choice.params));
-    std::string reason;
-    if (!greens.back()->supports(config.environment, reason)) throw InputError(choice.where, reason);
-    for (double omega : config.omegas)
-      if (!greens.back()->supports_frequency(config.environment, omega, reason))
-        throw InputError(choice.where, reason);
+    refuse(choice, greens.back()->validate(config.environment, {}, config.omegas));
   }
   return greens;
 }
@@ -810,6 +814,12 @@ CheckedRun checked_run(const RunConfig& config, const PluginRegistry& registry) 
     out.lids.push_back(load_lid(body, out.meshes.back(), std::move(file_lid), registry));
     check_depth(body, out.meshes.back(), config.environment);
   }
+  // The panels as the solver gives them to the Green functions: hulls, then lids.
+  std::vector<Panel> panels;
+  for (const auto* meshes : {&out.meshes, &out.lids})
+    for (const Mesh& m : *meshes) panels.insert(panels.end(), m.panels().begin(), m.panels().end());
+  for (std::size_t g = 0; g < out.greens.size(); ++g)
+    refuse(config.greens[g], out.greens[g]->validate(config.environment, panels, {}));
   return out;
 }
 

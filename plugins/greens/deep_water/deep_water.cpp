@@ -18,12 +18,12 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "hydra/bem/rankine.hpp"
-#include "hydra/error.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "hydra/greens/deep_water_wave_term.hpp"
 #include "hydra/greens/panel_integration.hpp"
@@ -49,24 +49,32 @@ class DeepWater final : public hydra::GreenFunction {
   // wavelengths (Kh >= 6 pi), and through its images by about (L/h)^2 / 2 for
   // a body of size L (finite_depth's tests: 1e-5 at L/h = 1/100; the truncated
   // cylinder's A33, B33, X3 within 4e-5 at h = 12 L, K h = 7.6); so h >= 10 L
-  // is required (prepare) as well, and omega = 0 or infinity are refused,
-  // where only the images remain.
-  bool supports(const hydra::Environment& env, std::string& reason) const override {
-    if (env.depth > 0.0) return true;
-    reason = "deep_water: environment.depth = " + std::to_string(env.depth) + " m is not positive";
-    return false;
-  }
-
-  bool supports_frequency(const hydra::Environment& env, double omega, std::string& reason) const override {
-    if (env.deep()) return true;
-    const double Kh = std::isfinite(omega) ? omega * omega / env.g * env.depth : 0.0;
-    if (Kh >= kDeepEnoughKh) return true;
-    reason = fmt::format(
-        "deep_water: at omega = {:.4g} rad/s the depth {:.4g} m is {:.2f} wavelengths; it stands for finite depth "
-        "only from 3 wavelengths (K h >= 6 pi){}: use the finite_depth Green function, or depth: infinite",
-        omega, env.depth, Kh / (2 * std::numbers::pi),
-        std::isfinite(omega) && omega > 0 ? "" : " and not at the limiting frequencies");
-    return false;
+  // is required as well, and omega = 0 or infinity are refused, where only
+  // the images remain.
+  std::vector<std::string> validate(const hydra::Environment& env, const std::vector<hydra::Panel>& panels,
+                                    const std::vector<double>& omegas) const override {
+    if (!(env.depth > 0.0)) return {"deep_water: environment.depth = " + std::to_string(env.depth) + " m is not positive"};
+    if (env.deep()) return {};
+    std::vector<std::string> refusals;
+    for (double omega : omegas) {
+      const double Kh = std::isfinite(omega) ? omega * omega / env.g * env.depth : 0.0;
+      if (Kh >= kDeepEnoughKh) continue;
+      refusals.push_back(fmt::format(
+          "deep_water: at omega = {:.4g} rad/s the depth {:.4g} m is {:.2f} wavelengths; it stands for finite depth "
+          "only from 3 wavelengths (K h >= 6 pi){}: use the finite_depth Green function, or depth: infinite",
+          omega, env.depth, Kh / (2 * std::numbers::pi),
+          std::isfinite(omega) && omega > 0 ? "" : " and not at the limiting frequencies"));
+    }
+    if (!panels.empty()) {
+      const double size = bodies_size(panels);
+      if (env.depth < kDeepEnoughDepthPerSize * size)
+        refusals.push_back(fmt::format(
+            "deep_water: the depth {:.4g} m is {:.1f} times the bodies' size {:.4g} m; it stands for finite depth "
+            "only from {:.0f} times (the sea bed's images change G by about (size/depth)^2/2): use the finite_depth "
+            "Green function, or depth: infinite",
+            env.depth, env.depth / size, size, kDeepEnoughDepthPerSize));
+    }
+    return refusals;
   }
 
   hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double omega) const override {
@@ -75,7 +83,6 @@ class DeepWater final : public hydra::GreenFunction {
   }
 
   void prepare(const std::vector<hydra::Panel>& panels, const hydra::Environment& env) override {
-    if (!env.deep()) check_body_small_against_depth(panels, env.depth);
     g_ = env.g;
     data_.clear();
     data_.reserve(panels.size());
@@ -135,17 +142,12 @@ class DeepWater final : public hydra::GreenFunction {
   }
 
  private:
-  static void check_body_small_against_depth(const std::vector<hydra::Panel>& panels, double depth) {
+  // The horizontal extent of the panels or their depth, whichever is larger.
+  static double bodies_size(const std::vector<hydra::Panel>& panels) {
     Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
     for (const auto& p : panels)
       for (int v = 0; v < p.vertex_count; ++v) lo = lo.cwiseMin(p.vertices[v]), hi = hi.cwiseMax(p.vertices[v]);
-    const double size = std::max({hi.x() - lo.x(), hi.y() - lo.y(), -lo.z()});
-    if (depth >= kDeepEnoughDepthPerSize * size) return;
-    throw hydra::InputError(fmt::format(
-        "deep_water: the depth {:.4g} m is {:.1f} times the bodies' size {:.4g} m; it stands for finite depth only "
-        "from {:.0f} times (the sea bed's images change G by about (size/depth)^2/2): use the finite_depth Green "
-        "function, or depth: infinite",
-        depth, depth / size, size, kDeepEnoughDepthPerSize));
+    return std::max({hi.x() - lo.x(), hi.y() - lo.y(), -lo.z()});
   }
 
   double wavenumber(double omega) const { return std::isfinite(omega) ? omega * omega / g_ : omega; }

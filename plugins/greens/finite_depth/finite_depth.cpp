@@ -62,22 +62,32 @@ class FiniteDepth final : public hydra::GreenFunction {
       : far_ratio_(far_ratio), near_ratio_(near_ratio), single_point_kd_(single_point_kd),
         series_radius_(series_radius) {}
 
-  bool supports(const hydra::Environment& env, std::string& reason) const override {
-    if (std::isfinite(env.depth) && env.depth > 0) return true;
-    reason = "finite_depth is the constant-depth Green function; environment.depth is " + std::to_string(env.depth) +
-             ": give a finite depth > 0 m, or use 'deep_water' for depth: infinite";
-    return false;
-  }
-
-  // omega = 0 is refused: between the rigid lid and the sea bed a source's
-  // flux spreads out like ln R, so the heave added mass diverges as omega -> 0
-  // (the kernel's regularised K = 0 value would give a finite, arbitrary one).
-  bool supports_frequency(const hydra::Environment& env, double omega, std::string& reason) const override {
-    if (!supports(env, reason)) return false;
-    if (omega > 0.0) return true;
-    reason = "finite_depth: omega = 0 has no finite heave added mass in water of finite depth (it diverges "
-             "logarithmically as omega -> 0); give omega > 0";
-    return false;
+  // A finite depth; no vertex below the sea bed (core refuses those first,
+  // naming the mesh line); omega = 0 is refused: between the rigid lid and
+  // the sea bed a source's flux spreads out like ln R, so the heave added
+  // mass diverges as omega -> 0 (the kernel's regularised K = 0 value would
+  // give a finite, arbitrary one).
+  std::vector<std::string> validate(const hydra::Environment& env, const std::vector<hydra::Panel>& panels,
+                                    const std::vector<double>& omegas) const override {
+    if (!(std::isfinite(env.depth) && env.depth > 0))
+      return {"finite_depth is the constant-depth Green function; environment.depth is " + std::to_string(env.depth) +
+              ": give a finite depth > 0 m, or use 'deep_water' for depth: infinite"};
+    std::vector<std::string> refusals;
+    for (double omega : omegas)
+      if (!(omega > 0.0))
+        refusals.push_back("finite_depth: omega = 0 has no finite heave added mass in water of finite depth (it "
+                           "diverges logarithmically as omega -> 0); give omega > 0");
+    const double h = env.depth, tolerance = 1e-9 * h;
+    for (std::size_t i = 0; i < panels.size(); ++i)
+      for (int k = 0; k < panels[i].vertex_count; ++k)
+        if (panels[i].vertices[k].z() < -h - tolerance) {
+          refusals.push_back("finite_depth: panel " + std::to_string(i) + " (input line " +
+                             std::to_string(panels[i].source_line) + ") has a vertex at z = " +
+                             std::to_string(panels[i].vertices[k].z()) + " m, below the sea bed z = -" +
+                             std::to_string(h) + " m; deepen environment.depth or fix the mesh");
+          return refusals;  // the first such panel: the mesh is the same mistake throughout
+        }
+    return refusals;
   }
 
   hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double omega) const override {
@@ -86,16 +96,7 @@ class FiniteDepth final : public hydra::GreenFunction {
   }
 
   void prepare(const std::vector<hydra::Panel>& panels, const hydra::Environment& env) override {
-    std::string reason;
-    if (!supports(env, reason)) throw hydra::InputError("finite_depth: " + reason);
-    const double h = env.depth, tolerance = 1e-9 * h;
-    for (std::size_t i = 0; i < panels.size(); ++i)
-      for (int k = 0; k < panels[i].vertex_count; ++k)
-        if (panels[i].vertices[k].z() < -h - tolerance)
-          throw hydra::InputError("finite_depth: panel " + std::to_string(i) + " (input line " +
-                                  std::to_string(panels[i].source_line) + ") has a vertex at z = " +
-                                  std::to_string(panels[i].vertices[k].z()) + " m, below the sea bed z = -" +
-                                  std::to_string(h) + " m; deepen environment.depth or fix the mesh");
+    const double h = env.depth;
     {
       std::lock_guard lock(mutex_);
       last_.store(nullptr);

@@ -56,24 +56,26 @@ class BOOST_SYMBOL_VISIBLE GreenFunction : public Plugin {
  public:
   ~GreenFunction() override;
 
-  // Whether this Green function applies in `environment` (e.g. its depth).
-  // When false, `reason` says why (shown to the user).
-  virtual bool supports(const Environment& environment, std::string& reason) const = 0;
-
-  // Whether it applies at circular frequency omega [rad/s] in `environment`
-  // (asked before each frequency is solved; e.g. a deep-water function in
-  // water that is deep only for the shorter waves). Default: wherever supports() holds.
-  virtual bool supports_frequency(const Environment& environment, double omega, std::string& reason) const {
-    (void)omega;
-    return supports(environment, reason);
-  }
+  // Every reason this Green function cannot serve `environment`, the panels
+  // it would be prepared with (every body's hull panels, then their lids')
+  // and the circular frequencies `omegas` [rad/s] (0 and infinity are the
+  // limits): one message per refusal, for the user (what is wrong, what to
+  // do; core adds where the config chose this plugin), none if it can (e.g.
+  // a deep-water function refuses finite depth where the water is shallow
+  // for a wave or for the body). Either list may be empty, and only what
+  // depends on the others is checked then: core asks with the frequencies
+  // before any mesh is read, then with the panels, before any work.
+  // prepare() and the other methods are called only where it refused nothing.
+  virtual std::vector<std::string> validate(const Environment& environment, const std::vector<Panel>& panels,
+                                            const std::vector<double>& omegas) const = 0;
 
   // Point value G(x, xi) and grad_x G at circular frequency omega [rad/s],
   // including the Rankine parts. omega = 0 and omega = infinity are the
   // rigid-wall (dG/dz = 0) and zero-potential (G = 0) free-surface limits.
   virtual GreenValue evaluate(const Vec3& x, const Vec3& xi, double omega) const = 0;
 
-  // Called once per mesh and environment before any influence_*() call; the
+  // Called once per mesh and environment before any influence_*() call,
+  // with panels and an environment validate() refused nothing for; the
   // plugin may precompute per-panel data (quadrature points, tables).
   virtual void prepare(const std::vector<Panel>& panels, const Environment& environment) = 0;
 

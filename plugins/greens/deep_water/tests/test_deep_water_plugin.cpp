@@ -98,20 +98,23 @@ TEST(deepWaterPlugin, LimitsAndPointValues) {
   hydra::PluginRegistry r;
   auto green = plugin(r);
   hydra::Environment env;
-  std::string reason;
-  EXPECT_TRUE(green->supports(env, reason));
-  EXPECT_TRUE(green->supports_frequency(env, 0.0, reason));
+  // validate(): every refusal, none here.
+  const auto refused = [&](const hydra::Environment& e, const std::vector<hydra::Panel>& panels,
+                           const std::vector<double>& omegas) { return !green->validate(e, panels, omegas).empty(); };
+  EXPECT_FALSE(refused(env, {}, {}));
+  EXPECT_FALSE(refused(env, {}, {0.0}));
   // Finite depth only where it is at least three wavelengths (K h >= 6 pi).
   env.depth = 10.0;
-  EXPECT_TRUE(green->supports(env, reason));
+  EXPECT_FALSE(refused(env, {}, {}));
   const double omega_3 = std::sqrt(6.0 * std::numbers::pi * env.g / env.depth);
-  EXPECT_TRUE(green->supports_frequency(env, 1.001 * omega_3, reason));
-  EXPECT_FALSE(green->supports_frequency(env, 0.999 * omega_3, reason));
-  EXPECT_NE(reason.find("finite_depth"), std::string::npos) << reason;
-  EXPECT_FALSE(green->supports_frequency(env, 0.0, reason));
-  EXPECT_FALSE(green->supports_frequency(env, std::numeric_limits<double>::infinity(), reason));
+  EXPECT_FALSE(refused(env, {}, {1.001 * omega_3}));
+  const auto below = green->validate(env, {}, {0.999 * omega_3});
+  ASSERT_EQ(below.size(), 1u);
+  EXPECT_NE(below[0].find("finite_depth"), std::string::npos) << below[0];
+  EXPECT_TRUE(refused(env, {}, {0.0}));
+  EXPECT_TRUE(refused(env, {}, {std::numeric_limits<double>::infinity()}));
   env.depth = -1.0;
-  EXPECT_FALSE(green->supports(env, reason));
+  EXPECT_TRUE(refused(env, {}, {}));
   env.depth = std::numeric_limits<double>::infinity();
   const hydra::Mesh mesh = hydra::Mesh::from_quads(
       {{Vec3(0, -0.1, -0.25), Vec3(0, 0.1, -0.25), Vec3(0, 0.1, -0.05), Vec3(0, -0.1, -0.05)}});
@@ -119,8 +122,9 @@ TEST(deepWaterPlugin, LimitsAndPointValues) {
   // this panel's size is its 0.25 m draft).
   hydra::Environment bed = env;
   bed.depth = 2.0;
-  EXPECT_THROW(green->prepare(mesh.panels(), bed), hydra::InputError);
+  EXPECT_TRUE(refused(bed, mesh.panels(), {}));
   bed.depth = 2.6;
+  EXPECT_FALSE(refused(bed, mesh.panels(), {}));
   EXPECT_NO_THROW(green->prepare(mesh.panels(), bed));
   green->prepare(mesh.panels(), env);
   const Vec3 x(0.3, 0.1, -0.2);
@@ -137,6 +141,28 @@ TEST(deepWaterPlugin, LimitsAndPointValues) {
   const auto g = green->evaluate(x, Vec3(0, 0, -0.5), 2.0);
   const auto k = hydra::greens::deep_water::green(x, Vec3(0, 0, -0.5), 4.0 / env.g);
   EXPECT_EQ(g.value, k.G);
+}
+
+// validate() returns every refusal, in order: each frequency where the water
+// is shallow for the waves (here omega = 0, 1 and 1.5 rad/s of 0, 1, 1.5, 5 in
+// 10 m of water: K h >= 6 pi from 4.30 rad/s), then the body's size against
+// the depth (the 2 m wide panel in 10 m); core shows the first, at the
+// config's `green`.
+TEST(deepWaterPlugin, ValidateReturnsEveryRefusal) {
+  hydra::PluginRegistry r;
+  auto green = plugin(r);
+  hydra::Environment env;
+  env.depth = 10.0;
+  const hydra::Mesh wide = hydra::Mesh::from_quads(
+      {{Vec3(-1, -1, -0.5), Vec3(1, -1, -0.5), Vec3(1, 1, -0.5), Vec3(-1, 1, -0.5)}});
+  const auto refusals = green->validate(env, wide.panels(), {0.0, 1.0, 1.5, 5.0});
+  ASSERT_EQ(refusals.size(), 4u);
+  EXPECT_NE(refusals[0].find("at omega = 0 rad/s"), std::string::npos) << refusals[0];
+  EXPECT_NE(refusals[0].find("not at the limiting frequencies"), std::string::npos) << refusals[0];
+  EXPECT_NE(refusals[1].find("at omega = 1 rad/s"), std::string::npos) << refusals[1];
+  EXPECT_NE(refusals[2].find("at omega = 1.5 rad/s"), std::string::npos) << refusals[2];
+  EXPECT_NE(refusals[3].find("the depth 10 m is 5.0 times the bodies' size 2 m"), std::string::npos) << refusals[3];
+  EXPECT_TRUE(green->validate(hydra::Environment{}, wide.panels(), {0.0, 1.0}).empty());  // deep water: anything
 }
 
 // influence_wave_pair evaluates the kernel once where both panels take the

@@ -319,8 +319,11 @@ TEST(finiteDepth, SeaBedChecksAndBottomMountedPanels) {
   auto green = load(r, "finite_depth");
   std::vector<hydra::Panel> panels = two_panels().panels();
   panels[1] = hydra::make_panel({Vec3(0, -0.1, -1.2), Vec3(0, 0.1, -1.2), Vec3(0, 0.1, -1.0), Vec3(0, -0.1, -1.0)}, 4, 17);
-  hydra::test::expect_input_error([&] { green->prepare(panels, depth(1.1)); },
-                                  {"panel 1", "line 17", "deepen environment.depth or fix the mesh"});
+  const auto refusals = green->validate(depth(1.1), panels, {});
+  ASSERT_EQ(refusals.size(), 1u);
+  for (const char* fragment : {"panel 1", "line 17", "deepen environment.depth or fix the mesh"})
+    EXPECT_NE(refusals[0].find(fragment), std::string::npos) << refusals[0];
+  EXPECT_TRUE(green->validate(depth(1.2), panels, {}).empty());
   // Touching z = -h exactly (vertical panel from the bed up): finite, and the
   // Rankine part including the bed image equals the direct integral over the
   // panel united with its mirror (a panel twice as tall), by symmetry.
@@ -352,12 +355,12 @@ TEST(finiteDepth, SeaBedChecksAndBottomMountedPanels) {
 TEST(finiteDepth, SupportsFiniteDepthOnly) {
   hydra::PluginRegistry r;
   auto green = load(r, "finite_depth");
-  std::string reason;
-  EXPECT_TRUE(green->supports(depth(10.0), reason));
-  EXPECT_FALSE(green->supports(hydra::Environment{}, reason));
-  EXPECT_NE(reason.find("deep_water"), std::string::npos);
-  EXPECT_FALSE(green->supports(depth(0.0), reason));
-  EXPECT_FALSE(green->supports(depth(-3.0), reason));
+  EXPECT_TRUE(green->validate(depth(10.0), {}, {}).empty());
+  const auto deep = green->validate(hydra::Environment{}, {}, {});
+  ASSERT_EQ(deep.size(), 1u);
+  EXPECT_NE(deep[0].find("deep_water"), std::string::npos);
+  EXPECT_FALSE(green->validate(depth(0.0), {}, {}).empty());
+  EXPECT_FALSE(green->validate(depth(-3.0), {}, {}).empty());
 }
 
 // The two limits: omega = infinity gives G = 0 on z = 0; omega = 0 dG/dz = 0
@@ -380,11 +383,11 @@ TEST(finiteDepth, FrequencyLimits) {
   EXPECT_TRUE(std::isfinite(std::abs(w0.single_layer)) && std::isfinite(std::abs(wi.single_layer)));
   EXPECT_EQ(w0.single_layer.imag(), 0.0);
   // The solver is not given omega = 0 in finite depth: heave added mass diverges there.
-  std::string reason;
-  EXPECT_FALSE(green->supports_frequency(depth(2.0), 0.0, reason));
-  EXPECT_NE(reason.find("diverges"), std::string::npos) << reason;
-  EXPECT_TRUE(green->supports_frequency(depth(2.0), 0.5, reason));
-  EXPECT_TRUE(green->supports_frequency(depth(2.0), hydra::kInfiniteFrequency, reason));
+  const auto zero = green->validate(depth(2.0), {}, {0.0});
+  ASSERT_EQ(zero.size(), 1u);
+  EXPECT_NE(zero[0].find("diverges"), std::string::npos) << zero[0];
+  EXPECT_TRUE(green->validate(depth(2.0), {}, {0.5}).empty());
+  EXPECT_TRUE(green->validate(depth(2.0), {}, {hydra::kInfiniteFrequency}).empty());
 }
 
 // Requirement 3, end to end: truncated cylinder (radius 1, draft 1) in
