@@ -21,8 +21,14 @@ add_library(hydra_core SHARED
   src/compare/comparison_plot.cpp
   src/plot/svg_plot.cpp
   src/config/config.cpp
-  src/run/pipeline.cpp
+  src/run/prepare.cpp
+  src/run/memory.cpp
+  src/run/sweep.cpp
+  src/run/postprocess.cpp
+  src/run/outputs.cpp
+  src/run/metadata.cpp
   src/run/checkpoint.cpp
+  src/run/pipeline.cpp
   src/bem/waves.cpp
   src/bem/rankine.cpp
   src/bem/solver.cpp

@@ -25,6 +25,7 @@
 #include "hydra/io/text.hpp"
 #include "mesh/checks.hpp"
 #include "run/pipeline.hpp"
+#include "run/prepare.hpp"
 #include "compare/comparison_plot.hpp"
 #include "plugin/registry.hpp"
 #include "util/interrupt.hpp"
@@ -116,9 +117,9 @@ int run_exit_code(const RunConfig& config, const RunResults& results) {
 
 int cmd_check(PluginRegistry& registry, const fs::path& file, const std::vector<std::string>& overrides) {
   const RunConfig config = load_config(file, registry, overrides);
-  const std::vector<Mesh> meshes = check_run(config, registry);
-  for (std::size_t i = 0; i < meshes.size(); ++i)
-    fmt::print("body '{}': {} panels from {}\n", config.bodies[i].name, meshes[i].size(), meshes[i].source());
+  const PreparedRun run = prepare_run(config, registry);  // what `hydra run` checks, and nothing else
+  for (const auto& body : run.bodies)
+    fmt::print("body '{}': {} panels from {}\n", body.name, body.hull.size(), body.hull.source());
   fmt::print("{}: valid ({} bodies, {} frequencies, {} headings)\n", file.string(), config.bodies.size(),
              config.omegas.size(), config.headings_deg.size());
   return 0;

@@ -231,11 +231,16 @@ struct SymmetryPlan {
 
 namespace {
 
-// Adds the orbits of `mesh`'s panels (indices from `offset`) to the plan.
-void add_orbits(SymmetryPlan& plan, const Mesh& mesh, const std::string& what, int offset) {
-  SymmetryImages images;
-  const std::string defect = match_symmetry_images(mesh, plan.planes, 1e-6 * mesh.characteristic_length(), images);
-  if (!defect.empty()) throw InputError(SourceLocation{mesh.source()}, what + " is not symmetric: " + defect);
+// Adds the orbits of `mesh`'s panels (indices from `offset`) to the plan:
+// `known` if they are about the plan's planes, else matched here.
+void add_orbits(SymmetryPlan& plan, const Mesh& mesh, const SymmetryImages& known, const std::string& what,
+                int offset) {
+  const bool same_planes = known.planes.x_plane == plan.planes.x_plane && known.planes.y_plane == plan.planes.y_plane;
+  SymmetryImages images = known;
+  if (!same_planes || known.fundamental_count() == 0) {
+    const std::string defect = match_symmetry_images(mesh, plan.planes, 1e-6 * mesh.characteristic_length(), images);
+    if (!defect.empty()) throw InputError(SourceLocation{mesh.source()}, what + " is not symmetric: " + defect);
+  }
   for (int g : plan.reflections)
     for (int p : images.images[g]) plan.images[g].push_back(p + offset);
 }
@@ -248,13 +253,13 @@ std::shared_ptr<SymmetryPlan> make_symmetry_plan(const std::vector<SolverBody>& 
     if ((g & ~mask) == 0) plan->reflections.push_back(g);
   int offset = 0;
   for (const auto& b : bodies) {
-    add_orbits(*plan, b.mesh, "body '" + b.name + "'", offset);
+    add_orbits(*plan, b.mesh, b.images, "body '" + b.name + "'", offset);
     offset += static_cast<int>(b.mesh.size());
   }
   plan->hull_size = plan->size();
   for (const auto& b : bodies) {  // the lids after every hull, as the Green function's list
     if (b.lid.size() == 0) continue;
-    add_orbits(*plan, b.lid, "body '" + b.name + "': the lid", offset);
+    add_orbits(*plan, b.lid, b.lid_images, "body '" + b.name + "': the lid", offset);
     offset += static_cast<int>(b.lid.size());
   }
   plan->classify_orbits();

@@ -26,6 +26,10 @@ struct SolverBody {
   // Interior free-surface lid (panels on z = 0 inside the waterline,
   // lid.hpp) for irregular-frequency removal; empty: none.
   Mesh lid;
+  // The mirror images of the mesh's and the lid's panels, when known
+  // (run/prepare.hpp matches them once, with its checks): used where their
+  // planes are those the solver reduces by, matched here otherwise.
+  SymmetryImages images = {}, lid_images = {};
 };
 
 struct SolverOptions {

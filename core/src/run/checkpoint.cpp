@@ -149,30 +149,31 @@ json flat(const Matrix& m) {
   return std::vector<double>(m.data(), m.data() + m.size());
 }
 
-json plugin_inputs(const std::vector<PluginChoice>& choices, PluginKind kind, const PluginRegistry& registry) {
+template <class Interface>
+json plugin_inputs(const std::vector<Instance<Interface>>& instances) {
   json out = json::array();
-  for (const auto& c : choices) {
+  for (const auto& i : instances) {
     json params = json::object();
-    for (const auto& [name, value] : c.params.values()) params[name] = to_string(value);
-    out.push_back({{"plugin", c.plugin}, {"version", registry.get(c.plugin, kind).descriptor.version},
-                   {"params", params}});
+    for (const auto& [name, value] : i.params.values()) params[name] = to_string(value);
+    out.push_back({{"plugin", i.name}, {"version", i.plugin->descriptor.version}, {"params", params}});
   }
   return out;
 }
 
 }  // namespace
 
-std::string run_fingerprint(const RunConfig& config, const PluginRegistry& registry,
-                            const std::vector<SolverBody>& bodies, const std::vector<BodyDynamics>& dynamics,
-                            const std::vector<MassProperties>& masses) {
+std::string run_fingerprint(const PreparedRun& run) {
+  const RunConfig& config = run.config;
   json b = json::array();
-  for (std::size_t i = 0; i < bodies.size(); ++i)
-    b.push_back({{"name", bodies[i].name}, {"mesh", mesh_digest(bodies[i].mesh)}, {"lid", mesh_digest(bodies[i].lid)},
-                 {"fixed", bodies[i].fixed}, {"reference_point", flat(bodies[i].reference_point)},
-                 {"mass", masses[i].mass}, {"cog", flat(masses[i].cog)}, {"inertia", flat(masses[i].inertia)},
-                 {"mass_matrix", flat(dynamics[i].mass)}, {"restoring", flat(dynamics[i].restoring)},
-                 {"external_stiffness", flat(dynamics[i].external_stiffness)},
-                 {"external_damping", flat(dynamics[i].external_damping)}});
+  for (const PreparedBody& body : run.bodies) {
+    const BodyDynamics dynamics = body.dynamics();
+    b.push_back({{"name", body.name}, {"mesh", mesh_digest(body.hull)}, {"lid", mesh_digest(body.lid)},
+                 {"fixed", body.fixed}, {"reference_point", flat(body.hydrostatics.reference_point)},
+                 {"mass", body.mass.mass}, {"cog", flat(body.mass.cog)}, {"inertia", flat(body.mass.inertia)},
+                 {"mass_matrix", flat(dynamics.mass)}, {"restoring", flat(dynamics.restoring)},
+                 {"external_stiffness", flat(dynamics.external_stiffness)},
+                 {"external_damping", flat(dynamics.external_damping)}});
+  }
   const Environment& env = config.environment;
   const LinearSolveOptions& ls = config.linear_solver;
   return json{
@@ -180,8 +181,8 @@ std::string run_fingerprint(const RunConfig& config, const PluginRegistry& regis
       {"environment", {{"rho", env.rho}, {"g", env.g}, {"depth", env.deep() ? "infinite" : fmt::format("{}", env.depth)}}},
       {"bodies", b},
       {"headings_deg", config.headings_deg},
-      {"greens", plugin_inputs(config.greens, PluginKind::green, registry)},
-      {"drift", plugin_inputs(config.drifts, PluginKind::drift, registry)},
+      {"greens", plugin_inputs(run.greens)},
+      {"drift", plugin_inputs(run.drifts)},
       {"solver", {{"method", static_cast<int>(ls.method)}, {"tolerance", ls.tolerance},
                   {"max_iterations", ls.max_iterations}, {"preconditioner", static_cast<int>(ls.preconditioner)},
                   {"restart", ls.restart}, {"block_size", ls.block_size}}},

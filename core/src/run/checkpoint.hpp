@@ -20,10 +20,8 @@
 #include <string>
 #include <vector>
 
-#include "bem/motions.hpp"
-#include "bem/solver.hpp"
-#include "config/config.hpp"
 #include "hydra/results.hpp"
+#include "run/prepare.hpp"
 
 namespace hydra {
 
@@ -83,9 +81,7 @@ class Checkpoint {
 // out: the frequencies (a resumed run may add some), the outputs (the writers
 // run on all frequencies at the end) and the threads (the results do not
 // depend on them, docs/performance.md).
-std::string run_fingerprint(const RunConfig& config, const PluginRegistry& registry,
-                            const std::vector<SolverBody>& bodies, const std::vector<BodyDynamics>& dynamics,
-                            const std::vector<MassProperties>& masses);
+std::string run_fingerprint(const PreparedRun& run);
 
 // The checkpoint file name of a frequency: omega_W.json, W in the shortest
 // decimal form that reads back to `omega` ("inf" for the infinite limit).
