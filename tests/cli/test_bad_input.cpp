@@ -167,11 +167,26 @@ std::vector<Case> cases() {
        {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {period: [0, 6, 0]}\n"}},
        "check c.yaml",
        {"c.yaml:4:30", "frequencies.period[2]: 0 is the frequency of entry [0] too; list each frequency once"}},
+      // It ran hydrostatics only, without a word.
+      {"empty_frequency_list",
+       {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {omega: []}\n"}},
+       "check c.yaml",
+       {"c.yaml:4:22", "frequencies.omega: the list is empty; give at least one frequency, or leave out "
+                       "'frequencies' for hydrostatics only"}},
       {"deep_water_green_in_shallow_water",
        {{"c.yaml", "environment: {depth: 10}\n" + hemisphere(hemisphere_mass) +
                        "green: deep_water\nfrequencies: {omega: [1.0, 2.0]}\n"}},
        "check c.yaml",
        {"c.yaml:5:8", "deep_water: at omega = 1 rad/s the depth 10 m is 0.16 wavelengths",
+        "use the finite_depth Green function, or depth: infinite"}},
+      // Deep enough for the wave (K h = 20 >= 6 pi), not for the body (10 m
+      // across): hydra check passed it, the run refused it inside the sweep
+      // without a place.
+      {"deep_water_green_body_large_against_depth",
+       {{"c.yaml", "environment: {depth: 50}\nbodies:\n  - mesh: {generator: hemisphere, radius: 5, panels: 64}\n"
+                   "    fixed: true\ngreen: deep_water\nfrequencies: {omega: [2.0]}\n"}},
+       "check c.yaml",
+       {"c.yaml:5:8", "deep_water: the depth 50 m is 5.0 times the bodies' size 10 m",
         "use the finite_depth Green function, or depth: infinite"}},
       {"headings_as_text",
        {{"c.yaml", hemisphere(hemisphere_mass) + "headings: [0, ninety]\n"}},
