@@ -16,6 +16,7 @@ add_library(hydra_core SHARED
   src/mesh/mesh.cpp
   src/mesh/checks.cpp
   src/io/text.cpp
+  src/io/line_reader.cpp
   src/hydrostatics/hydrostatics.cpp
   src/compare/compare.cpp
   src/compare/comparison_plot.cpp

@@ -14,6 +14,7 @@ add_executable(test_core
   unit/test_rankine.cpp
   unit/test_hydrostatics.cpp
   unit/test_registry.cpp
+  unit/test_line_reader.cpp
   unit/test_config.cpp
   unit/test_results.cpp
   unit/test_compare.cpp

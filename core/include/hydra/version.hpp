@@ -11,7 +11,7 @@
 namespace hydra {
 
 inline constexpr const char* kVersion = "0.1.0";
-inline constexpr int kAbiVersion = 8;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
+inline constexpr int kAbiVersion = 9;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
                                        // 4: IoPlugin::read_results, RunResults::length_scale,
                                        //    PluginDescriptor::readable_result_formats/reader_params;
                                        // 5: DriftInput::external
@@ -22,5 +22,6 @@ inline constexpr int kAbiVersion = 8;  // 2: GreenFunction::supports_frequency; 
                                        // 8: the SDK is core/include/hydra alone (solver, registry, config,
                                        //    pipeline moved to core/src); FirstOrderSolution without solver
                                        //    bookkeeping; Environment in environment.hpp; hydra_plugin_build
+                                       // 9: io/line_reader.hpp (the mesh readers' line-reader toolkit)
 
 }  // namespace hydra
