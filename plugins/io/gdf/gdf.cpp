@@ -15,6 +15,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/line_reader.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 
@@ -41,12 +42,7 @@ std::string read_text(const fs::path& file) { return text::read_file(file, "mesh
 
 class GdfReader {
  public:
-  GdfReader(std::string label, const std::string& content) : label_(std::move(label)) {
-    for (const auto& line : text::split_lines(content)) {
-      lines_.push_back(line);
-      tokens_.push_back(text::tokenize(line));
-    }
-  }
+  GdfReader(std::string label, const std::string& content) : lines_(std::move(label), content) {}
 
   GdfFile read() {
     GdfFile gdf;
@@ -68,104 +64,104 @@ class GdfReader {
     gdf.mesh = Mesh::from_quads(quads, source_lines);
     gdf.mesh.set_stored_symmetry(Symmetry{gdf.isx, gdf.isy});
     gdf.mesh.set_length_scale(gdf.ulen);
-    gdf.mesh.set_source(label_);
+    gdf.mesh.set_source(lines_.label());
     return gdf;
   }
 
  private:
-  [[noreturn]] void fail(std::size_t line, int column, const std::string& message) const {
-    throw InputError(SourceLocation{label_, static_cast<int>(line), column}, message);
-  }
-
   int line_count() const { return static_cast<int>(lines_.size()); }
 
   // A binary file (or another format's) would otherwise be quoted back byte
   // by byte in the first message about it. Tabs and form feeds are text.
   void check_text() const {
     for (std::size_t l = 0; l < lines_.size(); ++l)
-      for (std::size_t c = 0; c < lines_[l].size(); ++c) {
-        const unsigned char b = static_cast<unsigned char>(lines_[l][c]);
+      for (std::size_t c = 0; c < lines_.line(l).size(); ++c) {
+        const unsigned char b = static_cast<unsigned char>(lines_.line(l)[c]);
         if ((b < 0x20 && b != '\t' && b != '\f' && b != '\v' && b != '\r') || b == 0x7f)
-          fail(l + 1, static_cast<int>(c + 1),
-               fmt::format("byte 0x{:02x} is not text: a GDF is a text file (is this a binary file, or a mesh "
-                           "of another format?); {}", b, kLayoutHint));
+          lines_.fail(l + 1, static_cast<int>(c + 1),
+                      fmt::format("byte 0x{:02x} is not text: a GDF is a text file (is this a binary file, or a mesh "
+                                  "of another format?); {}", b, kLayoutHint));
       }
   }
 
   // --- lines 1-3 ---------------------------------------------------------
 
   void read_header(GdfFile& gdf) {
-    if (lines_.empty()) fail(1, 0, std::string("file is empty; ") + kLayoutHint);
-    gdf.header = lines_[0];
-    const auto& l2 = header_line(2, "ULEN GRAV");
-    gdf.ulen = positive_real(l2, 0, 2, "ULEN", "a positive length (1.0 gives dimensional output)");
-    gdf.gravity = positive_real(l2, 1, 2, "GRAV", "the acceleration of gravity (9.80665 in SI units)");
-    const auto& l3 = header_line(3, "ISX ISY");
-    gdf.isx = symmetry_flag(l3, 0, "ISX", "x = 0");
-    gdf.isy = symmetry_flag(l3, 1, "ISY", "y = 0");
+    if (lines_.size() == 0) lines_.fail(1, 0, std::string("file is empty; ") + kLayoutHint);
+    gdf.header = lines_.line(0);
+    header_line(2, "ULEN GRAV");
+    gdf.ulen = positive_real(2, 0, "ULEN", "a positive length (1.0 gives dimensional output)");
+    gdf.gravity = positive_real(2, 1, "GRAV", "the acceleration of gravity (9.80665 in SI units)");
+    header_line(3, "ISX ISY");
+    gdf.isx = symmetry_flag(0, "ISX", "x = 0");
+    gdf.isy = symmetry_flag(1, "ISY", "y = 0");
   }
 
   // Line `n` (1-based) of the header; says which line is missing otherwise.
   const std::vector<Token>& header_line(int n, const char* contents) const {
     if (line_count() < n)
-      fail(line_count(), 0,
-           fmt::format("file ends after line {}, before line {} ({}); {}", line_count(), n, contents,
-                       kLayoutHint));
-    return tokens_[n - 1];
+      lines_.fail(line_count(), 0,
+                  fmt::format("file ends after line {}, before line {} ({}); {}", line_count(), n, contents,
+                              kLayoutHint));
+    return lines_.tokens(n - 1);
   }
 
   // A file whose first line is numeric has probably lost its title line,
   // which shifts every header value by one line.
   std::string title_hint() const {
-    const auto& t = tokens_[0];
+    const auto& t = lines_.tokens(0);
     const bool numeric = !t.empty() && std::all_of(t.begin(), t.end(), is_number);
     return numeric ? "; line 1 holds numbers: a GDF must start with a free-text title line" : "";
   }
 
-  // Token `i` of header line `n`, or an error naming the missing value.
-  const Token& header_value(const std::vector<Token>& t, std::size_t i, int n, const char* name,
-                            const char* expected) const {
-    if (i >= t.size())
-      fail(n, 0, fmt::format("{} is missing on line {}, expected {}{}", name, n, expected, title_hint()));
-    return t[i];
+  // How the values of header line `n` are said to be wrong: what each
+  // should be, and that a lost title line shifted them. (Expected refers to
+  // these strings: they must outlive its use.)
+  struct HeaderWording {
+    std::string number, missing;
+    text::Expected expected() const { return {.number = number, .missing = missing}; }
+  };
+  HeaderWording header_wording(int n, const std::string& expected) const {
+    return {fmt::format("expected {}{}", expected, title_hint()),
+            fmt::format(" on line {}, expected {}{}", n, expected, title_hint())};
   }
 
-  double positive_real(const std::vector<Token>& t, std::size_t i, int n, const char* name,
-                       const char* expected) const {
-    const Token& tok = header_value(t, i, n, name, expected);
-    const auto v = parse_real(tok.text);
-    if (!v || !std::isfinite(*v) || *v <= 0.0)
-      fail(n, tok.column, fmt::format("{} is '{}', expected {}{}", name, tok.text, expected, title_hint()));
-    return *v;
+  // Value `i` of header line `n` outside its range: worded as a bad number.
+  [[noreturn]] void fail_range(int n, std::size_t i, const char* name, const HeaderWording& w) const {
+    const Token& tok = lines_.tokens(n - 1)[i];
+    lines_.fail(n, tok.column, fmt::format("{} is '{}', {}", name, tok.text, w.number));
   }
 
-  bool symmetry_flag(const std::vector<Token>& t, std::size_t i, const char* name, const char* plane) const {
-    const std::string expected =
-        fmt::format("0 (no symmetry) or 1 ({} is a plane of symmetry, half the body given)", plane);
-    const Token& tok = header_value(t, i, 3, name, expected.c_str());
-    const auto v = parse_integer(tok.text);
-    if (!v || (*v != 0 && *v != 1))
-      fail(3, tok.column, fmt::format("{} is '{}', expected {}{}", name, tok.text, expected, title_hint()));
-    return *v == 1;
+  double positive_real(int n, std::size_t i, const char* name, const char* expected) const {
+    const HeaderWording w = header_wording(n, expected);
+    const double v = lines_.real(n - 1, i, name, w.expected());
+    if (v <= 0.0) fail_range(n, i, name, w);
+    return v;
+  }
+
+  bool symmetry_flag(std::size_t i, const char* name, const char* plane) const {
+    const HeaderWording w =
+        header_wording(3, fmt::format("0 (no symmetry) or 1 ({} is a plane of symmetry, half the body given)", plane));
+    const long long v = lines_.integer(2, i, name, w.expected());
+    if (v != 0 && v != 1) fail_range(3, i, name, w);
+    return v == 1;
   }
 
   // --- line 4 ------------------------------------------------------------
 
   long long read_npan() const {
     const auto& t = header_line(4, "NPAN");
-    const char* expected = "a panel count (positive integer)";
-    const Token& tok = header_value(t, 0, 4, "NPAN", expected);
-    const auto n = parse_integer(tok.text);
-    if (!n || *n <= 0)
-      fail(4, tok.column, fmt::format("NPAN is '{}', expected {}{}", tok.text, expected, title_hint()));
+    const HeaderWording w = header_wording(4, "a panel count (positive integer)");
+    const long long n = lines_.integer(3, 0, "NPAN", w.expected());
+    if (n <= 0) fail_range(4, 0, "NPAN", w);
     // Higher-order GDFs (manual ch. 7) have "NPATCH IGDEF" here instead.
     if (t.size() > 1 && parse_integer(t[1].text))
-      fail(4, t[1].column,
-           fmt::format("line 4 holds two integers ({} {}), as 'NPATCH IGDEF' of a higher-order GDF "
-                       "(WAMIT manual ch. 7); this reader takes low-order panel GDFs only: export "
-                       "the panels as a low-order GDF (e.g. WAMIT ILOWGDF)",
-                       tok.text, t[1].text));
-    return *n;
+      lines_.fail(4, t[1].column,
+                  fmt::format("line 4 holds two integers ({} {}), as 'NPATCH IGDEF' of a higher-order GDF "
+                              "(WAMIT manual ch. 7); this reader takes low-order panel GDFs only: export "
+                              "the panels as a low-order GDF (e.g. WAMIT ILOWGDF)",
+                              t[0].text, t[1].text));
+    return n;
   }
 
   // --- panels ------------------------------------------------------------
@@ -180,7 +176,7 @@ class GdfReader {
     while (n < kCoordinatesPerPanel) {
       if (next_ >= lines_.size()) fail_truncated(p, n, npan);
       const std::size_t line = ++next_;  // 1-based number of the line being read
-      const auto& t = tokens_[line - 1];
+      const auto& t = lines_.tokens(line - 1);
       std::size_t i = 0;
       for (; i < t.size() && n < kCoordinatesPerPanel; ++i, ++n) c[n] = coordinate(t[i], line, p, n);
       if (first_line == 0 && !t.empty()) first_line = static_cast<int>(line);
@@ -195,14 +191,14 @@ class GdfReader {
     const auto v = parse_real(tok.text);
     const char axis = "xyz"[n % 3];
     if (!v)
-      fail(line, tok.column,
-           fmt::format("{} of vertex {} of panel {} is '{}', not a number; each panel is 12 numbers "
-                       "(x y z of 4 vertices), nothing else may appear among them",
-                       axis, n / 3 + 1, p + 1, tok.text));
+      lines_.fail(line, tok.column,
+                  fmt::format("{} of vertex {} of panel {} is '{}', not a number; each panel is 12 numbers "
+                              "(x y z of 4 vertices), nothing else may appear among them",
+                              axis, n / 3 + 1, p + 1, tok.text));
     if (!std::isfinite(*v))
-      fail(line, tok.column,
-           fmt::format("{} of vertex {} of panel {} is '{}', not a finite number; fix the vertex",
-                       axis, n / 3 + 1, p + 1, tok.text));
+      lines_.fail(line, tok.column,
+                  fmt::format("{} of vertex {} of panel {} is '{}', not a finite number; fix the vertex",
+                              axis, n / 3 + 1, p + 1, tok.text));
     return *v;
   }
 
@@ -216,11 +212,11 @@ class GdfReader {
     for (; i < t.size(); ++i)
       if (is_number(t[i])) numbers.push_back(&t[i]);
     if (numbers.empty() || (numbers.size() == 1 && parse_integer(numbers[0]->text))) return;
-    fail(line, numbers[0]->column,
-         fmt::format("{} more numbers follow the 12 coordinates of panel {} on this line; WAMIT "
-                     "starts each panel on a new line and would ignore them: write each panel on "
-                     "its own line(s)",
-                     numbers.size(), p + 1));
+    lines_.fail(line, numbers[0]->column,
+                fmt::format("{} more numbers follow the 12 coordinates of panel {} on this line; WAMIT "
+                            "starts each panel on a new line and would ignore them: write each panel on "
+                            "its own line(s)",
+                            numbers.size(), p + 1));
   }
 
   [[noreturn]] void fail_truncated(long long p, int n, long long npan) const {
@@ -229,10 +225,10 @@ class GdfReader {
     const std::string vertices = npan <= std::numeric_limits<long long>::max() / 4
                                      ? std::to_string(4 * npan)
                                      : fmt::format("4 x {}", npan);
-    fail(line_count(), 0,
-         fmt::format("file ends after {} of the {} panels declared by NPAN ({} of {} vertices found); "
-                     "NPAN on line 4 must match the number of panels listed",
-                     p, npan, 4 * p + n / 3, vertices));
+    lines_.fail(line_count(), 0,
+                fmt::format("file ends after {} of the {} panels declared by NPAN ({} of {} vertices found); "
+                            "NPAN on line 4 must match the number of panels listed",
+                            p, npan, 4 * p + n / 3, vertices));
   }
 
   // --- after the panels --------------------------------------------------
@@ -241,12 +237,11 @@ class GdfReader {
   // exporters end the file with NPAND = 0 (no dipole panels), e.g. the IEA-15
   // and OC4 semi-submersible GDFs. Numbers mean NPAN is too small.
   void check_tail(long long npan) const {
-    std::size_t i = next_;
-    while (i < lines_.size() && tokens_[i].empty()) ++i;
-    if (i < lines_.size() && is_npand_zero(tokens_[i])) ++i;
+    std::size_t i = lines_.next_data(next_);
+    if (i < lines_.size() && is_npand_zero(lines_.tokens(i))) ++i;
     const std::size_t first = i;
     for (; i < lines_.size(); ++i)
-      for (const Token& tok : tokens_[i])
+      for (const Token& tok : lines_.tokens(i))
         if (is_number(tok)) fail_extra(i + 1, tok, npan, count_numbers(first));
   }
 
@@ -258,20 +253,18 @@ class GdfReader {
   std::size_t count_numbers(std::size_t from) const {
     std::size_t n = 0;
     for (std::size_t i = from; i < lines_.size(); ++i)
-      n += std::count_if(tokens_[i].begin(), tokens_[i].end(), is_number);
+      n += std::count_if(lines_.tokens(i).begin(), lines_.tokens(i).end(), is_number);
     return n;
   }
 
   [[noreturn]] void fail_extra(std::size_t line, const Token& tok, long long npan, std::size_t count) const {
-    fail(line, tok.column,
-         fmt::format("extra data '{}' after the {} panels declared by NPAN ({} more numbers = "
-                     "{:g} panel(s) of 12); NPAN on line 4 must match the number of panels listed",
-                     tok.text, npan, count, static_cast<double>(count) / kCoordinatesPerPanel));
+    lines_.fail(line, tok.column,
+                fmt::format("extra data '{}' after the {} panels declared by NPAN ({} more numbers = "
+                            "{:g} panel(s) of 12); NPAN on line 4 must match the number of panels listed",
+                            tok.text, npan, count, static_cast<double>(count) / kCoordinatesPerPanel));
   }
 
-  std::string label_;
-  std::vector<std::string> lines_;
-  std::vector<std::vector<Token>> tokens_;
+  text::LineReader lines_;
   std::size_t next_ = 4;  // number of lines consumed (the 4 header lines, then panel data)
 };
 
