@@ -23,6 +23,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/line_reader.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 
@@ -38,17 +39,14 @@ constexpr const char* kLayoutHint =
     "'#Start Definition of Node Coordinates' and '#Start Definition of Node Relations' sections";
 
 using text::Token;
+// A node's coordinate (the line has its four tokens).
+constexpr text::Expected kCoordinate{.number = "not a number", .finite = "not finite; fix the node"};
 
 bool contains(const std::string& line, const char* what) { return line.find(what) != std::string::npos; }
 
 class PnlReader {
  public:
-  PnlReader(std::string label, const std::string& content) : label_(std::move(label)) {
-    for (const auto& line : text::split_lines(content)) {
-      lines_.push_back(line);
-      tokens_.push_back(text::tokenize(line));
-    }
-  }
+  PnlReader(std::string label, const std::string& content) : lines_(std::move(label), content) {}
 
   Mesh read() {
     read_counts();
@@ -58,44 +56,33 @@ class PnlReader {
     read_panels(quads, source_lines);
     Mesh mesh = Mesh::from_quads(quads, source_lines);
     mesh.set_stored_symmetry(Symmetry{isx_, isy_});
-    mesh.set_source(label_);
+    mesh.set_source(lines_.label());
     return mesh;
   }
 
  private:
-  [[noreturn]] void fail(std::size_t line, int column, const std::string& message) const {
-    throw InputError(SourceLocation{label_, static_cast<int>(line), column}, message);
-  }
-
   // Index (0-based) of the first line at or after `from` containing `marker`.
   std::size_t find(const char* marker, std::size_t from, const char* section) const {
     for (std::size_t i = from; i < lines_.size(); ++i)
-      if (contains(lines_[i], marker)) return i;
-    fail(lines_.size(), 0, fmt::format("no '{}' line ({}); {}", marker, section, kLayoutHint));
+      if (contains(lines_.line(i), marker)) return i;
+    lines_.fail(lines_.size(), 0, fmt::format("no '{}' line ({}); {}", marker, section, kLayoutHint));
   }
 
-  // The next line at or after `i` holding tokens.
-  std::size_t next_data(std::size_t i) const {
-    while (i < lines_.size() && tokens_[i].empty()) ++i;
-    return i;
-  }
-
+  // A count or a node number, said to be what `expected` says whether it is
+  // wrong or missing.
   long long integer(std::size_t i, std::size_t k, const char* name, const char* expected) const {
-    const auto& t = tokens_[i];
-    if (k >= t.size()) fail(i + 1, 0, fmt::format("{} is missing, expected {}", name, expected));
-    const auto v = text::parse_integer(t[k].text);
-    if (!v) fail(i + 1, t[k].column, fmt::format("{} is '{}', expected {}", name, t[k].text, expected));
-    return *v;
+    const std::string number = fmt::format("expected {}", expected), missing = ", " + number;
+    return lines_.integer(i, k, name, {.number = number, .missing = missing});
   }
 
   void read_counts() {
     const std::size_t header = find("Number of Panels", 0, "the counts");
-    const std::size_t i = next_data(header + 1);
-    if (i >= lines_.size()) fail(lines_.size(), 0, std::string("file ends before the counts; ") + kLayoutHint);
+    const std::size_t i = lines_.next_data(header + 1);
+    if (i >= lines_.size()) lines_.fail(lines_.size(), 0, std::string("file ends before the counts; ") + kLayoutHint);
     npanel_ = integer(i, 0, "NPANEL", "a positive panel count");
     nnode_ = integer(i, 1, "NNODE", "a positive node count");
-    if (npanel_ <= 0) fail(i + 1, tokens_[i][0].column, "NPANEL must be positive");
-    if (nnode_ < 3) fail(i + 1, tokens_[i][1].column, "NNODE must be at least 3");
+    if (npanel_ <= 0) lines_.fail(i + 1, lines_.tokens(i)[0].column, "NPANEL must be positive");
+    if (nnode_ < 3) lines_.fail(i + 1, lines_.tokens(i)[1].column, "NNODE must be at least 3");
     isx_ = flag(i, 2, "X-Symmetry");
     isy_ = flag(i, 3, "Y-Symmetry");
     counts_line_ = i;
@@ -103,7 +90,8 @@ class PnlReader {
 
   bool flag(std::size_t i, std::size_t k, const char* name) const {
     const long long v = integer(i, k, name, "0 or 1 (1: half the body given, the plane is one of symmetry)");
-    if (v != 0 && v != 1) fail(i + 1, tokens_[i][k].column, fmt::format("{} is {}, expected 0 or 1", name, v));
+    if (v != 0 && v != 1)
+      lines_.fail(i + 1, lines_.tokens(i)[k].column, fmt::format("{} is {}, expected 0 or 1", name, v));
     return v == 1;
   }
 
@@ -111,61 +99,59 @@ class PnlReader {
     const std::size_t start = find("Start Definition of Node Coordinates", counts_line_, "the nodes");
     std::size_t i = start + 1;
     for (long long n = 0; n < nnode_; ++n, ++i) {
-      i = next_data(i);
-      if (i >= lines_.size() || contains(lines_[i], "End Definition"))
-        fail(std::min(i + 1, lines_.size()), 0,
-             fmt::format("{} nodes found, NNODE on line {} declares {}; make them agree", n, counts_line_ + 1, nnode_));
+      i = lines_.next_data(i);
+      if (i >= lines_.size() || contains(lines_.line(i), "End Definition"))
+        lines_.fail(std::min(i + 1, lines_.size()), 0,
+                    fmt::format("{} nodes found, NNODE on line {} declares {}; make them agree", n,
+                                counts_line_ + 1, nnode_));
       const long long id = integer(i, 0, "the node number", "an integer");
-      if (tokens_[i].size() < 4) fail(i + 1, 0, "a node line is 'id x y z'; coordinates are missing");
+      if (lines_.tokens(i).size() < 4) lines_.fail(i + 1, 0, "a node line is 'id x y z'; coordinates are missing");
       Vec3 x;
       for (int k = 0; k < 3; ++k) x[k] = coordinate(i, k + 1);
       if (!nodes_.emplace(id, x).second)
-        fail(i + 1, tokens_[i][0].column, fmt::format("node {} is defined twice", id));
+        lines_.fail(i + 1, lines_.tokens(i)[0].column, fmt::format("node {} is defined twice", id));
     }
     end_nodes_ = i;
   }
 
   double coordinate(std::size_t i, std::size_t k) const {
-    const Token& tok = tokens_[i][k];
-    const auto v = text::parse_real(tok.text);
-    if (!v) fail(i + 1, tok.column, fmt::format("{} is '{}', not a number", "xyz"[k - 1], tok.text));
-    if (!std::isfinite(*v)) fail(i + 1, tok.column, fmt::format("{} is '{}', not finite; fix the node", "xyz"[k - 1], tok.text));
-    return *v;
+    return lines_.real(i, k, std::string_view("xyz").substr(k - 1, 1), kCoordinate);
   }
 
   void read_panels(std::vector<std::array<Vec3, 4>>& quads, std::vector<int>& source_lines) {
     const std::size_t start = find("Start Definition of Node Relations", end_nodes_, "the panels");
     std::size_t i = start + 1;
     for (long long p = 0; p < npanel_; ++p, ++i) {
-      i = next_data(i);
-      if (i >= lines_.size() || contains(lines_[i], "End Definition"))
-        fail(std::min(i + 1, lines_.size()), 0,
-             fmt::format("{} panels found, NPANEL on line {} declares {}; make them agree", p, counts_line_ + 1, npanel_));
+      i = lines_.next_data(i);
+      if (i >= lines_.size() || contains(lines_.line(i), "End Definition"))
+        lines_.fail(std::min(i + 1, lines_.size()), 0,
+                    fmt::format("{} panels found, NPANEL on line {} declares {}; make them agree", p,
+                                counts_line_ + 1, npanel_));
       const long long n = integer(i, 1, "the vertex count", "3 or 4");
-      if (n != 3 && n != 4) fail(i + 1, tokens_[i][1].column, fmt::format("a panel has 3 or 4 vertices, not {}", n));
+      if (n != 3 && n != 4)
+        lines_.fail(i + 1, lines_.tokens(i)[1].column, fmt::format("a panel has 3 or 4 vertices, not {}", n));
       std::array<Vec3, 4> q;
       for (int k = 0; k < n; ++k) q[k] = node(i, 2 + k);
       if (n == 3) q[3] = q[2];  // a triangle repeats its last vertex, as in GDF
       quads.push_back(q);
       source_lines.push_back(static_cast<int>(i + 1));
     }
-    const std::size_t after = next_data(i);
-    if (after < lines_.size() && !contains(lines_[after], "End Definition") && text::is_number(tokens_[after][0]))
-      fail(after + 1, tokens_[after][0].column,
-           fmt::format("more panels than NPANEL = {} (line {}); make them agree", npanel_, counts_line_ + 1));
+    const std::size_t after = lines_.next_data(i);
+    if (after < lines_.size() && !contains(lines_.line(after), "End Definition") &&
+        text::is_number(lines_.tokens(after)[0]))
+      lines_.fail(after + 1, lines_.tokens(after)[0].column,
+                  fmt::format("more panels than NPANEL = {} (line {}); make them agree", npanel_, counts_line_ + 1));
   }
 
   Vec3 node(std::size_t i, std::size_t k) const {
     const long long id = integer(i, k, "a vertex", "a node number");
     const auto it = nodes_.find(id);
     if (it == nodes_.end())
-      fail(i + 1, tokens_[i][k].column, fmt::format("node {} is not defined in the node coordinates", id));
+      lines_.fail(i + 1, lines_.tokens(i)[k].column, fmt::format("node {} is not defined in the node coordinates", id));
     return it->second;
   }
 
-  std::string label_;
-  std::vector<std::string> lines_;
-  std::vector<std::vector<Token>> tokens_;
+  text::LineReader lines_;
   long long npanel_ = 0, nnode_ = 0;
   bool isx_ = false, isy_ = false;
   std::size_t counts_line_ = 0, end_nodes_ = 0;
