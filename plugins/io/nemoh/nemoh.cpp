@@ -24,6 +24,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/line_reader.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 #include "hydra/util/log.hpp"
@@ -40,12 +41,15 @@ constexpr const char* kLayoutHint =
     "node ids ended by '0 0 0 0'";
 
 using text::Token;
+// Ids and counts: a wrong or missing one is told with the layout.
+const std::string kNotAnInteger = std::string("not an integer; ") + kLayoutHint;
+const std::string kMissingInteger = std::string("; ") + kLayoutHint;
+// A node's coordinate (the line has its four tokens).
+constexpr text::Expected kCoordinate{.number = "not a number", .finite = "not finite; fix the node"};
 
 class DatReader {
  public:
-  DatReader(std::string label, const std::string& content) : label_(std::move(label)) {
-    for (const auto& line : text::split_lines(content)) tokens_.push_back(text::tokenize(line));
-  }
+  DatReader(std::string label, const std::string& content) : lines_(std::move(label), content) {}
 
   Mesh read() {
     read_header();
@@ -55,102 +59,89 @@ class DatReader {
     read_panels(quads, lines);
     Mesh mesh = Mesh::from_quads(quads, lines);
     mesh.set_stored_symmetry(Symmetry{false, isym_});
-    mesh.set_source(label_);
+    mesh.set_source(lines_.label());
     return mesh;
   }
 
  private:
-  [[noreturn]] void fail(std::size_t line, int column, const std::string& message) const {
-    throw InputError(SourceLocation{label_, static_cast<int>(line), column}, message);
-  }
-
-  std::size_t next_data(std::size_t i) const {
-    while (i < tokens_.size() && tokens_[i].empty()) ++i;
-    return i;
-  }
-
   long long integer(std::size_t i, std::size_t k, const char* name) const {
-    const auto& t = tokens_[i];
-    if (k >= t.size()) fail(i + 1, 0, fmt::format("{} is missing; {}", name, kLayoutHint));
-    const auto v = text::parse_integer(t[k].text);
-    if (!v) fail(i + 1, t[k].column, fmt::format("{} is '{}', not an integer; {}", name, t[k].text, kLayoutHint));
-    return *v;
+    return lines_.integer(i, k, name, {.number = kNotAnInteger, .missing = kMissingInteger});
   }
 
   void read_header() {
-    const std::size_t i = next_data(0);
-    if (i >= tokens_.size()) fail(1, 0, std::string("file is empty; ") + kLayoutHint);
-    if (integer(i, 0, "the first number") != 2 || tokens_[i].size() < 2)
-      fail(i + 1, tokens_[i][0].column,
-           std::string("the first line must be '2 ISYM' (ISYM 0 or 1)") + "; " + kLayoutHint);
+    const std::size_t i = lines_.next_data(0);
+    if (i >= lines_.size()) lines_.fail(1, 0, std::string("file is empty; ") + kLayoutHint);
+    if (integer(i, 0, "the first number") != 2 || lines_.tokens(i).size() < 2)
+      lines_.fail(i + 1, lines_.tokens(i)[0].column,
+                  std::string("the first line must be '2 ISYM' (ISYM 0 or 1)") + "; " + kLayoutHint);
     const long long isym = integer(i, 1, "ISYM");
     if (isym != 0 && isym != 1)
-      fail(i + 1, tokens_[i][1].column,
-           fmt::format("ISYM is {}, expected 0 (no symmetry) or 1 (y = 0 is a plane of symmetry, the half y >= 0 given)",
-                       isym));
+      lines_.fail(i + 1, lines_.tokens(i)[1].column,
+                  fmt::format("ISYM is {}, expected 0 (no symmetry) or 1 (y = 0 is a plane of symmetry, the half y >= 0 given)",
+                              isym));
     isym_ = isym == 1;
     next_ = i + 1;
   }
 
   void read_nodes() {
     for (;; ++next_) {
-      next_ = next_data(next_);
-      if (next_ >= tokens_.size())
-        fail(tokens_.size(), 0, "file ends in the node list, before its end line '0 0. 0. 0.'; " + std::string(kLayoutHint));
+      next_ = lines_.next_data(next_);
+      if (next_ >= lines_.size())
+        lines_.fail(lines_.size(), 0,
+                    "file ends in the node list, before its end line '0 0. 0. 0.'; " + std::string(kLayoutHint));
       const std::size_t i = next_;
       const long long id = integer(i, 0, "the node id");
-      if (tokens_[i].size() < 4) fail(i + 1, 0, fmt::format("a node line is 'id x y z'; {} values found", tokens_[i].size()));
+      if (lines_.tokens(i).size() < 4)
+        lines_.fail(i + 1, 0, fmt::format("a node line is 'id x y z'; {} values found", lines_.tokens(i).size()));
       if (id == 0) break;
-      if (id < 0) fail(i + 1, tokens_[i][0].column, fmt::format("node id {} is negative", id));
+      if (id < 0) lines_.fail(i + 1, lines_.tokens(i)[0].column, fmt::format("node id {} is negative", id));
       Vec3 x;
       for (int k = 0; k < 3; ++k) x[k] = coordinate(i, k + 1);
-      if (!nodes_.emplace(id, x).second) fail(i + 1, tokens_[i][0].column, fmt::format("node {} is defined twice", id));
+      if (!nodes_.emplace(id, x).second)
+        lines_.fail(i + 1, lines_.tokens(i)[0].column, fmt::format("node {} is defined twice", id));
     }
-    if (nodes_.size() < 3) fail(next_ + 1, 0, fmt::format("{} nodes before the end of the node list; a mesh needs at least 3", nodes_.size()));
+    if (nodes_.size() < 3)
+      lines_.fail(next_ + 1, 0,
+                  fmt::format("{} nodes before the end of the node list; a mesh needs at least 3", nodes_.size()));
     ++next_;
   }
 
   double coordinate(std::size_t i, std::size_t k) const {
-    const Token& tok = tokens_[i][k];
-    const auto v = text::parse_real(tok.text);
-    const char axis = "xyz"[k - 1];
-    if (!v) fail(i + 1, tok.column, fmt::format("{} is '{}', not a number", axis, tok.text));
-    if (!std::isfinite(*v)) fail(i + 1, tok.column, fmt::format("{} is '{}', not finite; fix the node", axis, tok.text));
-    return *v;
+    return lines_.real(i, k, std::string_view("xyz").substr(k - 1, 1), kCoordinate);
   }
 
   void read_panels(std::vector<std::array<Vec3, 4>>& quads, std::vector<int>& lines) {
     for (;; ++next_) {
-      next_ = next_data(next_);
-      if (next_ >= tokens_.size())
-        fail(tokens_.size(), 0,
-             fmt::format("file ends after {} panels, before the end line '0 0 0 0' of the panel list", quads.size()));
+      next_ = lines_.next_data(next_);
+      if (next_ >= lines_.size())
+        lines_.fail(lines_.size(), 0,
+                    fmt::format("file ends after {} panels, before the end line '0 0 0 0' of the panel list", quads.size()));
       const std::size_t i = next_;
-      if (tokens_[i].size() < 4) fail(i + 1, 0, fmt::format("a panel line is 4 node ids; {} values found", tokens_[i].size()));
+      if (lines_.tokens(i).size() < 4)
+        lines_.fail(i + 1, 0, fmt::format("a panel line is 4 node ids; {} values found", lines_.tokens(i).size()));
       if (integer(i, 0, "a node id") == 0) break;
       std::array<Vec3, 4> q;
       for (int k = 0; k < 4; ++k) q[k] = node(i, k);
       quads.push_back(q);
       lines.push_back(static_cast<int>(i + 1));
     }
-    if (quads.empty()) fail(next_ + 1, 0, "the panel list is empty");
-    const std::size_t after = next_data(next_ + 1);
-    if (after < tokens_.size())
-      fail(after + 1, tokens_[after][0].column,
-           fmt::format("data '{}' after the end line '0 0 0 0' of the panels (line {}); a NEMOH mesh file ends there",
-                       tokens_[after][0].text, next_ + 1));
+    if (quads.empty()) lines_.fail(next_ + 1, 0, "the panel list is empty");
+    const std::size_t after = lines_.next_data(next_ + 1);
+    if (after < lines_.size())
+      lines_.fail(after + 1, lines_.tokens(after)[0].column,
+                  fmt::format("data '{}' after the end line '0 0 0 0' of the panels (line {}); a NEMOH mesh file ends there",
+                              lines_.tokens(after)[0].text, next_ + 1));
   }
 
   Vec3 node(std::size_t i, std::size_t k) const {
     const long long id = integer(i, k, "a node id");
     const auto it = nodes_.find(id);
     if (it == nodes_.end())
-      fail(i + 1, tokens_[i][k].column, fmt::format("node {} is not in the node list", id));
+      lines_.fail(i + 1, lines_.tokens(i)[k].column, fmt::format("node {} is not in the node list", id));
     return it->second;
   }
 
-  std::string label_;
-  std::vector<std::vector<Token>> tokens_;
+  text::LineReader lines_;
   std::size_t next_ = 0;
   bool isym_ = false;
   std::unordered_map<long long, Vec3> nodes_;
