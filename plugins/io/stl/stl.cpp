@@ -43,6 +43,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/line_reader.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 #include "hydra/util/log.hpp"
@@ -109,46 +110,45 @@ Soup parse_binary(const std::string& label, const std::string& bytes) {
 
 class AsciiParser {
  public:
-  AsciiParser(std::string label, const std::string& content) : label_(std::move(label)) {
-    for (const auto& line : text::split_lines(content)) tokens_.push_back(text::tokenize(line));
-  }
+  AsciiParser(std::string label, const std::string& content) : lines_(std::move(label), content) {}
 
   Soup parse() {
-    Soup soup{label_, false, {}};
-    for (i_ = 0; i_ < tokens_.size(); ++i_) {
-      const auto& t = tokens_[i_];
+    Soup soup{lines_.label(), false, {}};
+    for (i_ = 0; i_ < lines_.size(); ++i_) {
+      const auto& t = lines_.tokens(i_);
       if (t.empty()) continue;
       const std::string& key = t[0].text;
       if (key == "solid" || key == "endsolid") continue;
-      if (key != "facet") fail(i_, t[0].column, fmt::format("'{}' where 'facet' (or 'endsolid') was expected", key));
+      if (key != "facet")
+        lines_.fail(i_ + 1, t[0].column, fmt::format("'{}' where 'facet' (or 'endsolid') was expected", key));
       soup.facets.push_back(facet());
     }
-    if (soup.facets.empty()) fail(tokens_.size() ? tokens_.size() - 1 : 0, 0, "no facets in the ASCII STL");
+    if (soup.facets.empty()) lines_.fail(std::max<std::size_t>(lines_.size(), 1), 0, "no facets in the ASCII STL");
     return soup;
   }
 
  private:
-  [[noreturn]] void fail(std::size_t i, int column, const std::string& message) const {
-    throw InputError(SourceLocation{label_, static_cast<int>(i + 1), column}, message);
-  }
-
   // The next non-blank line, which must start with `word`.
   const std::vector<text::Token>& expect(const char* word) {
-    do ++i_;
-    while (i_ < tokens_.size() && tokens_[i_].empty());
-    if (i_ >= tokens_.size()) fail(tokens_.size() - 1, 0, fmt::format("file ends inside a facet, before '{}'", word));
-    const auto& t = tokens_[i_];
-    if (t[0].text != word) fail(i_, t[0].column, fmt::format("'{}' where '{}' was expected", t[0].text, word));
+    i_ = lines_.next_data(i_ + 1);
+    if (i_ >= lines_.size()) lines_.fail(lines_.size(), 0, fmt::format("file ends inside a facet, before '{}'", word));
+    const auto& t = lines_.tokens(i_);
+    if (t[0].text != word)
+      lines_.fail(i_ + 1, t[0].column, fmt::format("'{}' where '{}' was expected", t[0].text, word));
     return t;
   }
 
+  // STL's wording differs from the toolkit's typed tokens ("<what> '<token>' is ..."): parsed here.
   Vec3 triple(const std::vector<text::Token>& t, std::size_t first, const char* what) const {
-    if (t.size() != first + 3) fail(i_, 0, fmt::format("{} needs 3 numbers, {} given", what, t.size() - first));
+    if (t.size() != first + 3)
+      lines_.fail(i_ + 1, 0, fmt::format("{} needs 3 numbers, {} given", what, t.size() - first));
     Vec3 x;
     for (int k = 0; k < 3; ++k) {
-      const auto v = text::parse_real(t[first + k].text);
-      if (!v) fail(i_, t[first + k].column, fmt::format("{} '{}' is not a number", what, t[first + k].text));
-      if (!std::isfinite(*v)) fail(i_, t[first + k].column, fmt::format("{} '{}' is not finite; fix the file", what, t[first + k].text));
+      const text::Token& tok = t[first + k];
+      const auto v = text::parse_real(tok.text);
+      if (!v) lines_.fail(i_ + 1, tok.column, fmt::format("{} '{}' is not a number", what, tok.text));
+      if (!std::isfinite(*v))
+        lines_.fail(i_ + 1, tok.column, fmt::format("{} '{}' is not finite; fix the file", what, tok.text));
       x[k] = *v;
     }
     return x;
@@ -157,8 +157,8 @@ class AsciiParser {
   Facet facet() {
     Facet f;
     f.source = static_cast<int>(i_ + 1);
-    const auto& head = tokens_[i_];
-    if (head.size() < 2 || head[1].text != "normal") fail(i_, 0, "a facet line is 'facet normal nx ny nz'");
+    const auto& head = lines_.tokens(i_);
+    if (head.size() < 2 || head[1].text != "normal") lines_.fail(i_ + 1, 0, "a facet line is 'facet normal nx ny nz'");
     f.normal = triple(head, 2, "the facet normal");
     expect("outer");
     for (int k = 0; k < 3; ++k) f.v[k] = triple(expect("vertex"), 1, "a vertex");
@@ -167,8 +167,7 @@ class AsciiParser {
     return f;
   }
 
-  std::string label_;
-  std::vector<std::vector<text::Token>> tokens_;
+  text::LineReader lines_;
   std::size_t i_ = 0;
 };
 
