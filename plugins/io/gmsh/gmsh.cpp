@@ -29,6 +29,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/io/io_plugin.hpp"
+#include "hydra/io/line_reader.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 #include "hydra/util/log.hpp"
@@ -41,6 +42,8 @@ namespace {
 
 constexpr const char* kFormat = "gmsh";
 using text::Token;
+constexpr text::Expected kInteger{.number = "not an integer"};
+constexpr text::Expected kReal{.number = "not a number", .finite = "not finite; fix the node"};
 
 // Nodes of a first-order element type, 0 if it is not a surface panel
 // (types from the Gmsh manual's element list).
@@ -50,12 +53,7 @@ bool is_volume(long long type) { return (type >= 4 && type <= 7) || type == 11 |
 
 class MshReader {
  public:
-  MshReader(std::string label, const std::string& content) : label_(std::move(label)) {
-    for (const auto& line : text::split_lines(content)) {
-      lines_.push_back(line);
-      tokens_.push_back(text::tokenize(line));
-    }
-  }
+  MshReader(std::string label, const std::string& content) : lines_(std::move(label), content) {}
 
   Mesh read() {
     read_format();
@@ -64,60 +62,46 @@ class MshReader {
     std::vector<int> lines;
     read_elements(quads, lines);
     if (quads.empty())
-      fail(elements_line_ + 1, 0, "no triangles or quadrangles in $Elements; mesh the hull surface (2D elements)");
+      lines_.fail(elements_line_ + 1, 0, "no triangles or quadrangles in $Elements; mesh the hull surface (2D elements)");
     if (volumes_ > 0)
       log::info(fmt::format("{}: {} volume elements ignored; only the surface triangles and quadrangles are panels",
-                            label_, volumes_));
+                            lines_.label(), volumes_));
     Mesh mesh = Mesh::from_quads(quads, lines);
-    mesh.set_source(label_);
+    mesh.set_source(lines_.label());
     return mesh;
   }
 
  private:
-  [[noreturn]] void fail(std::size_t line, int column, const std::string& message) const {
-    throw InputError(SourceLocation{label_, static_cast<int>(line), column}, message);
-  }
-
   // Index of the line "$name", after `from`.
   std::size_t section(const char* name, std::size_t from = 0) const {
     for (std::size_t i = from; i < lines_.size(); ++i)
-      if (!tokens_[i].empty() && tokens_[i][0].text == name) return i;
-    fail(lines_.size(), 0, fmt::format("no {} section; a .msh file has $MeshFormat, $Nodes and $Elements", name));
+      if (!lines_.tokens(i).empty() && lines_.tokens(i)[0].text == name) return i;
+    lines_.fail(lines_.size(), 0, fmt::format("no {} section; a .msh file has $MeshFormat, $Nodes and $Elements", name));
   }
 
   // The data line after `i` (0-based), failing at the end of the file or of the section.
   std::size_t data_line(std::size_t i, const char* what) const {
-    if (i >= lines_.size() || (!tokens_[i].empty() && tokens_[i][0].text.starts_with("$End")))
-      fail(std::min(i + 1, lines_.size()), 0, fmt::format("the section ends before {}; the counts do not match the data", what));
-    if (tokens_[i].empty()) fail(i + 1, 0, fmt::format("blank line where {} was expected", what));
+    if (i >= lines_.size() || (!lines_.tokens(i).empty() && lines_.tokens(i)[0].text.starts_with("$End")))
+      lines_.fail(std::min(i + 1, lines_.size()), 0,
+                  fmt::format("the section ends before {}; the counts do not match the data", what));
+    if (lines_.tokens(i).empty()) lines_.fail(i + 1, 0, fmt::format("blank line where {} was expected", what));
     return i;
   }
 
   long long integer(std::size_t i, std::size_t k, const char* name) const {
-    const auto& t = tokens_[i];
-    if (k >= t.size()) fail(i + 1, 0, fmt::format("{} is missing", name));
-    const auto v = text::parse_integer(t[k].text);
-    if (!v) fail(i + 1, t[k].column, fmt::format("{} is '{}', not an integer", name, t[k].text));
-    return *v;
+    return lines_.integer(i, k, name, kInteger);
   }
-
-  double real(std::size_t i, std::size_t k, const char* name) const {
-    const auto& t = tokens_[i];
-    if (k >= t.size()) fail(i + 1, 0, fmt::format("{} is missing", name));
-    const auto v = text::parse_real(t[k].text);
-    if (!v) fail(i + 1, t[k].column, fmt::format("{} is '{}', not a number", name, t[k].text));
-    if (!std::isfinite(*v)) fail(i + 1, t[k].column, fmt::format("{} is '{}', not finite; fix the node", name, t[k].text));
-    return *v;
-  }
+  double real(std::size_t i, std::size_t k, const char* name) const { return lines_.real(i, k, name, kReal); }
 
   void read_format() {
     const std::size_t i = data_line(section("$MeshFormat") + 1, "the version line");
-    const std::string& version = tokens_[i][0].text;
+    const std::string& version = lines_.tokens(i)[0].text;
     if (version.starts_with("4")) v4_ = true;
-    else if (!version.starts_with("2")) fail(i + 1, 1, fmt::format("MSH version {}; this reader takes 2.2 and 4.1", version));
+    else if (!version.starts_with("2"))
+      lines_.fail(i + 1, 1, fmt::format("MSH version {}; this reader takes 2.2 and 4.1", version));
     if (integer(i, 1, "the file type") != 0)
-      fail(i + 1, tokens_[i][1].column,
-           "binary .msh; save it as ASCII (Gmsh: File > Export with 'Save all' off and binary unchecked, or -format msh41 -bin 0)");
+      lines_.fail(i + 1, lines_.tokens(i)[1].column,
+                  "binary .msh; save it as ASCII (Gmsh: File > Export with 'Save all' off and binary unchecked, or -format msh41 -bin 0)");
   }
 
   Vec3 point(std::size_t i, std::size_t first) const {
@@ -125,7 +109,7 @@ class MshReader {
   }
 
   void add_node(long long tag, const Vec3& x, std::size_t line) {
-    if (!nodes_.emplace(tag, x).second) fail(line + 1, 1, fmt::format("node {} is defined twice", tag));
+    if (!nodes_.emplace(tag, x).second) lines_.fail(line + 1, 1, fmt::format("node {} is defined twice", tag));
   }
 
   void read_nodes() {
@@ -154,7 +138,7 @@ class MshReader {
   Vec3 node(std::size_t i, std::size_t k) const {
     const long long tag = integer(i, k, "a node tag");
     const auto it = nodes_.find(tag);
-    if (it == nodes_.end()) fail(i + 1, tokens_[i][k].column, fmt::format("node {} is not in $Nodes", tag));
+    if (it == nodes_.end()) lines_.fail(i + 1, lines_.tokens(i)[k].column, fmt::format("node {} is not in $Nodes", tag));
     return it->second;
   }
 
@@ -162,15 +146,18 @@ class MshReader {
   void element(long long type, std::size_t i, std::size_t first, std::vector<std::array<Vec3, 4>>& quads,
                std::vector<int>& lines) {
     if (is_second_order_surface(type))
-      fail(i + 1, 0, fmt::format("second-order element (type {}); mesh with first-order elements (Mesh.ElementOrder = 1)", type));
+      lines_.fail(i + 1, 0,
+                  fmt::format("second-order element (type {}); mesh with first-order elements (Mesh.ElementOrder = 1)",
+                              type));
     if (is_volume(type)) ++volumes_;
     const int n = panel_nodes(type);
     if (n == 0) return;
     std::array<Vec3, 4> q;
     for (int k = 0; k < n; ++k) q[k] = node(i, first + k);
     if (n == 3) q[3] = q[2];
-    if (tokens_[i].size() != first + n)
-      fail(i + 1, 0, fmt::format("an element of type {} has {} nodes, {} given", type, n, tokens_[i].size() - first));
+    if (lines_.tokens(i).size() != first + n)
+      lines_.fail(i + 1, 0,
+                  fmt::format("an element of type {} has {} nodes, {} given", type, n, lines_.tokens(i).size() - first));
     quads.push_back(q);
     lines.push_back(static_cast<int>(i + 1));
   }
@@ -197,9 +184,7 @@ class MshReader {
     }
   }
 
-  std::string label_;
-  std::vector<std::string> lines_;
-  std::vector<std::vector<Token>> tokens_;
+  text::LineReader lines_;
   bool v4_ = false;
   std::size_t elements_line_ = 0;
   long long volumes_ = 0;
