@@ -25,5 +25,6 @@ inline constexpr int kAbiVersion = 9;  // 2: GreenFunction::supports_frequency; 
                                        // 9: GreenFunction::validate (every refusal for an environment,
                                        //    panels and frequencies) replaces supports() and
                                        //    supports_frequency(); prepare() no longer refuses
+                                       //    and io/line_reader.hpp (the mesh readers' line-reader toolkit)
 
 }  // namespace hydra
