@@ -32,19 +32,19 @@ class DoubleBody final : public hydra::GreenFunction {
  public:
   explicit DoubleBody(double far_ratio) : far_ratio_(far_ratio) {}
 
-  // A sea bed would add images of its own: deep water only.
-  bool supports(const hydra::Environment& env, std::string& reason) const override {
-    if (env.deep()) return true;
-    reason = "double_body: only in deep water (environment.depth: infinite); a sea bed needs its own images";
-    return false;
-  }
-
-  bool supports_frequency(const hydra::Environment& env, double omega, std::string& reason) const override {
-    if (!supports(env, reason)) return false;
-    if (omega == 0.0) return true;
-    reason = "double_body: the rigid free surface is the omega -> 0 limit, not omega = " + std::to_string(omega) +
-             " rad/s; give frequencies: {omega: [0]} (or use deep_water for waves)";
-    return false;
+  // Every refusal for `hydra check` (the contract: hydra/greens/green_function.hpp).
+  // A sea bed would add images of its own: deep water only; and the rigid
+  // free surface is the omega -> 0 limit only.
+  std::vector<std::string> validate(const hydra::Environment& env, const std::vector<hydra::Panel>&,
+                                    const std::vector<double>& omegas) const override {
+    std::vector<std::string> refusals;
+    if (!env.deep())
+      refusals.push_back("double_body: only in deep water (environment.depth: infinite); a sea bed needs its own images");
+    for (double omega : omegas)
+      if (omega != 0.0)
+        refusals.push_back("double_body: the rigid free surface is the omega -> 0 limit, not omega = " +
+                           std::to_string(omega) + " rad/s; give frequencies: {omega: [0]} (or use deep_water for waves)");
+    return refusals;
   }
 
   hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double) const override {

@@ -45,9 +45,9 @@ TEST(DoubleBody, PointValueIsSourcePlusImage) {
   EXPECT_NEAR(v.value.real(), 1.0 / (x - xi).norm() + 1.0 / (x - Vec3(-0.5, 0.5, 1.5)).norm(), 1e-15);
   EXPECT_EQ(v.value.imag(), 0.0);
   EXPECT_NEAR(g->evaluate(Vec3(0.3, -0.2, 0.0), xi, 0.0).gradient.z().real(), 0.0, 1e-15);
-  std::string reason;
-  EXPECT_FALSE(g->supports_frequency(water(), 1.0, reason));
-  EXPECT_NE(reason.find("omega"), std::string::npos) << reason;
+  const auto refusals = g->validate(water(), {}, {0.0, 1.0});
+  ASSERT_EQ(refusals.size(), 1u);
+  EXPECT_NE(refusals[0].find("omega = 1"), std::string::npos) << refusals[0];
 }
 
 // Surge: the hemisphere and its image are a sphere translating in unbounded
