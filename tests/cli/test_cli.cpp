@@ -514,7 +514,9 @@ outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
   ASSERT_TRUE(altered.count("added_mass 3 3"));
   EXPECT_NEAR(altered.at("added_mass 3 3"), std::abs(new_value - old_value) / peak, 1e-9);
   for (const auto& [row, value] : altered)
-    if (row != "added_mass 3 3") EXPECT_EQ(value, 0.0) << row;
+    if (row != "added_mass 3 3") {
+      EXPECT_EQ(value, 0.0) << row;
+    }
   // Its plot: result and reference at omega = 1 and 2 (not the limits), the difference in the title.
   r = hydra("compare out ref/hemi.1 out/hemi.3 --output altered.csv --plots plots/altered" + columns, cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -28,7 +28,7 @@ inline Environment water() {
 }
 
 inline SolverBody body(const std::string& name, Mesh mesh, const Vec3& reference = Vec3::Zero()) {
-  return SolverBody{name, std::move(mesh), reference, false};
+  return SolverBody{name, std::move(mesh), reference, false, {}};
 }
 
 // Hulme (1982) table from tests/data/reference: mode -> (ka, A_nd, B_nd) rows.

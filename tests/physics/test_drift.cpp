@@ -42,7 +42,7 @@ std::vector<Drift> solve_drift(const Case& c, const std::vector<double>& omegas,
   // one's largest, far_field once 1.5e-8, the floating hemisphere at ka = 0.3).
   Mesh mesh = c.mesh;
   mesh.set_symmetry(c.planes);
-  const FirstOrderSolver solver({SolverBody{"body", mesh, ref, c.fixed}}, water(), deep_water(), options);
+  const FirstOrderSolver solver({SolverBody{"body", mesh, ref, c.fixed, {}}}, water(), deep_water(), options);
   const Hydrostatics hs = compute_hydrostatics(c.mesh, c.mass, rho, g, ref);
   const std::vector<MassProperties> masses = {c.mass};
   const std::vector<Hydrostatics> statics = {hs};

@@ -83,7 +83,7 @@ TEST(FiniteDepth, BottomMountedCylinderMatchesMacCamyFuchs) {
   mesh.set_symmetry({true, true});
   SolverOptions options;
   options.velocities = true;
-  const FirstOrderSolver solver({SolverBody{"pile", mesh, Vec3::Zero(), true}}, water_of_depth(h), finite_depth(),
+  const FirstOrderSolver solver({SolverBody{"pile", mesh, Vec3::Zero(), true, {}}}, water_of_depth(h), finite_depth(),
                                 options);
   const std::vector<MassProperties> mass(1);
   const std::vector<Hydrostatics> statics(1);
@@ -137,6 +137,8 @@ TEST(FiniteDepth, TruncatedCylinderTendsToDeepWater) {
     // At omega = 2.5 (K h = 7.6 in h = 12) the bed's e^{-2kh} ~ 2.5e-7 effect
     // is below the mesh's own error; at omega = 1.5 (K h = 2.75) the depth
     // still changes B33 and X3 by a few per cent (the group velocity, n = 0.52).
-    if (omega == 2.5) EXPECT_LT(previous, 1e-3) << "h = 12";
+    if (omega == 2.5) {
+      EXPECT_LT(previous, 1e-3) << "h = 12";
+    }
   }
 }

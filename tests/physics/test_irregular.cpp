@@ -223,7 +223,7 @@ double surge_drift(const std::string& name, const DriftInput& input) {
 }
 
 std::vector<Flow> flows(long long panels, bool lid, const std::vector<double>& omegas) {
-  SolverBody b{"cylinder", cylinder(panels), Vec3::Zero(), true};
+  SolverBody b{"cylinder", cylinder(panels), Vec3::Zero(), true, {}};
   if (lid) b.lid = make_lid(b.mesh, b.name);
   SolverOptions options;
   options.velocities = true;

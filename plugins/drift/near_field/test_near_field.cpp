@@ -478,8 +478,8 @@ TEST(NearField, WarnsOnceAboutSharpEdges) {
   for (const auto& p : barge.panels())
     for (int k = 0; k < p.vertex_count; ++k) {
       const Vec3 &a = p.vertices[k], &b = p.vertices[(k + 1) % p.vertex_count];
-      const bool bottom_edge = a.z() == -0.5 && b.z() == -0.5 && (std::abs(a.x()) == 1.0 && std::abs(b.x()) == 1.0 ||
-                                                                 std::abs(a.y()) == 0.5 && std::abs(b.y()) == 0.5);
+      const bool bottom_edge = a.z() == -0.5 && b.z() == -0.5 && ((std::abs(a.x()) == 1.0 && std::abs(b.x()) == 1.0) ||
+                                                                 (std::abs(a.y()) == 0.5 && std::abs(b.y()) == 0.5));
       const bool corner = std::abs(a.x()) == 1.0 && std::abs(b.x()) == 1.0 && std::abs(a.y()) == 0.5 &&
                           std::abs(b.y()) == 0.5 && a.x() == b.x() && a.y() == b.y();
       if (bottom_edge || corner) ++edge_count;

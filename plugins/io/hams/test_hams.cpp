@@ -85,7 +85,9 @@ TEST(hams, ReadsTheOc4HullAsAHalfMesh) {
   for (const auto& segment : waterline) {
     double r = 1e9;
     for (const auto& c : centres) r = std::min(r, (segment.start - c).norm());
-    if (r < 7.0) EXPECT_NEAR(r, r < 4.5 ? 3.25 : 6.0, 2e-4) << segment.start.transpose();  // 6-decimal nodes
+    if (r < 7.0) {  // 6-decimal nodes
+      EXPECT_NEAR(r, r < 4.5 ? 3.25 : 6.0, 2e-4) << segment.start.transpose();
+    }
   }
   const auto h = hydra::compute_hydrostatics(full, {}, 1025.0, 9.80665, hydra::Vec3::Zero());
   EXPECT_NEAR(h.volume, 13917.0, 0.02 * 13917.0);

@@ -363,8 +363,9 @@ TEST(WamitRefdata, TankerCoefficientsExcitationRaosAndOutDrift) {
   const auto out_only = f.read({refdata / "mss_tanker/tanker.out"}, f.reader_params());
   EXPECT_EQ(out_only.drift.size(), 58u * 19u * 6u);
   for (const auto& d : out_only.drift)
-    if (d.dof == 4 && d.heading_deg == 10.0 && std::abs(d.omega - w) < 1e-9 * w)
+    if (d.dof == 4 && d.heading_deg == 10.0 && std::abs(d.omega - w) < 1e-9 * w) {
       EXPECT_NEAR(d.value, -2.16085e4 * rho * g, 1.0 * rho * g);  // pitch: phase -180
+    }
 }
 
 TEST(WamitRefdata, IeaSemiFiniteDepthAndSecondOrderListing) {

@@ -145,7 +145,7 @@ class Store {
       const double w = frequencies[k].omega;
       if (w == omega || (std::isfinite(w) && std::abs(w - omega) <= 1e-6 * w)) return k;
     }
-    frequencies.push_back(Frequency{omega});
+    frequencies.emplace_back().omega = omega;
     return frequencies.size() - 1;
   }
   int heading(double beta) {
@@ -275,6 +275,12 @@ ListingConstants listing_constants(const fs::path& file) {
 // : B1 B2" rows "I Mod[F] Pha[F]" (moments: a second pair, not read: the
 // first is what the .9 file holds). Periods are in seconds there whatever
 // IPERIO says.
+// GCC 12 reports the std::optional payloads below as maybe read uninitialised
+// (GCC bug 80635, a false positive: each is read only once set, checked).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 void read_listing(const fs::path& file, Store& s) {
   static const std::vector<std::pair<std::string, std::string>> sections = {
       {"(Pressure Integration)", "near_field"}, {"(Momentum Conservation)", "far_field"},
@@ -338,6 +344,9 @@ void read_listing(const fs::path& file, Store& s) {
                      "no mean drift table ('DRIFT FORCES (Pressure Integration)', '(Momentum Conservation)' or "
                      "'(Control Surface)') in this listing");
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 // Files named by `path`: the file itself, the files STEM.1, STEM.3, ... that
 // exist, or those of the one stem a directory holds.

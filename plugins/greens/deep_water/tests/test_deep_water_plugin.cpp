@@ -190,8 +190,8 @@ TEST(deepWaterPlugin, PairOfInfluencesEqualsTwoCalls) {
   int pairs = 0;
   for (int g = 0; g < 4; ++g)  // the centroids reflected in x = 0, y = 0, both (symmetry classes)
     for (double omega : {0.0, 0.5, 2.0, 3.1, 8.0, hydra::kInfiniteFrequency})
-      for (int i = 0; i < mesh.size(); ++i)
-        for (int j = 0; j < mesh.size(); ++j) {
+      for (int i = 0; i < static_cast<int>(mesh.size()); ++i)
+        for (int j = 0; j < static_cast<int>(mesh.size()); ++j) {
           if (i == j) continue;
           const Vec3 x_i = hydra::reflect(panels[i].centroid, g), x_j = hydra::reflect(panels[j].centroid, g);
           hydra::PanelInfluence j_at_i, i_at_j;

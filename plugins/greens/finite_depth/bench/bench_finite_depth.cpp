@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
     const auto& p = registry.get(name, hydra::PluginKind::green);
     hydra::Environment env;
     if (name == "finite_depth") env.depth = std::atof(argv[2]);
-    const hydra::FirstOrderSolver solver({hydra::SolverBody{"hemi", mesh, hydra::Vec3::Zero(), false}}, env,
+    const hydra::FirstOrderSolver solver({hydra::SolverBody{"hemi", mesh, hydra::Vec3::Zero(), false, {}}}, env,
                                          registry.create_as<hydra::GreenFunction>(p, hydra::ParamSet::defaults(p.descriptor.params)));
     double best = 1e300, total = 1e300;
     for (int r = 0; r < 3; ++r) {

@@ -408,7 +408,9 @@ TEST(finiteDepth, CylinderApproachesDeepWater) {
       const double worst = std::max({std::abs(e[0]), std::abs(e[1]), std::abs(e[2]), std::abs(e[3])});
       EXPECT_LT(worst, previous) << "K " << K << " h " << h;
       previous = worst;
-      if (h == 12.0) EXPECT_LT(worst, 0.02) << "K " << K;
+      if (h == 12.0) {
+        EXPECT_LT(worst, 0.02) << "K " << K;
+      }
     }
   }
 }
@@ -440,8 +442,8 @@ TEST(finiteDepth, PairOfInfluencesEqualsTwoCalls) {
     green->prepare(panels, depth(h));
     for (int g = 0; g < 4; ++g)  // centroids reflected in x = 0, y = 0, both (symmetry classes)
       for (double omega : {0.3, 1.0, 2.5, hydra::kInfiniteFrequency})
-        for (int i = 0; i < mesh.size(); ++i)
-          for (int j = 0; j < mesh.size(); ++j) {
+        for (int i = 0; i < static_cast<int>(mesh.size()); ++i)
+          for (int j = 0; j < static_cast<int>(mesh.size()); ++j) {
             if (i == j) continue;
             const Vec3 x_i = hydra::reflect(panels[i].centroid, g), x_j = hydra::reflect(panels[j].centroid, g);
             hydra::PanelInfluence j_at_i, i_at_j;
