@@ -104,6 +104,19 @@ std::vector<Case> cases() {
        {{"mesh.gdf", test_mesh("bad_zero_area.gdf")}, {"c.yaml", box_body}},
        "check c.yaml",
        {"mesh.gdf:9", "panel 2 has zero area (0 m^2); remove it or fix its vertices"}},
+      // All four vertices at the origin: it was taken for a lid panel ("1
+      // panels lie on the free surface z = 0 ... set 'lid: true'").
+      {"degenerate_panel",
+       {{"mesh.gdf", "degenerate\n1 9.81\n0 0\n1\n0 0 0\n0 0 0\n0 0 0\n0 0 0\n"}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:5", "panel 1 has zero area (0 m^2); remove it or fix its vertices"}},
+      // One flat panel at z = -1: reported as "the normals point into the body".
+      {"open_wetted_surface",
+       {{"mesh.gdf", "flat\n1 9.81\n0 0\n1\n-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n"}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:5", "panel 1 has an open edge, from (-1, -1, -1) to (1, -1, -1), that no other panel shares: the "
+                      "wetted surface is open below the free surface (the mesh has no waterline",
+        "a wetted surface may end only at the waterline z = 0: close it"}},
       {"normals_into_the_body",
        {{"mesh.gdf", test_mesh("bad_inverted.gdf")}, {"c.yaml", box_body}},
        "check c.yaml",
@@ -284,3 +297,4 @@ TEST(BadInput, EveryCaseExitsWithCode2AndOneLineNamingFileAndPosition) {
       EXPECT_NE(lines.back().find(f), std::string::npos) << "'" << f << "' not in:\n" << r.output;
   }
 }
+

@@ -1,5 +1,6 @@
 // Panel geometry, reflection, waterline and mesh checks.
 #include <cmath>
+#include <functional>
 #include <limits>
 
 #include <gtest/gtest.h>
@@ -125,4 +126,82 @@ TEST(MeshChecks, WarpedPanelsGiveAWarningNotAnError) {
   const auto warnings = hydra::check_mesh(with_source(Mesh::from_quads(quads)));
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("not planar"), std::string::npos);
+}
+
+// ---- a wetted surface closes but at z = 0 (MeshCheckOptions::closed_surface) ----
+
+namespace {
+
+hydra::MeshCheckOptions closed(double sea_bed_depth = std::numeric_limits<double>::infinity()) {
+  hydra::MeshCheckOptions o;
+  o.closed_surface = true;
+  o.sea_bed_depth = sea_bed_depth;
+  return o;
+}
+
+// The panels of `m` as quadrilaterals, each on "line" 10 + its index, but
+// those `drop` rejects; `shift` moves every vertex.
+Mesh rebuilt(const Mesh& m, const std::function<bool(const hydra::Panel&)>& drop = nullptr,
+             const Vec3& shift = Vec3::Zero()) {
+  std::vector<std::array<Vec3, 4>> quads;
+  std::vector<int> lines;
+  for (const auto& p : m.panels()) {
+    if (drop && drop(p)) continue;
+    quads.push_back({p.vertices[0] + shift, p.vertices[1] + shift, p.vertices[2] + shift, p.vertices[3] + shift});
+    lines.push_back(10 + static_cast<int>(lines.size()));
+  }
+  return with_source(Mesh::from_quads(quads, lines));
+}
+
+}  // namespace
+
+// Closed but at z = 0 (the open box), at y = 0 where the stored panels are a
+// half (ISY), at the sea bed of a bottom-mounted box in finite depth.
+TEST(MeshChecks, ClosedSurfaceEndsAtTheWaterlineTheHalfPlaneAndTheSeaBed) {
+  EXPECT_NO_THROW(hydra::check_mesh(rebuilt(box_mesh(2, 1, 0.5, 3)), closed()));
+  Mesh half = rebuilt(box_mesh(2, 1, 0.5, 3, 0.5));  // y >= 0, no face at y = 0
+  expect_input_error([&] { hydra::check_mesh(half, closed()); }, {"meshes/test.gdf:", "open edge", ", 0, "});
+  half.set_stored_symmetry({false, true});
+  EXPECT_NO_THROW(hydra::check_mesh(half, closed()));
+  const Mesh bottomless = rebuilt(box_mesh(2, 1, 0.5, 3), [](const hydra::Panel& p) { return p.normal.z() < -0.5; });
+  EXPECT_NO_THROW(hydra::check_mesh(bottomless, closed(0.5)));
+  expect_input_error([&] { hydra::check_mesh(bottomless, closed(0.6)); }, {"open edge", "-0.5)", "sea bed z = -0.6 m"});
+  expect_input_error([&] { hydra::check_mesh(bottomless, closed()); }, {"open edge", "-0.5)"});
+  EXPECT_NO_THROW(hydra::check_mesh(bottomless));  // mesh-info, mesh-convert: not asked
+}
+
+// Meshes that do not conform: the end faces of a box in 2 x 2 panels, its
+// sides and bottom in 3 x 3 (T-junctions along the four vertical edges),
+// and a face tiled by panels whose edges cross each other's.
+TEST(MeshChecks, ClosedSurfaceWithPanelsThatDoNotConform) {
+  const Mesh coarse = box_mesh(2, 1, 0.5, 2), fine = box_mesh(2, 1, 0.5, 3);
+  std::vector<std::array<Vec3, 4>> quads;
+  for (const auto& p : coarse.panels())
+    if (std::abs(p.normal.x()) > 0.5) quads.push_back(p.vertices);
+  for (const auto& p : fine.panels())
+    if (std::abs(p.normal.x()) <= 0.5) quads.push_back(p.vertices);
+  EXPECT_NO_THROW(hydra::check_mesh(with_source(Mesh::from_quads(quads)), closed()));
+}
+
+// A box with one side panel missing (its volumes by x, y, z differ by 6%),
+// cut off below z = 0, a single panel: open, the last two without a
+// waterline, which the message says.
+TEST(MeshChecks, OpenSurfaceNamesThePanelBesideTheHole) {
+  const Mesh box = box_mesh(2, 1, 0.5, 3);
+  int dropped = -1;
+  const Mesh holed = rebuilt(box, [&, i = 0](const hydra::Panel& p) mutable {
+    const bool drop = dropped < 0 && p.normal.y() > 0.5 && std::abs(p.centroid.x()) < 1e-9 && p.centroid.z() < -0.2;
+    if (drop) dropped = i;
+    ++i;
+    return drop;
+  });
+  ASSERT_GE(dropped, 0);
+  expect_input_error([&] { hydra::check_mesh(holed, closed()); },
+                     {"meshes/test.gdf:", "open edge", "that no other panel shares", "close it"});
+  const Mesh sunk = rebuilt(box, nullptr, Vec3(0, 0, -0.1));
+  expect_input_error([&] { hydra::check_mesh(sunk, closed()); },
+                     {"meshes/test.gdf:", "has an open edge", "no waterline, its highest vertex is at z = -0.1 m"});
+  const Mesh flat = with_source(Mesh::from_quads({{Vec3(-1, -1, -1), Vec3(1, -1, -1), Vec3(1, 1, -1), Vec3(-1, 1, -1)}}, {5}));
+  expect_input_error([&] { hydra::check_mesh(flat, closed()); },
+                     {"meshes/test.gdf:5", "panel 1 has an open edge", "may end only at the waterline z = 0"});
 }

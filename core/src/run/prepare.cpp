@@ -18,12 +18,14 @@ namespace {
 
 // The panels of `mesh` lying in the free surface z = 0 (every vertex within
 // `tolerance`): an interior lid, as WAMIT's low-order GDFs for IRR = 1 carry
-// after the hull (manual 10.3). Returns them; `mesh` keeps the others.
+// after the hull (manual 10.3). Returns them; `mesh` keeps the others, and
+// the panels of zero area (within the tolerance; the mesh checks refuse
+// them as such, a panel whose vertices all coincide on z = 0 is no lid).
 Mesh split_free_surface_panels(Mesh& mesh, double tolerance) {
   std::vector<std::array<Vec3, 4>> hull, lid;
   std::vector<int> hull_lines, lid_lines;
   for (const Panel& p : mesh.panels()) {
-    bool on_surface = true;
+    bool on_surface = p.area > tolerance * tolerance;
     for (int k = 0; k < p.vertex_count; ++k) on_surface = on_surface && std::abs(p.vertices[k].z()) <= tolerance;
     std::array<Vec3, 4> q = p.vertices;
     for (int k = p.vertex_count; k < 4; ++k) q[k] = p.vertices[p.vertex_count - 1];
@@ -51,7 +53,7 @@ struct LoadedHull {
   SymmetryImages images;
 };
 
-LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry) {
+LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, const Environment& env) {
   const LoadedPlugin& plugin = registry.get(body.mesh.plugin, PluginKind::io);
   auto io = registry.create_as<IoPlugin>(plugin, ParamSet{});
   Mesh mesh;
@@ -87,8 +89,12 @@ LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry) {
                  surface.size(), mesh.source());
     out.file_lid = surface.reflected();
   }
-  // Checks run on the stored panels so that errors point at lines of the file.
-  for (const auto& w : check_mesh(mesh)) spdlog::warn("{}", w);
+  // Checks run on the stored panels so that errors point at lines of the file;
+  // a hull's surface ends only at z = 0, on a half mesh's planes, on the sea bed.
+  MeshCheckOptions checks;
+  checks.closed_surface = true;
+  checks.sea_bed_depth = env.depth;
+  for (const auto& w : check_mesh(mesh, checks)) spdlog::warn("{}", w);
   out.hull = mesh.reflected();
   // The config's planes add to a half mesh's; either way the full body must
   // have them, checked here so that the error names the body before any work.
@@ -169,7 +175,7 @@ PreparedBody prepare_geometry(const BodyConfig& body, const PluginRegistry& regi
   b.name = body.name;
   b.fixed = body.fixed;
   b.mesh_where = body.mesh.where;
-  LoadedHull loaded = load_hull(body, registry);
+  LoadedHull loaded = load_hull(body, registry, env);
   b.hull = std::move(loaded.hull);
   b.hull_images = std::move(loaded.images);
   b.lid = load_lid(body, b.hull, std::move(loaded.file_lid), registry, b.lid_images);
@@ -257,8 +263,9 @@ std::string symmetry_name(const Symmetry& s) {
   return s.y_plane ? "y = 0" : "no plane";
 }
 
-Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid) {
-  LoadedHull loaded = load_hull(body, registry);
+Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid,
+                    const Environment& environment) {
+  LoadedHull loaded = load_hull(body, registry, environment);
   if (file_lid && loaded.file_lid.size() > 0) *file_lid = std::move(loaded.file_lid);
   return std::move(loaded.hull);
 }

@@ -71,7 +71,8 @@ struct PreparedRun {
 
 // Makes and checks, in this order, before any work: the Green functions
 // against the environment and the frequencies; each body's mesh (read or
-// generated, the mesh checks, a half mesh reflected, its symmetry planes),
+// generated, the mesh checks, its surface closed but where a wetted surface
+// ends, a half mesh reflected, its symmetry planes),
 // its lid, the sea bed; the Green functions against the panels; the drift
 // methods and the writers; the hydrostatics (warnings: equilibrium). Every
 // refusal is an InputError naming the file and line of the value at fault
@@ -83,7 +84,10 @@ PreparedRun prepare_run(const RunConfig& config, const PluginRegistry& registry)
 // Panels lying on z = 0 (an interior lid, as in WAMIT IRR = 1 GDFs) are
 // split off: into `*file_lid` (reflected like the hull) if the body has
 // `lid: true` without a lid file, an InputError naming their line otherwise.
-Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid = nullptr);
+// The surface must be closed but at z = 0, on a half mesh's planes and, in
+// finite depth (`environment`), on the sea bed (MeshCheckOptions::closed_surface).
+Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid = nullptr,
+                    const Environment& environment = {});
 
 // "x = 0", "y = 0", "x = 0 and y = 0" or "no plane", for messages.
 std::string symmetry_name(const Symmetry& s);
