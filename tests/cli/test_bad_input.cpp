@@ -3,7 +3,10 @@
 // what to do" (warnings before it are allowed), never a crash or a hang.
 // `hydra check` validates the config and reads and checks the meshes
 // without solving, so the whole table runs in a few seconds.
+#include <sys/wait.h>
+
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -257,6 +260,14 @@ std::vector<Case> cases() {
        {{"c.yaml", "bodies:\n  - mesh: {generator: hemisphere, panels: 100000000}\n    fixed: true\n"}},
        "check c.yaml",
        {"c.yaml:2:43", "bodies[0].mesh.panels: 100000000 is out of range: expected a value in [8, 1000000]"}},
+      // It ended in "hydra: error: std::bad_alloc" (exit 1) after the
+      // hydrostatics; the sizes depend on the machine's memory.
+      {"dense_matrices_beyond_the_memory",
+       {{"c.yaml", "bodies:\n  - mesh: {generator: hemisphere, panels: 1000000}\n    fixed: true\n"
+                   "frequencies: {omega: [1.0]}\n"}},
+       "check c.yaml",
+       {"c.yaml:2:11", "body 'body1': the dense matrices of 1022090 panels need ", " TB (", " of memory are available: about ",
+        " panels fit; give fewer panels (the memory grows as their square) or declare the symmetry planes"}},
       {"abi_mismatched_plugin",
        {},
        "--plugin-path " + quote(fixture + "/abi_mismatch") + " plugins",
@@ -271,6 +282,21 @@ std::vector<Case> cases() {
        "check nowhere.yaml",
        {"nowhere.yaml", "config file not found"}},
   };
+}
+
+// The one error line of an input error, the last line (warnings may come before it).
+void expect_one_error_line(const Result& r, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  std::vector<std::string> lines;
+  std::istringstream in(r.output);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const auto errors = std::count_if(lines.begin(), lines.end(),
+                                    [](const std::string& l) { return l.find("hydra: error: ") != std::string::npos; });
+  EXPECT_EQ(errors, 1) << r.output;
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines.back().rfind("hydra: error: ", 0), 0u) << r.output;
+  for (const auto& f : fragments)
+    EXPECT_NE(lines.back().find(f), std::string::npos) << "'" << f << "' not in:\n" << r.output;
 }
 
 }  // namespace
@@ -298,3 +324,39 @@ TEST(BadInput, EveryCaseExitsWithCode2AndOneLineNamingFileAndPosition) {
   }
 }
 
+// A default writer (json) missing from an installation, here hydra with the
+// primitives and csv plugins beside it only: `hydra run` failed when the
+// outputs were written, after the sweep; `hydra check` passed.
+TEST(BadInput, MissingDefaultWriterIsRefusedByCheck) {
+  const fs::path dir = scratch_directory("hydra_bad_input_default_writer"), bin = dir / "bin";
+  fs::create_directories(bin);
+  fs::copy_file(HYDRA_EXE, bin / "hydra", fs::copy_options::overwrite_existing);
+  for (const char* plugin : {"primitives", "csv"}) {
+    const std::string library = std::string("libhydra_plugin_") + plugin + ".so";
+    fs::copy_file(fs::path(HYDRA_PLUGIN_DIR) / library, bin / library, fs::copy_options::overwrite_existing);
+  }
+  std::ofstream(dir / "c.yaml") << hemisphere(hemisphere_mass);
+  std::ofstream(dir / "d.yaml") << hemisphere(hemisphere_mass) + "outputs: {directory: out}\n";
+  std::ofstream(dir / "e.yaml") << hemisphere(hemisphere_mass) + "outputs: {formats: [csv]}\n";
+  const auto installed = [&](const std::string& args) {
+    Result r{-1, ""};
+    FILE* pipe = popen(("cd " + quote(dir.string()) + " && " + quote((bin / "hydra").string()) + " " + args + " 2>&1").c_str(), "r");
+    if (!pipe) return r;
+    char buffer[4096];
+    while (fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
+    const int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+  };
+  for (const char* command : {"check c.yaml", "run c.yaml"}) {
+    SCOPED_TRACE(command);
+    expect_one_error_line(installed(command), {"c.yaml: outputs: no I/O plugin provides the default output format "
+                                               "'json'", "install its plugin, or list the formats to write in "
+                                               "outputs.formats"});
+  }
+  expect_one_error_line(installed("check d.yaml"), {"d.yaml:4:10: outputs: no I/O plugin provides the default output "
+                                                    "format 'json'"});
+  const Result listed = installed("check e.yaml");
+  EXPECT_EQ(listed.exit_code, 0) << listed.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}

@@ -507,25 +507,19 @@ std::vector<double> headings(const Node& n) {
   return n.reals();
 }
 
-// The plugin writing `format`, nullptr if none (the default formats need not
-// all be installed: a missing one fails when the outputs are written).
-const LoadedPlugin* find_writer(const PluginRegistry& registry, const std::string& format) {
-  try {
-    return &registry.result_format(format);
-  } catch (const InputError&) {
-    return nullptr;
-  }
-}
-
-OutputConfig outputs(const std::optional<Node>& n, const std::string& name, const PluginRegistry& registry) {
+// `outputs`; `root` names the place of a default format's refusal when the
+// config has no `outputs`.
+OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::string& name,
+                     const PluginRegistry& registry) {
   OutputConfig o;
   o.directory = fs::path("out") / name;
   o.formats = {"csv", "json"};
-  if (!n) return o;
-  n->allow_keys({"directory", "formats", "kochin_directions"});
-  if (auto k = n->get("kochin_directions")) o.kochin_directions = static_cast<int>(k->integer(0, 100000));
-  if (auto d = n->get("directory")) o.directory = d->scalar();
-  if (auto f = n->get("formats")) {
+  if (n) {
+    n->allow_keys({"directory", "formats", "kochin_directions"});
+    if (auto k = n->get("kochin_directions")) o.kochin_directions = static_cast<int>(k->integer(0, 100000));
+    if (auto d = n->get("directory")) o.directory = d->scalar();
+  }
+  if (auto f = n ? n->get("formats") : std::nullopt) {
     o.formats.clear();
     std::vector<Node> items;
     if (f->is_sequence())
@@ -566,11 +560,19 @@ OutputConfig outputs(const std::optional<Node>& n, const std::string& name, cons
       o.formats.push_back(format);
     }
   } else {
-    for (const auto& format : o.formats)
-      if (const LoadedPlugin* p = find_writer(registry, format))
-        o.format_params.push_back(ParamSet::defaults(p->descriptor.params));
-      else
-        o.format_params.emplace_back();
+    // A default format is refused like a listed one, before any work (it
+    // failed when the outputs were written): at `outputs`, or the file.
+    for (const auto& format : o.formats) {
+      try {
+        o.format_params.push_back(ParamSet::defaults(registry.result_format(format).descriptor.params));
+      } catch (const InputError&) {
+        const std::string why = fmt::format("no I/O plugin provides the default output format '{}' (`hydra plugins` "
+                                            "lists those found); install its plugin, or list the formats to write in "
+                                            "outputs.formats", format);
+        if (n) n->fail(why);
+        throw InputError(SourceLocation{root.file()}, "outputs: " + why);
+      }
+    }
   }
   return o;
 }
@@ -723,7 +725,7 @@ RunConfig load_config(const fs::path& file, PluginRegistry& registry, const std:
   }
   if (auto d = root.get("drift"); d && !(d->is_sequence() && d->size() == 0))
     c.drifts = plugin_choices(*d, PluginKind::drift, registry);
-  c.outputs = outputs(root.get("outputs"), c.name, registry);
+  c.outputs = outputs(root.get("outputs"), root, c.name, registry);
   c.linear_solver = linear_solver(root.get("solver"));
   c.parallel = parallel(root.get("parallel"));
   return c;

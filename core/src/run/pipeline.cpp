@@ -102,12 +102,8 @@ std::unique_ptr<Checkpoint> solve_frequencies(const PreparedRun& run, bool resum
       log_symmetry(bodies, solver.symmetry());
       const Postprocessing post{green, config.headings_deg, tables, run.drifts, config.outputs.kochin_directions,
                                 run.panel_fields};
-      int lid_panels = 0;
-      for (const auto& b : bodies) lid_panels += static_cast<int>(b.lid.size());
-      const FrequencySize size =
-          frequency_size(solver.geometry().panel_count(), lid_panels, solver.symmetry(), options.velocities);
       solved = sweep(Sweep{solver, headings, post, *checkpoint}, pending[g], config.parallel, config.omegas.size(),
-                     threads, size, progress);
+                     threads, run.size, progress);
     }
     collect_records(config.omegas, green, pending[g], *checkpoint, run.panel_fields, solved, results);
   }

@@ -237,6 +237,49 @@ Hydrostatics body_hydrostatics(const BodyConfig& body, const Mesh& mesh, const E
   return h;
 }
 
+// ---- memory ------------------------------------------------------------------------
+
+std::string bytes_text(double bytes) {
+  const char* units[] = {"bytes", "kB", "MB", "GB", "TB", "PB"};
+  int u = 0;
+  while (bytes >= 1000.0 && u < 5) bytes /= 1000.0, ++u;
+  return fmt::format("{:.3g} {}", bytes, units[u]);
+}
+
+// Rounded down to two significant digits (as a count that fits).
+long long two_digits(double v) {
+  if (v < 100.0) return static_cast<long long>(v);
+  const double scale = std::pow(10.0, std::floor(std::log10(v)) - 1.0);
+  return static_cast<long long>(std::floor(v / scale) * scale);
+}
+
+// One frequency's dense matrices and the solver's frequency-independent ones
+// (memory.hpp) must fit in the memory available, or the run would end in
+// std::bad_alloc (or swap for days): refused at the body with the most
+// panels, saying how many fit (the memory grows as the square of the
+// unknowns). Several frequencies at once are chosen only where they fit too
+// (sweep.hpp).
+void check_memory(const PreparedRun& run, int hull_panels, int lid_panels) {
+  const double need = run.size.rankine_bytes + run.size.bytes, available = available_memory_bytes();
+  if (available <= 0.0 || need <= available) return;  // unknown, or enough
+  std::size_t largest = 0;
+  for (std::size_t b = 1; b < run.bodies.size(); ++b)
+    if (run.bodies[b].hull.size() > run.bodies[largest].hull.size()) largest = b;
+  const PreparedBody& body = run.bodies[largest];
+  std::vector<std::string> ways = {"give fewer panels (the memory grows as their square)"};
+  if (reflection_mask(run.symmetry) != 3)
+    ways.push_back("declare the symmetry planes the body has (with symmetry: [x, y] a quarter of it)");
+  if (lid_panels > 0) ways.push_back("leave out the lid");
+  std::string advice = ways[0];
+  for (std::size_t i = 1; i < ways.size(); ++i) advice += (i + 1 == ways.size() ? " or " : ", ") + ways[i];
+  throw InputError(body.mesh_where,
+                   fmt::format("body '{}': the dense matrices of {} panels{} need {} ({} frequency-independent, {} per "
+                               "frequency solved), but {} of memory are available: about {} panels fit; {}",
+                               body.name, hull_panels, lid_panels > 0 ? fmt::format(" and {} lid panels", lid_panels) : "",
+                               bytes_text(need), bytes_text(run.size.rankine_bytes), bytes_text(run.size.bytes),
+                               bytes_text(available), two_digits(hull_panels * std::sqrt(available / need)), advice));
+}
+
 // ---- plugins ----------------------------------------------------------------------
 
 template <class Interface>
@@ -309,7 +352,10 @@ PreparedRun prepare_run(const RunConfig& config, const PluginRegistry& registry)
     run.writers.push_back(make_instance<IoPlugin>(registry, plugin, format, std::move(params), SourceLocation{}));
     run.panel_fields = run.panel_fields || plugin.descriptor.needs_panel_fields;
   }
-  if (frequencies) run.size = frequency_size(hull_panels, lid_panels, run.symmetry, run.velocities);
+  if (frequencies) {
+    run.size = frequency_size(hull_panels, lid_panels, run.symmetry, run.velocities);
+    check_memory(run, hull_panels, lid_panels);
+  }
   for (std::size_t b = 0; b < run.bodies.size(); ++b)
     run.bodies[b].hydrostatics = body_hydrostatics(config.bodies[b], run.bodies[b].hull, env);
   return run;
