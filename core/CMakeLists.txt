@@ -21,6 +21,7 @@ add_library(hydra_core SHARED
   src/compare/comparison_plot.cpp
   src/plot/svg_plot.cpp
   src/config/config.cpp
+  src/config/defaults.cpp
   src/run/prepare.cpp
   src/run/memory.cpp
   src/run/sweep.cpp
@@ -70,6 +71,13 @@ add_library(hydra_core_internal INTERFACE)
 target_include_directories(hydra_core_internal INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(hydra_core_internal INTERFACE hydra_core)
 add_library(hydra::core_internal ALIAS hydra_core_internal)
+
+# The plugins hydra takes where a config or `hydra compare` names none
+# (config/defaults.hpp): data, not code, beside the executable in the build
+# tree (so the tests' executables find it too) and in share/hydra installed.
+configure_file(defaults.yaml ${HYDRA_BIN_DIR}/defaults.yaml COPYONLY)
+include(GNUInstallDirs)
+install(FILES defaults.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/hydra)
 
 add_executable(hydra app/main.cpp)
 target_link_libraries(hydra PRIVATE hydra::core_internal CLI11::CLI11 spdlog::spdlog yaml-cpp)

@@ -19,6 +19,7 @@
 
 #include "compare/compare.hpp"
 #include "config/config.hpp"
+#include "config/defaults.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/io_plugin.hpp"
@@ -219,23 +220,34 @@ void write_comparison_plots(const fs::path& dir, const RunResults& result, const
   spdlog::info("{} plots written to {}", written, dir.string());
 }
 
-// hydra compare RESULT REFERENCE...: both sides read by the wamit reader with
-// the same rho, g and ULEN, so that relative differences are those of the
-// non-dimensional files (docs/results.md, "hydra compare").
+// hydra compare RESULT REFERENCE...: both sides read by the reader of the
+// defaults' format (defaults.yaml: wamit) with the same rho, g and length
+// scale, so that relative differences are those of the non-dimensional files
+// (docs/results.md, "hydra compare").
 int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
-  const LoadedPlugin& plugin = registry.result_reader("wamit");
+  const RunDefaults& defaults = run_defaults();
+  const std::string& format = defaults.compare_format;
+  const LoadedPlugin& plugin = registry.result_reader(format);
   const auto reader = registry.create_as<IoPlugin>(plugin, ParamSet::defaults(plugin.descriptor.params));
   ParamSet common = ParamSet::defaults(plugin.descriptor.reader_params);
-  common.set("rho", 1025.0);
-  common.set("g", a.g);
-  common.set("ULEN", 1.0);
+  const auto set = [&](ParamSet& params, const std::string& setting, ParamValue value) {
+    const std::string& name = defaults.compare_parameter(setting);
+    const auto& specs = plugin.descriptor.reader_params;
+    if (std::none_of(specs.begin(), specs.end(), [&](const ParamSpec& p) { return p.name == name; }))
+      throw InputError(defaults.compare_where, fmt::format("compare.parameters.{}: the {} reader has no parameter '{}'",
+                                                           setting, format, name));
+    params.set(name, std::move(value));
+  };
+  set(common, "rho", 1025.0);
+  set(common, "g", a.g);
+  set(common, "length_scale", 1.0);
   ParamSet result_params = common, reference_params = common;
-  result_params.set("first_column", a.result_column);
-  reference_params.set("first_column", a.reference_column);
-  reference_params.set("depth", a.depth);
-  const RunResults result = up_to_omega(reader->read_results({fs::path(a.result)}, "wamit", result_params), a.max_omega);
+  set(result_params, "first_column", a.result_column);
+  set(reference_params, "first_column", a.reference_column);
+  set(reference_params, "depth", a.depth);
+  const RunResults result = up_to_omega(reader->read_results({fs::path(a.result)}, format, result_params), a.max_omega);
   const std::vector<fs::path> references(a.references.begin(), a.references.end());
-  const RunResults reference = up_to_omega(reader->read_results(references, "wamit", reference_params), a.max_omega);
+  const RunResults reference = up_to_omega(reader->read_results(references, format, reference_params), a.max_omega);
   const auto rows = compare_results(result, reference);
   if (rows.empty())
     throw InputError("nothing to compare: the result and the reference hold no quantity in common");

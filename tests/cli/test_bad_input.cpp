@@ -324,17 +324,16 @@ TEST(BadInput, EveryCaseExitsWithCode2AndOneLineNamingFileAndPosition) {
   }
 }
 
-// A default writer (json) missing from an installation, here hydra with the
-// primitives and csv plugins beside it only: `hydra run` failed when the
-// outputs were written, after the sweep; `hydra check` passed.
+// A default writer (json) missing from an installation, here hydra with its
+// defaults file and the primitives and csv plugins beside it only: `hydra
+// run` failed when the outputs were written, after the sweep; `hydra check`
+// passed.
 TEST(BadInput, MissingDefaultWriterIsRefusedByCheck) {
   const fs::path dir = scratch_directory("hydra_bad_input_default_writer"), bin = dir / "bin";
   fs::create_directories(bin);
   fs::copy_file(HYDRA_EXE, bin / "hydra", fs::copy_options::overwrite_existing);
-  for (const char* plugin : {"primitives", "csv"}) {
-    const std::string library = std::string("libhydra_plugin_") + plugin + ".so";
-    fs::copy_file(fs::path(HYDRA_PLUGIN_DIR) / library, bin / library, fs::copy_options::overwrite_existing);
-  }
+  for (const std::string file : {"libhydra_plugin_primitives.so", "libhydra_plugin_csv.so", "defaults.yaml"})
+    fs::copy_file(fs::path(HYDRA_PLUGIN_DIR) / file, bin / file, fs::copy_options::overwrite_existing);
   std::ofstream(dir / "c.yaml") << hemisphere(hemisphere_mass);
   std::ofstream(dir / "d.yaml") << hemisphere(hemisphere_mass) + "outputs: {directory: out}\n";
   std::ofstream(dir / "e.yaml") << hemisphere(hemisphere_mass) + "outputs: {formats: [csv]}\n";
@@ -351,8 +350,8 @@ TEST(BadInput, MissingDefaultWriterIsRefusedByCheck) {
   for (const char* command : {"check c.yaml", "run c.yaml"}) {
     SCOPED_TRACE(command);
     expect_one_error_line(installed(command), {"c.yaml: outputs: no I/O plugin provides the default output format "
-                                               "'json'", "install its plugin, or list the formats to write in "
-                                               "outputs.formats"});
+                                               "'json' (", "bin/defaults.yaml:", "install its plugin, or list the "
+                                               "formats to write in outputs.formats"});
   }
   expect_one_error_line(installed("check d.yaml"), {"d.yaml:4:10: outputs: no I/O plugin provides the default output "
                                                     "format 'json'"});

@@ -1,12 +1,17 @@
 // The YAML config: values, defaults, and an error naming file:line:col with a
 // suggestion for every kind of mistake.
+#include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "config/config.hpp"
+#include "config/defaults.hpp"
+#include "hydra/greens/green_function.hpp"
+#include "plugin/registry.hpp"
 #include "test_support.hpp"
 #include "scratch.hpp"
 
@@ -321,4 +326,65 @@ TEST(Config, HeadingsAsARange) {
   EXPECT_EQ(c.headings_deg.back(), 180.0);
   expect_input_error([] { load("hrange2", body + "headings: {from: 90, to: 0, count: 3}\n"); },
                      {"hrange2.yaml:5", "'to' (0) is smaller than 'from' (90)"});
+}
+
+// ---- the defaults (core/defaults.yaml, config/defaults.hpp) -------------------------
+
+// The defaults file beside the executables (the build's copy of
+// core/defaults.yaml) names installed plugins in their roles: Green
+// functions that serve their depth, writers of its formats, a reader of
+// compare's format with a parameter for each of compare's settings. The
+// config takes them where it names none.
+TEST(Defaults, TheShippedFileNamesInstalledPluginsInTheirRoles) {
+  const fs::path shipped = fs::path(HYDRA_PLUGIN_DIR) / "defaults.yaml";
+  const hydra::RunDefaults d = hydra::read_defaults(shipped);
+  EXPECT_EQ(hydra::run_defaults().file, shipped.lexically_normal());
+  std::ifstream a(shipped), b(fs::path(HYDRA_SOURCE_DIR) / "core" / "defaults.yaml");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(a), {}), std::string(std::istreambuf_iterator<char>(b), {}));
+  hydra::PluginRegistry registry;
+  registry.add_search_path(HYDRA_PLUGIN_DIR);
+  registry.load_all();
+  hydra::Environment deep, finite;
+  finite.depth = 100.0;
+  for (const auto& [green, env] : {std::pair{d.infinite_depth_green, deep}, std::pair{d.finite_depth_green, finite}}) {
+    const auto& p = registry.get(green, hydra::PluginKind::green);
+    const auto g = registry.create_as<hydra::GreenFunction>(p, hydra::ParamSet::defaults(p.descriptor.params));
+    EXPECT_TRUE(g->validate(env, {}, {1.0}).empty()) << green;
+  }
+  for (const auto& format : d.formats) EXPECT_NO_THROW(registry.result_format(format)) << format;
+  const auto& reader = registry.result_reader(d.compare_format);
+  for (const auto& [setting, name] : d.compare_parameters) {
+    const auto& specs = reader.descriptor.reader_params;
+    EXPECT_TRUE(std::any_of(specs.begin(), specs.end(), [&](const hydra::ParamSpec& s) { return s.name == name; }))
+        << setting << " -> " << name;
+  }
+  const auto c = load("defaults", body + "frequencies: {omega: [1.0]}\n");
+  ASSERT_EQ(c.greens.size(), 1u);
+  EXPECT_EQ(c.greens[0].plugin, d.infinite_depth_green);
+  EXPECT_EQ(c.outputs.formats, d.formats);
+  EXPECT_EQ(load("finite", "environment: {depth: 100}\n" + body + "frequencies: {omega: [1.0]}\n").greens[0].plugin,
+            d.finite_depth_green);
+}
+
+TEST(Defaults, MistakesInTheFileNameItsLine) {
+  const std::string good = "green: {infinite_depth: deep_water, finite_depth: finite_depth}\n"
+                           "outputs: {formats: [csv]}\n"
+                           "compare:\n  format: wamit\n"
+                           "  parameters: {rho: rho, g: g, length_scale: ULEN, first_column: first_column, depth: depth}\n";
+  EXPECT_EQ(hydra::read_defaults(write_config("good_defaults", good)).formats, std::vector<std::string>{"csv"});
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"gren: {}\n" + good, {"bad_defaults.yaml:1:1", "unknown key 'gren'", "did you mean 'green'"}},
+      {"green: {infinite_depth: deep_water}\noutputs: {formats: [csv]}\n",
+       {"bad_defaults.yaml:1:8", "green: missing key 'finite_depth'"}},
+      {"green: {infinite_depth: deep_water, finite_depth: finite_depth}\noutputs: {formats: []}\n",
+       {"bad_defaults.yaml:2:20", "outputs.formats: expected a list of one or more output formats"}},
+      {good.substr(0, good.find("  parameters")) + "  parameters: {rho: rho}\n",
+       {"bad_defaults.yaml:5:15", "parameters: missing key 'g'"}},
+  };
+  for (const auto& [text, fragments] : cases) {
+    SCOPED_TRACE(text);
+    expect_input_error([&] { hydra::read_defaults(write_config("bad_defaults", text)); }, fragments);
+  }
+  expect_input_error([&] { hydra::read_defaults("/nonexistent/defaults.yaml"); },
+                     {"/nonexistent/defaults.yaml", "defaults file not found"});
 }

@@ -14,6 +14,7 @@
 #include <Eigen/Eigenvalues>
 #include <yaml-cpp/yaml.h>
 
+#include "config/defaults.hpp"
 #include "plugin/registry.hpp"
 #include "hydra/util/suggest.hpp"
 
@@ -513,7 +514,7 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
                      const PluginRegistry& registry) {
   OutputConfig o;
   o.directory = fs::path("out") / name;
-  o.formats = {"csv", "json"};
+  o.formats = run_defaults().formats;  // defaults.yaml
   if (n) {
     n->allow_keys({"directory", "formats", "kochin_directions"});
     if (auto k = n->get("kochin_directions")) o.kochin_directions = static_cast<int>(k->integer(0, 100000));
@@ -566,9 +567,9 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
       try {
         o.format_params.push_back(ParamSet::defaults(registry.result_format(format).descriptor.params));
       } catch (const InputError&) {
-        const std::string why = fmt::format("no I/O plugin provides the default output format '{}' (`hydra plugins` "
-                                            "lists those found); install its plugin, or list the formats to write in "
-                                            "outputs.formats", format);
+        const std::string why = fmt::format("no I/O plugin provides the default output format '{}' ({}; `hydra "
+                                            "plugins` lists those found); install its plugin, or list the formats to "
+                                            "write in outputs.formats", format, run_defaults().formats_where.str());
         if (n) n->fail(why);
         throw InputError(SourceLocation{root.file()}, "outputs: " + why);
       }
@@ -713,14 +714,15 @@ RunConfig load_config(const fs::path& file, PluginRegistry& registry, const std:
   c.headings_deg = root.get("headings") ? headings(*root.get("headings")) : std::vector<double>{0.0};
   if (auto g = root.get("green")) c.greens = plugin_choices(*g, PluginKind::green, registry);
   if (!c.omegas.empty() && c.greens.empty()) {
-    // Without 'green', the Green function that suits the depth.
-    const std::string name = c.environment.deep() ? "deep_water" : "finite_depth";
+    // Without 'green', the Green function that suits the depth (defaults.yaml).
+    const RunDefaults& defaults = run_defaults();
+    const std::string name = c.environment.deep() ? defaults.infinite_depth_green : defaults.finite_depth_green;
     const Node where = root.require("frequencies");
     try {
       c.greens.push_back(PluginChoice{name, ParamSet::defaults(registry.get(name, PluginKind::green).descriptor.params),
                                       where.where()});
     } catch (const InputError& e) {
-      where.fail(std::string("no 'green' given, and the default: ") + e.what());
+      where.fail(fmt::format("no 'green' given, and the default ({}): {}", defaults.green_where.str(), e.what()));
     }
   }
   if (auto d = root.get("drift"); d && !(d->is_sequence() && d->size() == 0))
