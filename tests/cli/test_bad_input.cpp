@@ -326,8 +326,8 @@ TEST(BadInput, EveryCaseExitsWithCode2AndOneLineNamingFileAndPosition) {
 
 // A default writer (json) missing from an installation, here hydra with its
 // defaults file and the primitives and csv plugins beside it only: `hydra
-// run` failed when the outputs were written, after the sweep; `hydra check`
-// passed.
+// check` passed, `hydra run` refused it without a place ("no I/O plugin
+// provides the output format 'json'; valid: csv").
 TEST(BadInput, MissingDefaultWriterIsRefusedByCheck) {
   const fs::path dir = scratch_directory("hydra_bad_input_default_writer"), bin = dir / "bin";
   fs::create_directories(bin);

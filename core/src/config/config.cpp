@@ -561,8 +561,8 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
       o.formats.push_back(format);
     }
   } else {
-    // A default format is refused like a listed one, before any work (it
-    // failed when the outputs were written): at `outputs`, or the file.
+    // A default format is refused like a listed one, by `hydra check` too
+    // (`hydra run` alone refused it, without a place): at `outputs`, or the file.
     for (const auto& format : o.formats) {
       try {
         o.format_params.push_back(ParamSet::defaults(registry.result_format(format).descriptor.params));
