@@ -8,6 +8,9 @@ install(TARGETS hydra_core EXPORT HydraTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT runtime
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
 install(TARGETS hydra EXPORT HydraTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)
+# The default plugins of each role (core/defaults.yaml, config/defaults.hpp),
+# found from bin/ as ../share/hydra/defaults.yaml.
+install(FILES core/defaults.yaml DESTINATION ${CMAKE_INSTALL_DATADIR}/hydra COMPONENT runtime)
 # The whole SDK directory, whatever it holds (core/include/hydra: only what
 # plugins may include).
 install(DIRECTORY core/include/hydra DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT devel)

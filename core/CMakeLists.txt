@@ -22,6 +22,7 @@ add_library(hydra_core SHARED
   src/compare/comparison_plot.cpp
   src/plot/svg_plot.cpp
   src/config/config.cpp
+  src/config/defaults.cpp
   src/run/prepare.cpp
   src/run/memory.cpp
   src/run/sweep.cpp
@@ -81,6 +82,12 @@ add_library(hydra::core_internal ALIAS hydra_core_internal)
 if(HYDRA_BUILD_TESTS)
   add_subdirectory(testing)  # hydra::testing, the plugin tests' fixtures (needs GoogleTest)
 endif()
+
+# The plugins hydra takes where a config or `hydra compare` names none
+# (config/defaults.hpp): data, not code, beside the executable in the build
+# tree (so the tests' executables find it too); cmake/HydraInstall.cmake
+# installs it as share/hydra/defaults.yaml.
+configure_file(defaults.yaml ${HYDRA_BIN_DIR}/defaults.yaml COPYONLY)
 
 add_executable(hydra app/main.cpp)
 target_link_libraries(hydra PRIVATE hydra::core_internal CLI11::CLI11 spdlog::spdlog yaml-cpp)

@@ -26,6 +26,7 @@ if(NOT rc EQUAL 0)
 endif()
 foreach(expected
     "usr/bin/hydra\n"
+    "usr/share/hydra/defaults\\.yaml\n"
     "usr/lib/libhydra_core\\.so"
     "usr/include/hydra/plugin/plugin\\.hpp\n"
     "usr/include/hydra/testing/first_order\\.hpp\n"

@@ -14,6 +14,7 @@
 #include <Eigen/Eigenvalues>
 #include <yaml-cpp/yaml.h>
 
+#include "config/defaults.hpp"
 #include "plugin/registry.hpp"
 #include "hydra/util/suggest.hpp"
 
@@ -507,25 +508,19 @@ std::vector<double> headings(const Node& n) {
   return n.reals();
 }
 
-// The plugin writing `format`, nullptr if none (the default formats need not
-// all be installed: a missing one fails when the outputs are written).
-const LoadedPlugin* find_writer(const PluginRegistry& registry, const std::string& format) {
-  try {
-    return &registry.result_format(format);
-  } catch (const InputError&) {
-    return nullptr;
-  }
-}
-
-OutputConfig outputs(const std::optional<Node>& n, const std::string& name, const PluginRegistry& registry) {
+// `outputs`; `root` names the place of a default format's refusal when the
+// config has no `outputs`.
+OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::string& name,
+                     const PluginRegistry& registry) {
   OutputConfig o;
   o.directory = fs::path("out") / name;
-  o.formats = {"csv", "json"};
-  if (!n) return o;
-  n->allow_keys({"directory", "formats", "kochin_directions"});
-  if (auto k = n->get("kochin_directions")) o.kochin_directions = static_cast<int>(k->integer(0, 100000));
-  if (auto d = n->get("directory")) o.directory = d->scalar();
-  if (auto f = n->get("formats")) {
+  o.formats = run_defaults().formats;  // defaults.yaml
+  if (n) {
+    n->allow_keys({"directory", "formats", "kochin_directions"});
+    if (auto k = n->get("kochin_directions")) o.kochin_directions = static_cast<int>(k->integer(0, 100000));
+    if (auto d = n->get("directory")) o.directory = d->scalar();
+  }
+  if (auto f = n ? n->get("formats") : std::nullopt) {
     o.formats.clear();
     std::vector<Node> items;
     if (f->is_sequence())
@@ -566,11 +561,19 @@ OutputConfig outputs(const std::optional<Node>& n, const std::string& name, cons
       o.formats.push_back(format);
     }
   } else {
-    for (const auto& format : o.formats)
-      if (const LoadedPlugin* p = find_writer(registry, format))
-        o.format_params.push_back(ParamSet::defaults(p->descriptor.params));
-      else
-        o.format_params.emplace_back();
+    // A default format is refused like a listed one, by `hydra check` too
+    // (`hydra run` alone refused it, without a place): at `outputs`, or the file.
+    for (const auto& format : o.formats) {
+      try {
+        o.format_params.push_back(ParamSet::defaults(registry.result_format(format).descriptor.params));
+      } catch (const InputError&) {
+        const std::string why = fmt::format("no I/O plugin provides the default output format '{}' ({}; `hydra "
+                                            "plugins` lists those found); install its plugin, or list the formats to "
+                                            "write in outputs.formats", format, run_defaults().formats_where.str());
+        if (n) n->fail(why);
+        throw InputError(SourceLocation{root.file()}, "outputs: " + why);
+      }
+    }
   }
   return o;
 }
@@ -711,19 +714,20 @@ RunConfig load_config(const fs::path& file, PluginRegistry& registry, const std:
   c.headings_deg = root.get("headings") ? headings(*root.get("headings")) : std::vector<double>{0.0};
   if (auto g = root.get("green")) c.greens = plugin_choices(*g, PluginKind::green, registry);
   if (!c.omegas.empty() && c.greens.empty()) {
-    // Without 'green', the Green function that suits the depth.
-    const std::string name = c.environment.deep() ? "deep_water" : "finite_depth";
+    // Without 'green', the Green function that suits the depth (defaults.yaml).
+    const RunDefaults& defaults = run_defaults();
+    const std::string name = c.environment.deep() ? defaults.infinite_depth_green : defaults.finite_depth_green;
     const Node where = root.require("frequencies");
     try {
       c.greens.push_back(PluginChoice{name, ParamSet::defaults(registry.get(name, PluginKind::green).descriptor.params),
                                       where.where()});
     } catch (const InputError& e) {
-      where.fail(std::string("no 'green' given, and the default: ") + e.what());
+      where.fail(fmt::format("no 'green' given, and the default ({}): {}", defaults.green_where.str(), e.what()));
     }
   }
   if (auto d = root.get("drift"); d && !(d->is_sequence() && d->size() == 0))
     c.drifts = plugin_choices(*d, PluginKind::drift, registry);
-  c.outputs = outputs(root.get("outputs"), c.name, registry);
+  c.outputs = outputs(root.get("outputs"), root, c.name, registry);
   c.linear_solver = linear_solver(root.get("solver"));
   c.parallel = parallel(root.get("parallel"));
   return c;

@@ -18,12 +18,14 @@ namespace {
 
 // The panels of `mesh` lying in the free surface z = 0 (every vertex within
 // `tolerance`): an interior lid, as WAMIT's low-order GDFs for IRR = 1 carry
-// after the hull (manual 10.3). Returns them; `mesh` keeps the others.
+// after the hull (manual 10.3). Returns them; `mesh` keeps the others, and
+// the panels of zero area (within the tolerance; the mesh checks refuse
+// them as such, a panel whose vertices all coincide on z = 0 is no lid).
 Mesh split_free_surface_panels(Mesh& mesh, double tolerance) {
   std::vector<std::array<Vec3, 4>> hull, lid;
   std::vector<int> hull_lines, lid_lines;
   for (const Panel& p : mesh.panels()) {
-    bool on_surface = true;
+    bool on_surface = p.area > tolerance * tolerance;
     for (int k = 0; k < p.vertex_count; ++k) on_surface = on_surface && std::abs(p.vertices[k].z()) <= tolerance;
     std::array<Vec3, 4> q = p.vertices;
     for (int k = p.vertex_count; k < 4; ++k) q[k] = p.vertices[p.vertex_count - 1];
@@ -51,7 +53,7 @@ struct LoadedHull {
   SymmetryImages images;
 };
 
-LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry) {
+LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, const Environment& env) {
   const LoadedPlugin& plugin = registry.get(body.mesh.plugin, PluginKind::io);
   auto io = registry.create_as<IoPlugin>(plugin, ParamSet{});
   Mesh mesh;
@@ -87,8 +89,12 @@ LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry) {
                  surface.size(), mesh.source());
     out.file_lid = surface.reflected();
   }
-  // Checks run on the stored panels so that errors point at lines of the file.
-  for (const auto& w : check_mesh(mesh)) spdlog::warn("{}", w);
+  // Checks run on the stored panels so that errors point at lines of the file;
+  // a hull's surface ends only at z = 0, on a half mesh's planes, on the sea bed.
+  MeshCheckOptions checks;
+  checks.closed_surface = true;
+  checks.sea_bed_depth = env.depth;
+  for (const auto& w : check_mesh(mesh, checks)) spdlog::warn("{}", w);
   out.hull = mesh.reflected();
   // The config's planes add to a half mesh's; either way the full body must
   // have them, checked here so that the error names the body before any work.
@@ -169,7 +175,7 @@ PreparedBody prepare_geometry(const BodyConfig& body, const PluginRegistry& regi
   b.name = body.name;
   b.fixed = body.fixed;
   b.mesh_where = body.mesh.where;
-  LoadedHull loaded = load_hull(body, registry);
+  LoadedHull loaded = load_hull(body, registry, env);
   b.hull = std::move(loaded.hull);
   b.hull_images = std::move(loaded.images);
   b.lid = load_lid(body, b.hull, std::move(loaded.file_lid), registry, b.lid_images);
@@ -231,6 +237,49 @@ Hydrostatics body_hydrostatics(const BodyConfig& body, const Mesh& mesh, const E
   return h;
 }
 
+// ---- memory ------------------------------------------------------------------------
+
+std::string bytes_text(double bytes) {
+  const char* units[] = {"bytes", "kB", "MB", "GB", "TB", "PB"};
+  int u = 0;
+  while (bytes >= 1000.0 && u < 5) bytes /= 1000.0, ++u;
+  return fmt::format("{:.3g} {}", bytes, units[u]);
+}
+
+// Rounded down to two significant digits (as a count that fits).
+long long two_digits(double v) {
+  if (v < 100.0) return static_cast<long long>(v);
+  const double scale = std::pow(10.0, std::floor(std::log10(v)) - 1.0);
+  return static_cast<long long>(std::floor(v / scale) * scale);
+}
+
+// One frequency's dense matrices and the solver's frequency-independent ones
+// (memory.hpp) must fit in the memory available, or the run would end in
+// std::bad_alloc (or swap for days): refused at the body with the most
+// panels, saying how many fit (the memory grows as the square of the
+// unknowns). Several frequencies at once are chosen only where they fit too
+// (sweep.hpp).
+void check_memory(const PreparedRun& run, int hull_panels, int lid_panels) {
+  const double need = run.size.rankine_bytes + run.size.bytes, available = available_memory_bytes();
+  if (available <= 0.0 || need <= available) return;  // unknown, or enough
+  std::size_t largest = 0;
+  for (std::size_t b = 1; b < run.bodies.size(); ++b)
+    if (run.bodies[b].hull.size() > run.bodies[largest].hull.size()) largest = b;
+  const PreparedBody& body = run.bodies[largest];
+  std::vector<std::string> ways = {"give fewer panels (the memory grows as their square)"};
+  if (reflection_mask(run.symmetry) != 3)
+    ways.push_back("declare the symmetry planes the body has (with symmetry: [x, y] a quarter of it)");
+  if (lid_panels > 0) ways.push_back("leave out the lid");
+  std::string advice = ways[0];
+  for (std::size_t i = 1; i < ways.size(); ++i) advice += (i + 1 == ways.size() ? " or " : ", ") + ways[i];
+  throw InputError(body.mesh_where,
+                   fmt::format("body '{}': the dense matrices of {} panels{} need {} ({} frequency-independent, {} per "
+                               "frequency solved), but {} of memory are available: about {} panels fit; {}",
+                               body.name, hull_panels, lid_panels > 0 ? fmt::format(" and {} lid panels", lid_panels) : "",
+                               bytes_text(need), bytes_text(run.size.rankine_bytes), bytes_text(run.size.bytes),
+                               bytes_text(available), two_digits(hull_panels * std::sqrt(available / need)), advice));
+}
+
 // ---- plugins ----------------------------------------------------------------------
 
 template <class Interface>
@@ -257,8 +306,9 @@ std::string symmetry_name(const Symmetry& s) {
   return s.y_plane ? "y = 0" : "no plane";
 }
 
-Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid) {
-  LoadedHull loaded = load_hull(body, registry);
+Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid,
+                    const Environment& environment) {
+  LoadedHull loaded = load_hull(body, registry, environment);
   if (file_lid && loaded.file_lid.size() > 0) *file_lid = std::move(loaded.file_lid);
   return std::move(loaded.hull);
 }
@@ -302,7 +352,10 @@ PreparedRun prepare_run(const RunConfig& config, const PluginRegistry& registry)
     run.writers.push_back(make_instance<IoPlugin>(registry, plugin, format, std::move(params), SourceLocation{}));
     run.panel_fields = run.panel_fields || plugin.descriptor.needs_panel_fields;
   }
-  if (frequencies) run.size = frequency_size(hull_panels, lid_panels, run.symmetry, run.velocities);
+  if (frequencies) {
+    run.size = frequency_size(hull_panels, lid_panels, run.symmetry, run.velocities);
+    check_memory(run, hull_panels, lid_panels);
+  }
   for (std::size_t b = 0; b < run.bodies.size(); ++b)
     run.bodies[b].hydrostatics = body_hydrostatics(config.bodies[b], run.bodies[b].hull, env);
   return run;
