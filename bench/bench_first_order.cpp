@@ -26,7 +26,7 @@
 
 #include "bem/lid.hpp"
 #include "bem/solver.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "plugin/registry.hpp"
 
 extern "C" {
@@ -86,9 +86,9 @@ int main(int argc, char** argv) {
   registry.add_search_path(HYDRA_PLUGIN_DIR);
   registry.load_all();
   const auto& gen = registry.generator("hemisphere");
-  hydra::ParamSet params = hydra::ParamSet::defaults(gen.descriptor.generators[0].params);
+  hydra::ParamSet params = hydra::ParamSet::defaults(std::get<hydra::GeneratorSpec>(gen.descriptor.spec).params);
   params.set("panels", panels);
-  hydra::Mesh mesh = registry.create_as<hydra::IoPlugin>(gen, {})->generate_mesh("hemisphere", params);
+  hydra::Mesh mesh = registry.create_as<hydra::MeshGenerator>(gen, {})->generate(params);
   const auto& green_plugin = registry.get("deep_water", hydra::PluginKind::green);
   auto green = registry.create_as<hydra::GreenFunction>(green_plugin,
                                                        hydra::ParamSet::defaults(green_plugin.descriptor.params));

@@ -24,7 +24,7 @@
 #include "bem/linear_solve.hpp"
 #include "hydra/bem/waves.hpp"
 #include "hydra/greens/green_function.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "plugin/registry.hpp"
 
 extern "C" {
@@ -137,9 +137,9 @@ int main(int argc, char** argv) {
                               {"automatic", LinearMethod::automatic, hydra::Preconditioner::block_jacobi}};
 
   for (int panels : sizes) {
-    hydra::ParamSet params = hydra::ParamSet::defaults(gen.descriptor.generators[0].params);
+    hydra::ParamSet params = hydra::ParamSet::defaults(std::get<hydra::GeneratorSpec>(gen.descriptor.spec).params);
     params.set("panels", static_cast<long long>(panels));
-    const hydra::Mesh mesh = registry.create_as<hydra::IoPlugin>(gen, {})->generate_mesh("hemisphere", params);
+    const hydra::Mesh mesh = registry.create_as<hydra::MeshGenerator>(gen, {})->generate(params);
     for (int headings : heading_counts) {
       omp_set_num_threads(2);
       openblas_set_num_threads(2);

@@ -52,7 +52,7 @@ hydra::RunConfig hemisphere_sweep(const hydra::PluginRegistry& registry, long lo
   b.mesh.generator = "hemisphere";
   const auto& gen = registry.generator("hemisphere");
   b.mesh.plugin = gen.descriptor.name;
-  b.mesh.generator_params = hydra::ParamSet::defaults(gen.descriptor.generators[0].params);
+  b.mesh.generator_params = hydra::ParamSet::defaults(std::get<hydra::GeneratorSpec>(gen.descriptor.spec).params);
   b.mesh.generator_params.set("panels", panels);
   b.symmetry = {symmetry == "xy", symmetry != "none"};
   // The example's mass: rho (2/3) pi a^3, CoG at z = -3a/8 (configs/examples/hemisphere.yaml).

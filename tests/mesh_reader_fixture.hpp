@@ -1,7 +1,7 @@
 #pragma once
-// One mesh reader's I/O plugin, loaded through the registry as the hydra
-// executable loads it, with scratch files for its tests (the plugin tests of
-// plugins/io/*: gmsh, nemoh, hams, stl).
+// One mesh format's plugin, loaded through the registry as the hydra
+// executable loads it: its reader, its writers, and scratch files for its
+// tests (the plugin tests of plugins/io/*: gmsh, nemoh, hams, stl).
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "plugin/registry.hpp"
 #include "scratch.hpp"
@@ -20,10 +20,13 @@ class MeshReader {
   // libhydra_plugin_<plugin>.so of HYDRA_PLUGIN_DIR, reading mesh format `format`.
   MeshReader(const std::string& plugin, std::string format) : format_(std::move(format)) {
     registry_.load_library(std::filesystem::path(HYDRA_PLUGIN_DIR) / ("libhydra_plugin_" + plugin + ".so"));
-    io_ = registry_.create_as<hydra::IoPlugin>(registry_.mesh_format(format_), hydra::ParamSet{});
+    io_ = registry_.create_as<hydra::MeshReader>(registry_.mesh_format(format_), hydra::ParamSet{});
   }
-  const hydra::IoPlugin& io() const { return *io_; }
-  hydra::Mesh read(const std::filesystem::path& file) const { return io_->read_mesh(file, format_); }
+  hydra::Mesh read(const std::filesystem::path& file) const { return io_->read(file); }
+  // Writes `mesh` as the plugin's mesh format `format`.
+  void write(const hydra::Mesh& mesh, const std::filesystem::path& file, const std::string& format) const {
+    registry_.create_as<hydra::MeshWriter>(registry_.mesh_writer(format), hydra::ParamSet{})->write(mesh, file);
+  }
 
   // `content` as the file `name` of this reader's scratch directory.
   std::filesystem::path write_text(const std::string& name, const std::string& content) const {
@@ -49,5 +52,5 @@ class MeshReader {
  private:
   std::string format_;
   hydra::PluginRegistry registry_;
-  std::shared_ptr<hydra::IoPlugin> io_;
+  std::shared_ptr<hydra::MeshReader> io_;
 };

@@ -21,7 +21,8 @@
 #include "config/config.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/io/text.hpp"
 #include "mesh/checks.hpp"
 #include "run/pipeline.hpp"
@@ -56,11 +57,19 @@ void print_params(const std::vector<ParamSpec>& params, const std::string& inden
   }
 }
 
+// A generator's own summary, else its plugin's.
+const std::string& entry_summary(const PluginDescriptor& d) {
+  const auto* g = std::get_if<GeneratorSpec>(&d.spec);
+  return g ? g->summary : d.summary;
+}
+
+// Every entry of every plugin, with its role and the name it provides there.
 int cmd_plugins(const PluginRegistry& registry) {
-  fmt::print("{:<6} {:<14} {:<8} {}\n", "kind", "name", "version", "summary");
+  fmt::print("{:<6} {:<14} {:<15} {:<13} {:<8} {}\n", "kind", "name", "role", "provides", "version", "summary");
   for (const auto& p : registry.plugins())
-    fmt::print("{:<6} {:<14} {:<8} {}\n", to_string(p.descriptor.kind), p.descriptor.name,
-               p.descriptor.version, p.descriptor.summary);
+    fmt::print("{:<6} {:<14} {:<15} {:<13} {:<8} {}\n", to_string(p.descriptor.kind), p.descriptor.name,
+               to_string(p.descriptor.role), entry_name(p.descriptor), p.descriptor.version,
+               entry_summary(p.descriptor));
   if (registry.plugins().empty()) {
     std::vector<std::string> dirs;
     for (const auto& d : registry.search_paths()) dirs.push_back(d.string());
@@ -69,28 +78,37 @@ int cmd_plugins(const PluginRegistry& registry) {
   return 0;
 }
 
+// One entry of `hydra describe`: its role, what it provides there, and the
+// parameters it takes (a generator's and a reader's at each call).
+void print_entry(const PluginDescriptor& d) {
+  if (const auto* r = std::get_if<MeshReaderSpec>(&d.spec)) {
+    fmt::print("mesh reader: {} ({})\n", r->format, fmt::join(r->extensions, ", "));
+  } else if (const auto* w = std::get_if<MeshWriterSpec>(&d.spec)) {
+    fmt::print("mesh writer: {} ({})\n", w->format, fmt::join(w->extensions, ", "));
+  } else if (const auto* g = std::get_if<GeneratorSpec>(&d.spec)) {
+    fmt::print("generator:   {}: {}\n", g->name, g->summary);
+    print_params(g->params, "  ");
+  } else if (const auto* rw = std::get_if<ResultWriterSpec>(&d.spec)) {
+    fmt::print("result writer: {} (outputs.formats){}\n", rw->format,
+               rw->needs_panel_fields ? "; needs panel fields (the run keeps every panel's pressure per frequency)"
+                                      : "");
+    print_params(d.params, "  ");
+  } else if (const auto* rr = std::get_if<ResultReaderSpec>(&d.spec)) {
+    fmt::print("result reader: {} (hydra compare)\n", rr->format);
+    print_params(rr->params, "  ");
+  } else {  // a Green function or drift method, by its plugin's name
+    fmt::print("{}: {}\n", to_string(d.role), d.name);
+    print_params(d.params, "  ");
+  }
+}
+
 int cmd_describe(const PluginRegistry& registry, const std::string& name) {
   const LoadedPlugin& p = registry.get(name);
   const PluginDescriptor& d = p.descriptor;
   fmt::print("name:        {}\nkind:        {}\nversion:     {}\nabi:         {}\nlibrary:     {}\nsummary:     {}\n",
              d.name, to_string(d.kind), d.version, d.abi_version, p.library.string(), d.summary);
-  fmt::print("parameters:{}\n", d.params.empty() ? " none" : "");
-  print_params(d.params, "  ");
-  for (const auto& f : d.mesh_formats)
-    fmt::print("mesh format: {} ({}){}{}\n", f.name, fmt::join(f.extensions, ", "), f.can_read ? ", read" : "",
-               f.can_write ? ", write" : "");
-  if (!d.result_formats.empty()) fmt::print("output formats: {}\n", fmt::join(d.result_formats, ", "));
-  if (d.needs_panel_fields)
-    fmt::print("panel fields: needed (the run keeps every panel's pressure per frequency for this writer)\n");
-  if (!d.readable_result_formats.empty()) {
-    fmt::print("readable result formats: {} (hydra compare), reader parameters:\n",
-               fmt::join(d.readable_result_formats, ", "));
-    print_params(d.reader_params, "  ");
-  }
-  for (const auto& g : d.generators) {
-    fmt::print("generator:   {}: {}\n", g.name, g.summary);
-    print_params(g.params, "  ");
-  }
+  for (const auto& e : registry.plugins())
+    if (e.descriptor.name == name) print_entry(e.descriptor);
   return 0;
 }
 
@@ -124,18 +142,15 @@ int cmd_check(PluginRegistry& registry, const fs::path& file, const std::vector<
   return 0;
 }
 
-// The plugin and format name for a mesh file: `format` if given, else the
-// format whose extension the file has (case-insensitive: CAD writes ".STL").
+// The reader (or writer) and format name for a mesh file: `format` if given,
+// else the format whose extension the file has (case-insensitive: CAD writes ".STL").
 std::pair<const LoadedPlugin*, std::string> mesh_format_of(const PluginRegistry& registry, const fs::path& file,
-                                                          std::string format) {
-  if (!format.empty()) return {&registry.mesh_format(format), format};
+                                                          std::string format, bool write = false) {
+  if (!format.empty()) return {write ? &registry.mesh_writer(format) : &registry.mesh_format(format), format};
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-  const LoadedPlugin& p = registry.mesh_format_for_extension(ext);
-  for (const auto& f : p.descriptor.mesh_formats)
-    for (const auto& e : f.extensions)
-      if (e == ext) return {&p, f.name};
-  return {&p, format};
+  const LoadedPlugin& p = write ? registry.mesh_writer_for_extension(ext) : registry.mesh_format_for_extension(ext);
+  return {&p, entry_name(p.descriptor)};
 }
 
 // Reads a mesh file through its plugin and runs the mesh checks on the stored
@@ -144,7 +159,7 @@ Mesh read_checked_mesh(PluginRegistry& registry, const fs::path& file, const std
                        std::string* format_used = nullptr) {
   if (!fs::is_regular_file(file)) throw InputError(SourceLocation{file.string()}, "mesh file not found");
   const auto [plugin, format] = mesh_format_of(registry, file, format_option);
-  Mesh mesh = registry.create_as<IoPlugin>(*plugin, ParamSet{})->read_mesh(file, format);
+  Mesh mesh = registry.create_as<MeshReader>(*plugin, ParamSet{})->read(file);
   if (mesh.source().empty()) mesh.set_source(file.string());
   for (const auto& w : check_mesh(mesh)) spdlog::warn("{}", w);
   if (format_used) *format_used = format;
@@ -175,12 +190,8 @@ int cmd_mesh_convert(PluginRegistry& registry, const fs::path& in, const fs::pat
                      const std::string& out_format_option) {
   std::string read_format;
   const Mesh mesh = read_checked_mesh(registry, in, in_format, &read_format);
-  const auto [writer, out_format] = mesh_format_of(registry, out, out_format_option);
-  for (const auto& f : writer->descriptor.mesh_formats)
-    if (f.name == out_format && !f.can_write)
-      throw InputError(SourceLocation{out.string()}, "plugin '" + writer->descriptor.name + "' cannot write mesh format '" +
-                                                         out_format + "'");
-  registry.create_as<IoPlugin>(*writer, ParamSet{})->write_mesh(mesh, out, out_format);
+  const auto [writer, out_format] = mesh_format_of(registry, out, out_format_option, true);
+  registry.create_as<MeshWriter>(*writer, ParamSet{})->write(mesh, out);
   fmt::print("{} ({}, {} panels) -> {} ({})\n", in.string(), read_format, mesh.size(), out.string(), out_format);
   return 0;
 }
@@ -223,8 +234,8 @@ void write_comparison_plots(const fs::path& dir, const RunResults& result, const
 // non-dimensional files (docs/results.md, "hydra compare").
 int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
   const LoadedPlugin& plugin = registry.result_reader("wamit");
-  const auto reader = registry.create_as<IoPlugin>(plugin, ParamSet::defaults(plugin.descriptor.params));
-  ParamSet common = ParamSet::defaults(plugin.descriptor.reader_params);
+  const auto reader = registry.create_as<ResultReader>(plugin, ParamSet::defaults(plugin.descriptor.params));
+  ParamSet common = ParamSet::defaults(std::get<ResultReaderSpec>(plugin.descriptor.spec).params);
   common.set("rho", 1025.0);
   common.set("g", a.g);
   common.set("ULEN", 1.0);
@@ -232,9 +243,9 @@ int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
   result_params.set("first_column", a.result_column);
   reference_params.set("first_column", a.reference_column);
   reference_params.set("depth", a.depth);
-  const RunResults result = up_to_omega(reader->read_results({fs::path(a.result)}, "wamit", result_params), a.max_omega);
+  const RunResults result = up_to_omega(reader->read({fs::path(a.result)}, result_params), a.max_omega);
   const std::vector<fs::path> references(a.references.begin(), a.references.end());
-  const RunResults reference = up_to_omega(reader->read_results(references, "wamit", reference_params), a.max_omega);
+  const RunResults reference = up_to_omega(reader->read(references, reference_params), a.max_omega);
   const auto rows = compare_results(result, reference);
   if (rows.empty())
     throw InputError("nothing to compare: the result and the reference hold no quantity in common");

@@ -8,16 +8,16 @@
 
 #include "fuzz_support.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 
 namespace {
 
-const hydra::IoPlugin& reader() {
+const hydra::MeshReader& reader() {
   static const auto io = [] {
     auto& r = hydra::fuzz::registry();
-    return r.create_as<hydra::IoPlugin>(r.mesh_format(HYDRA_FUZZ_FORMAT), hydra::ParamSet{});
+    return r.create_as<hydra::MeshReader>(r.mesh_format(HYDRA_FUZZ_FORMAT), hydra::ParamSet{});
   }();
   return *io;
 }
@@ -35,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const auto& io = reader();
   const auto file = hydra::fuzz::write_input(data, size, std::string("mesh.") + HYDRA_FUZZ_EXTENSION);
   hydra::fuzz::guarded([&] {
-    const hydra::Mesh stored = io.read_mesh(file, HYDRA_FUZZ_FORMAT);
+    const hydra::Mesh stored = io.read(file);
     hydra::check_mesh(stored);
     const hydra::Mesh mesh = stored.reflected();
     hydra::compute_hydrostatics(mesh, hydra::MassProperties{}, 1.0, 1.0, hydra::Vec3::Zero());

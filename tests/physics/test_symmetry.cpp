@@ -238,8 +238,8 @@ TEST(Symmetry, ConfigClaimingSymmetryOfAnAsymmetricMeshIsAnInputError) {
   config.mesh.generator = "hemisphere";
   config.mesh.plugin = "primitives";
   auto& registry = shipped_plugins();
-  for (const auto& g : registry.generator("hemisphere").descriptor.generators)
-    if (g.name == "hemisphere") config.mesh.generator_params = ParamSet::defaults(g.params);
+  config.mesh.generator_params =
+      ParamSet::defaults(std::get<GeneratorSpec>(registry.generator("hemisphere").descriptor.spec).params);
   config.mesh.generator_params.set("centre_y", 0.25);
   config.symmetry = {true, true};
   config.symmetry_where = SourceLocation{"run.yaml", 7, 15};

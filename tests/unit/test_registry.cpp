@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "hydra/drift/drift_method.hpp"
+#include "hydra/io/result_io.hpp"
 #include "test_support.hpp"
 #include "scratch.hpp"
 
@@ -130,18 +131,18 @@ TEST(Registry, SearchPathOrderIsExecutableDirThenEnvironment) {
 // is undefined behaviour. Objects hold their library: using one after the
 // registry is gone must work (ASan would flag a call into unmapped code).
 TEST(Registry, ObjectsKeepTheirLibraryLoaded) {
-  std::shared_ptr<hydra::IoPlugin> writer;
+  std::shared_ptr<hydra::ResultWriter> writer;
   {
     PluginRegistry r;
     r.add_search_path(HYDRA_PLUGIN_DIR);
     r.load_all();
-    writer = r.create_as<hydra::IoPlugin>(r.result_format("csv"), hydra::ParamSet{});
+    writer = r.create_as<hydra::ResultWriter>(r.result_format("csv"), hydra::ParamSet{});
   }
   const auto dir = scratch_directory("hydra_test_lifetime");
   std::filesystem::create_directories(dir);
   hydra::RunResults results;
   results.bodies.resize(1);
-  writer->write_results(results, dir, "csv");
+  writer->write(results, dir);
   EXPECT_TRUE(std::filesystem::exists(dir / "hydrostatics.csv"));
   writer.reset();  // the destructor's code is still mapped until here
   std::filesystem::remove_all(dir);

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "plugin/registry.hpp"
 
 namespace hydra::test {
@@ -25,11 +25,9 @@ inline PluginRegistry& shipped_plugins() {
 inline Mesh generate(const std::string& generator, const std::vector<std::pair<std::string, ParamValue>>& values) {
   auto& registry = shipped_plugins();
   const LoadedPlugin& plugin = registry.generator(generator);
-  ParamSet params;
-  for (const auto& g : plugin.descriptor.generators)
-    if (g.name == generator) params = ParamSet::defaults(g.params);
+  ParamSet params = ParamSet::defaults(std::get<GeneratorSpec>(plugin.descriptor.spec).params);
   for (const auto& [k, v] : values) params.set(k, v);
-  return registry.create_as<IoPlugin>(plugin, ParamSet{})->generate_mesh(generator, params);
+  return registry.create_as<MeshGenerator>(plugin, ParamSet{})->generate(params);
 }
 
 // Runs `f`, expecting an InputError whose message contains every fragment.

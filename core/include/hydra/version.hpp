@@ -22,6 +22,12 @@ inline constexpr int kAbiVersion = 9;  // 2: GreenFunction::supports_frequency; 
                                        // 8: the SDK is core/include/hydra alone (solver, registry, config,
                                        //    pipeline moved to core/src); FirstOrderSolution without solver
                                        //    bookkeeping; Environment in environment.hpp; hydra_plugin_build
-                                       // 9: io/line_reader.hpp (the mesh readers' line-reader toolkit)
+                                       // 9: role-sized interfaces (io/mesh_io.hpp: MeshReader, MeshWriter,
+                                       //    MeshGenerator; io/result_io.hpp: ResultWriter, ResultReader)
+                                       //    replace IoPlugin; a library holds entries registered by class
+                                       //    (hydra::entry<T>, HYDRA_PLUGIN(info, entries...): the entry point
+                                       //    hydra_plugin_entries replaces hydra_plugin_descriptor/create);
+                                       //    PluginDescriptor: role and role data (RoleSpec) instead of the
+                                       //    I/O fields; io/line_reader.hpp (the mesh readers' toolkit)
 
 }  // namespace hydra

@@ -330,17 +330,11 @@ MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
         const auto& p = registry.mesh_format_for_extension(ext);
         m.plugin = p.descriptor.name;
-        for (const auto& spec : p.descriptor.mesh_formats)
-          for (const auto& e : spec.extensions)
-            if (e == ext) m.format = spec.name;
+        m.format = std::get<MeshReaderSpec>(p.descriptor.spec).format;
       }
     } catch (const InputError& e) {
       (n.get("format") ? *n.get("format") : file).fail(e.what());
     }
-    const auto& d = registry.get(m.plugin).descriptor;
-    for (const auto& spec : d.mesh_formats)
-      if (spec.name == m.format && !spec.can_read)
-        n.fail("plugin '" + m.plugin + "' cannot read mesh format '" + m.format + "'");
     return m;
   }
   const Node g = n.require("generator");
@@ -352,9 +346,8 @@ MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry
     g.fail(e.what());
   }
   m.plugin = p->descriptor.name;
-  for (const auto& spec : p->descriptor.generators)
-    if (spec.name == m.generator)
-      m.generator_params = validate_params(n, spec.params, {"generator"}, "generator '" + m.generator + "'");
+  m.generator_params = validate_params(n, std::get<GeneratorSpec>(p->descriptor.spec).params, {"generator"},
+                                       "generator '" + m.generator + "'");
   return m;
 }
 
@@ -533,8 +526,8 @@ OutputConfig outputs(const std::optional<Node>& n, const std::string& name, cons
       // the result format of its own name, or its only one.
       if (item.is_map()) {
         const Node name = item.require("plugin");
-        const LoadedPlugin* p = registry.find(name.scalar());
-        if (!p || p->descriptor.kind != PluginKind::io || p->descriptor.result_formats.empty()) {
+        const auto writers = registry.entries(name.scalar(), PluginRole::result_writer);
+        if (writers.empty()) {
           try {
             registry.result_format(name.scalar());
           } catch (const InputError& e) {
@@ -542,14 +535,19 @@ OutputConfig outputs(const std::optional<Node>& n, const std::string& name, cons
           }
           name.fail("'" + name.scalar() + "' is an output format, not an I/O plugin's name: write it alone");
         }
-        const auto& formats = p->descriptor.result_formats;
-        const bool own = std::find(formats.begin(), formats.end(), p->descriptor.name) != formats.end();
-        if (!own && formats.size() != 1)
-          name.fail(fmt::format("plugin '{}' writes several formats ({}): list them by name", p->descriptor.name,
+        const auto own = std::find_if(writers.begin(), writers.end(), [&](const LoadedPlugin* w) {
+          return entry_name(w->descriptor) == name.scalar();
+        });
+        if (own == writers.end() && writers.size() != 1) {
+          std::vector<std::string> formats;
+          for (const LoadedPlugin* w : writers) formats.push_back(entry_name(w->descriptor));
+          name.fail(fmt::format("plugin '{}' writes several formats ({}): list them by name", name.scalar(),
                                 fmt::join(formats, ", ")));
-        o.formats.push_back(own ? p->descriptor.name : formats.front());
+        }
+        const LoadedPlugin& p = own != writers.end() ? **own : *writers.front();
+        o.formats.push_back(entry_name(p.descriptor));
         o.format_params.push_back(
-            validate_params(item, p->descriptor.params, {"plugin"}, "output plugin '" + p->descriptor.name + "'"));
+            validate_params(item, p.descriptor.params, {"plugin"}, "output plugin '" + p.descriptor.name + "'"));
         continue;
       }
       const std::string format = item.scalar();

@@ -13,6 +13,19 @@ const char* to_string(PluginKind kind) {
   return "?";
 }
 
+const char* to_string(PluginRole role) {
+  switch (role) {
+    case PluginRole::green_function: return "green function";
+    case PluginRole::drift_method: return "drift method";
+    case PluginRole::mesh_reader: return "mesh reader";
+    case PluginRole::mesh_writer: return "mesh writer";
+    case PluginRole::mesh_generator: return "mesh generator";
+    case PluginRole::result_writer: return "result writer";
+    case PluginRole::result_reader: return "result reader";
+  }
+  return "?";
+}
+
 const char* to_string(ParamType type) {
   switch (type) {
     case ParamType::real: return "real";
@@ -37,6 +50,21 @@ struct Render {
 }  // namespace
 
 std::string to_string(const ParamValue& value) { return std::visit(Render{}, value); }
+
+namespace {
+struct EntryName {
+  const PluginDescriptor& d;
+  const std::string& operator()(const GreenFunctionSpec&) const { return d.name; }
+  const std::string& operator()(const DriftMethodSpec&) const { return d.name; }
+  const std::string& operator()(const GeneratorSpec& s) const { return s.name; }
+  template <class FormatSpec>
+  const std::string& operator()(const FormatSpec& s) const { return s.format; }
+};
+}  // namespace
+
+const std::string& entry_name(const PluginDescriptor& descriptor) {
+  return std::visit(EntryName{descriptor}, descriptor.spec);
+}
 
 const ParamSpec* find_param(const std::vector<ParamSpec>& specs, const std::string& name) {
   for (const auto& s : specs)

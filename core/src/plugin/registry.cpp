@@ -5,6 +5,7 @@
 #include <cstring>
 #include <optional>
 #include <sstream>
+#include <variant>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
@@ -25,9 +26,14 @@ bool is_plugin_file(const fs::path& p) {
   return name.rfind("libhydra_plugin_", 0) == 0 && p.extension() == ".so";
 }
 
-std::vector<std::string> names_of(const std::vector<LoadedPlugin>& plugins) {
+// The plugins' names, each once, in load order (a library has several entries).
+std::vector<std::string> plugin_names(const std::vector<LoadedPlugin>& plugins,
+                                      std::optional<PluginKind> kind = std::nullopt) {
   std::vector<std::string> names;
-  for (const auto& p : plugins) names.push_back(p.descriptor.name);
+  for (const auto& p : plugins)
+    if ((!kind || p.descriptor.kind == *kind) &&
+        std::find(names.begin(), names.end(), p.descriptor.name) == names.end())
+      names.push_back(p.descriptor.name);
   return names;
 }
 
@@ -37,7 +43,7 @@ std::vector<std::string> names_of(const std::vector<LoadedPlugin>& plugins) {
 
 [[noreturn]] void throw_missing_symbol(const fs::path& library, const char* symbol) {
   throw_plugin_error(library, std::string("not a HydRA plugin: entry symbol '") + symbol +
-                                  "' is missing; a plugin must use HYDRA_PLUGIN(describe, create)");
+                                  "' is missing; a plugin must end with HYDRA_PLUGIN(info, entries...)");
 }
 
 // The first difference between a plugin's build and core's, named with both values.
@@ -116,23 +122,46 @@ void PluginRegistry::load_library(const fs::path& file) {
     throw_plugin_error(path, "plugin was built against HydRA plugin ABI " + std::to_string(abi) +
                                  " but this hydra has ABI " + std::to_string(kAbiVersion) +
                                  "; rebuild the plugin against this version of core");
-  for (const char* symbol : {HYDRA_PLUGIN_BUILD_SYMBOL, HYDRA_PLUGIN_DESCRIPTOR_SYMBOL, HYDRA_PLUGIN_CREATE_SYMBOL})
+  for (const char* symbol : {HYDRA_PLUGIN_BUILD_SYMBOL, HYDRA_PLUGIN_ENTRIES_SYMBOL})
     if (!lib->has(symbol)) throw_missing_symbol(path, symbol);
-  // Then the build (a plain struct), before the descriptor's C++ types.
+  // Then the build (a plain struct), before the entries' C++ types.
   static constexpr BuildFingerprint core_build = build_fingerprint();
   if (const auto what = build_mismatch(*lib->get<const BuildFingerprint*()>(HYDRA_PLUGIN_BUILD_SYMBOL)(), core_build))
     throw_plugin_error(path, *what + "; rebuild the plugin with the compiler, Eigen and flags this hydra was built with");
 
-  LoadedPlugin plugin;
-  plugin.descriptor = *lib->get<const PluginDescriptor*()>(HYDRA_PLUGIN_DESCRIPTOR_SYMBOL)();
-  plugin.library = path;
-  plugin.create = &lib->get<Plugin*(const ParamSet*)>(HYDRA_PLUGIN_CREATE_SYMBOL);
-  plugin.handle = lib;
-  if (const LoadedPlugin* other = find(plugin.descriptor.name))
-    throw_plugin_error(path, "a plugin named '" + plugin.descriptor.name + "' is already loaded from " +
-                                 other->library.string() + "; remove one of the two from the plugin path");
+  std::vector<LoadedPlugin> entries;
+  for (const PluginEntry& e : *lib->get<const std::vector<PluginEntry>*()>(HYDRA_PLUGIN_ENTRIES_SYMBOL)())
+    entries.push_back(LoadedPlugin{e.descriptor, path, lib, e.create});
+  if (entries.empty())
+    throw_plugin_error(path, "the plugin declares no entries; list its classes in HYDRA_PLUGIN as hydra::entry<T>(...)");
+  check_new(entries);
   loaded_files_.push_back(path);
-  plugins_.push_back(std::move(plugin));
+  for (auto& e : entries) {
+    index_[{e.descriptor.role, entry_name(e.descriptor)}] = plugins_.size();
+    plugins_.push_back(std::move(e));
+  }
+}
+
+// A library is refused whole when its plugin name is another library's, or
+// an entry has the role and name of another: a lookup would be ambiguous.
+void PluginRegistry::check_new(const std::vector<LoadedPlugin>& entries) const {
+  const LoadedPlugin& first = entries.front();
+  if (const LoadedPlugin* other = find(first.descriptor.name))
+    throw_plugin_error(first.library, "a plugin named '" + first.descriptor.name + "' is already loaded from " +
+                                          other->library.string() + "; remove one of the two from the plugin path");
+  std::map<Key, const LoadedPlugin*> seen;
+  for (const auto& e : entries) {
+    const Key key{e.descriptor.role, entry_name(e.descriptor)};
+    if (seen.count(key))
+      throw_plugin_error(e.library, fmt::format("the plugin declares two {} entries '{}'; give each its own name",
+                                                to_string(key.first), key.second));
+    seen[key] = &e;
+    if (const auto it = index_.find(key); it != index_.end())
+      throw_plugin_error(e.library, fmt::format("a {} '{}' is already loaded from {} (plugin '{}'); remove one of "
+                                                "the two from the plugin path",
+                                                to_string(key.first), key.second, plugins_[it->second].library.string(),
+                                                plugins_[it->second].descriptor.name));
+  }
 }
 
 const LoadedPlugin* PluginRegistry::find(const std::string& name) const {
@@ -143,17 +172,15 @@ const LoadedPlugin* PluginRegistry::find(const std::string& name) const {
 
 const LoadedPlugin& PluginRegistry::get(const std::string& name) const {
   if (const LoadedPlugin* p = find(name)) return *p;
-  throw InputError("unknown plugin '" + name + "'" + suggestion_suffix(name, names_of(plugins_)) +
+  throw InputError("unknown plugin '" + name + "'" + suggestion_suffix(name, plugin_names(plugins_)) +
                    " (`hydra plugins` lists them; HYDRA_PLUGIN_PATH adds directories)");
 }
 
 const LoadedPlugin& PluginRegistry::get(const std::string& name, PluginKind kind) const {
-  std::vector<std::string> of_kind;
   for (const auto& p : plugins_)
-    if (p.descriptor.kind == kind) of_kind.push_back(p.descriptor.name);
-  const LoadedPlugin* p = find(name);
-  if (p && p->descriptor.kind == kind) return *p;
-  if (p)
+    if (p.descriptor.name == name && p.descriptor.kind == kind) return p;
+  const std::vector<std::string> of_kind = plugin_names(plugins_, kind);
+  if (const LoadedPlugin* p = find(name))
     throw InputError("plugin '" + name + "' is a " + to_string(p->descriptor.kind) +
                      " plugin, not a " + to_string(kind) + " plugin" +
                      suggestion_suffix(name, of_kind));
@@ -162,90 +189,109 @@ const LoadedPlugin& PluginRegistry::get(const std::string& name, PluginKind kind
                    " (`hydra plugins` lists them; HYDRA_PLUGIN_PATH adds directories)");
 }
 
+std::vector<const LoadedPlugin*> PluginRegistry::entries(const std::string& name, PluginRole role) const {
+  std::vector<const LoadedPlugin*> out;
+  for (const auto& p : plugins_)
+    if (p.descriptor.name == name && p.descriptor.role == role) out.push_back(&p);
+  return out;
+}
+
 namespace {
 
-template <class Match, class Names>
-const LoadedPlugin& find_io(const std::vector<LoadedPlugin>& plugins, const std::string& what,
-                            const std::string& key, Match match, Names names) {
-  std::vector<std::string> known;
-  for (const auto& p : plugins) {
-    if (p.descriptor.kind != PluginKind::io) continue;
-    if (match(p.descriptor)) return p;
-    for (auto& n : names(p.descriptor)) known.push_back(n);
+// What a role's entries are called in a lookup's error.
+std::string noun(PluginRole role) {
+  switch (role) {
+    case PluginRole::mesh_reader: return "mesh format";
+    case PluginRole::mesh_writer: return "writable mesh format";
+    case PluginRole::mesh_generator: return "mesh generator";
+    case PluginRole::result_writer: return "output format";
+    case PluginRole::result_reader: return "readable result format";
+    default: return to_string(role);
   }
-  throw InputError("no I/O plugin provides " + what + " '" + key + "'" + suggestion_suffix(key, known));
+}
+
+const std::vector<std::string>& extensions_of(const PluginDescriptor& d) {
+  static const std::vector<std::string> none;
+  if (const auto* r = std::get_if<MeshReaderSpec>(&d.spec)) return r->extensions;
+  if (const auto* w = std::get_if<MeshWriterSpec>(&d.spec)) return w->extensions;
+  return none;
+}
+
+bool contains(const std::vector<std::string>& list, const std::string& s) {
+  return std::find(list.begin(), list.end(), s) != list.end();
 }
 
 }  // namespace
 
+// "no I/O plugin provides the output format 'x'", naming the entries in
+// other roles that `matches` (the reader asked for is a writer), then the
+// nearest of `known` or all of them.
+void PluginRegistry::throw_not_provided(PluginRole role, const std::string& what, const std::string& name,
+                                        const std::function<bool(const LoadedPlugin&)>& matches,
+                                        std::vector<std::string> known) const {
+  std::vector<std::string> elsewhere;
+  for (const auto& p : plugins_)
+    if (p.descriptor.role != role && matches(p))
+      elsewhere.push_back(fmt::format("a {} of plugin '{}'", to_string(p.descriptor.role), p.descriptor.name));
+  std::string message = fmt::format("no {} provides {} '{}'", kind_of(role) == PluginKind::io ? "I/O plugin" : "plugin",
+                                    what, name);
+  if (!elsewhere.empty()) message += fmt::format(" (there is {})", fmt::join(elsewhere, " and "));
+  throw InputError(message + suggestion_suffix(name, known));
+}
+
+const LoadedPlugin& PluginRegistry::entry(PluginRole role, const std::string& name) const {
+  if (const auto it = index_.find({role, name}); it != index_.end()) return plugins_[it->second];
+  std::vector<std::string> known;
+  for (const auto& p : plugins_)
+    if (p.descriptor.role == role) known.push_back(entry_name(p.descriptor));
+  throw_not_provided(role, "the " + noun(role), name,
+                     [&](const LoadedPlugin& p) { return entry_name(p.descriptor) == name; }, known);
+}
+
+const LoadedPlugin& PluginRegistry::by_extension(PluginRole role, const std::string& extension) const {
+  std::string ext = extension;
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  std::vector<std::string> known;
+  for (const auto& p : plugins_) {
+    if (p.descriptor.role != role) continue;
+    const auto& extensions = extensions_of(p.descriptor);
+    if (contains(extensions, ext)) return p;
+    known.insert(known.end(), extensions.begin(), extensions.end());
+  }
+  throw_not_provided(role, "a " + noun(role) + " for the extension", ext,
+                     [&](const LoadedPlugin& p) { return contains(extensions_of(p.descriptor), ext); }, known);
+}
+
 const LoadedPlugin& PluginRegistry::mesh_format(const std::string& format) const {
-  return find_io(
-      plugins_, "the mesh format", format,
-      [&](const PluginDescriptor& d) {
-        return std::any_of(d.mesh_formats.begin(), d.mesh_formats.end(),
-                           [&](const MeshFormatSpec& f) { return f.name == format; });
-      },
-      [](const PluginDescriptor& d) {
-        std::vector<std::string> n;
-        for (const auto& f : d.mesh_formats) n.push_back(f.name);
-        return n;
-      });
+  return entry(PluginRole::mesh_reader, format);
 }
 
 const LoadedPlugin& PluginRegistry::mesh_format_for_extension(const std::string& extension) const {
-  std::string ext = extension;
-  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
-  return find_io(
-      plugins_, "a mesh format for the extension", ext,
-      [&](const PluginDescriptor& d) {
-        for (const auto& f : d.mesh_formats)
-          if (std::find(f.extensions.begin(), f.extensions.end(), ext) != f.extensions.end())
-            return true;
-        return false;
-      },
-      [](const PluginDescriptor& d) {
-        std::vector<std::string> n;
-        for (const auto& f : d.mesh_formats) n.insert(n.end(), f.extensions.begin(), f.extensions.end());
-        return n;
-      });
+  return by_extension(PluginRole::mesh_reader, extension);
+}
+
+const LoadedPlugin& PluginRegistry::mesh_writer(const std::string& format) const {
+  return entry(PluginRole::mesh_writer, format);
+}
+
+const LoadedPlugin& PluginRegistry::mesh_writer_for_extension(const std::string& extension) const {
+  return by_extension(PluginRole::mesh_writer, extension);
 }
 
 const LoadedPlugin& PluginRegistry::generator(const std::string& name) const {
-  return find_io(
-      plugins_, "the mesh generator", name,
-      [&](const PluginDescriptor& d) {
-        return std::any_of(d.generators.begin(), d.generators.end(),
-                           [&](const GeneratorSpec& g) { return g.name == name; });
-      },
-      [](const PluginDescriptor& d) {
-        std::vector<std::string> n;
-        for (const auto& g : d.generators) n.push_back(g.name);
-        return n;
-      });
+  return entry(PluginRole::mesh_generator, name);
 }
 
 const LoadedPlugin& PluginRegistry::result_format(const std::string& format) const {
-  return find_io(
-      plugins_, "the output format", format,
-      [&](const PluginDescriptor& d) {
-        return std::find(d.result_formats.begin(), d.result_formats.end(), format) !=
-               d.result_formats.end();
-      },
-      [](const PluginDescriptor& d) { return d.result_formats; });
+  return entry(PluginRole::result_writer, format);
 }
 
 const LoadedPlugin& PluginRegistry::result_reader(const std::string& format) const {
-  return find_io(
-      plugins_, "the readable result format", format,
-      [&](const PluginDescriptor& d) {
-        return std::find(d.readable_result_formats.begin(), d.readable_result_formats.end(), format) !=
-               d.readable_result_formats.end();
-      },
-      [](const PluginDescriptor& d) { return d.readable_result_formats; });
+  return entry(PluginRole::result_reader, format);
 }
 
 std::shared_ptr<Plugin> PluginRegistry::create(const LoadedPlugin& plugin, const ParamSet& params) const {
-  Plugin* raw = plugin.create(&params);
+  Plugin* raw = plugin.create(params);
   if (!raw) throw Error(plugin.library.string() + ": plugin '" + plugin.descriptor.name + "' created no object");
   // The deleter owns a reference to the library: the code of the object's
   // virtual destructor stays mapped until the object is gone.
@@ -253,10 +299,17 @@ std::shared_ptr<Plugin> PluginRegistry::create(const LoadedPlugin& plugin, const
   return std::shared_ptr<Plugin>(raw, [library](Plugin* p) { delete p; });
 }
 
+void PluginRegistry::throw_wrong_role(const LoadedPlugin& plugin, PluginRole asked) {
+  throw InputError(SourceLocation{plugin.library.string()},
+                   fmt::format("plugin '{}' is a {} '{}': it does not implement the {} interface",
+                               plugin.descriptor.name, to_string(plugin.descriptor.role),
+                               entry_name(plugin.descriptor), to_string(asked)));
+}
+
 void PluginRegistry::throw_wrong_interface(const LoadedPlugin& plugin) {
   throw InputError(SourceLocation{plugin.library.string()},
                    "plugin '" + plugin.descriptor.name + "' does not implement the " +
-                       to_string(plugin.descriptor.kind) + " interface it declares; rebuild it");
+                       to_string(plugin.descriptor.role) + " interface it declares; rebuild it");
 }
 
 }  // namespace hydra

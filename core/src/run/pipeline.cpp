@@ -30,7 +30,8 @@
 #include "hydra/dofs.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
+#include "hydra/io/result_io.hpp"
 #include "mesh/checks.hpp"
 #include "util/interrupt.hpp"
 #include "hydra/version.hpp"
@@ -80,14 +81,13 @@ Mesh split_free_surface_panels(Mesh& mesh, double tolerance) {
 }  // namespace
 
 Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid) {
-  const LoadedPlugin& plugin = registry.get(body.mesh.plugin, PluginKind::io);
-  auto io = registry.create_as<IoPlugin>(plugin, ParamSet{});
   Mesh mesh;
   if (body.mesh.generator.empty()) {
-    mesh = io->read_mesh(body.mesh.file, body.mesh.format);
+    mesh = registry.create_as<MeshReader>(registry.mesh_format(body.mesh.format), ParamSet{})->read(body.mesh.file);
   } else {
     try {
-      mesh = io->generate_mesh(body.mesh.generator, body.mesh.generator_params);
+      const auto generator = registry.create_as<MeshGenerator>(registry.generator(body.mesh.generator), ParamSet{});
+      mesh = generator->generate(body.mesh.generator_params);
     } catch (const InputError& e) {
       // A generator knows its parameters, not where the config set them.
       if (!e.where().empty()) throw;
@@ -157,8 +157,8 @@ Mesh load_lid(const BodyConfig& body, const Mesh& hull, Mesh file_lid, const Plu
       return file_lid;
     }
     if (body.lid_mesh.file.empty()) return make_lid(hull, body.name);
-    auto io = registry.create_as<IoPlugin>(registry.get(body.lid_mesh.plugin, PluginKind::io), ParamSet{});
-    Mesh lid = io->read_mesh(body.lid_mesh.file, body.lid_mesh.format).reflected();
+    auto reader = registry.create_as<MeshReader>(registry.mesh_format(body.lid_mesh.format), ParamSet{});
+    Mesh lid = reader->read(body.lid_mesh.file).reflected();
     if (lid.source().empty()) lid.set_source(body.lid_mesh.file.string());
     check_lid(lid, hull, body.name);
     check_lid_symmetry(body, lid, hull);
@@ -240,7 +240,7 @@ void write_outputs(const RunResults& results, const RunConfig& config, const Plu
     const LoadedPlugin& plugin = registry.result_format(format);
     const ParamSet params = i < config.outputs.format_params.size() ? config.outputs.format_params[i]
                                                                     : ParamSet::defaults(plugin.descriptor.params);
-    registry.create_as<IoPlugin>(plugin, params)->write_results(results, staging, format);
+    registry.create_as<ResultWriter>(plugin, params)->write(results, staging);
   }
   std::vector<fs::path> written;  // listed first: renaming while listing may skip files
   for (const auto& e : fs::recursive_directory_iterator(staging))
@@ -289,7 +289,7 @@ PanelPressures panel_pressures(const std::string& green, const FirstOrderSolutio
 bool writers_need_panel_fields(const RunConfig& config, const PluginRegistry& registry) {
   for (const auto& format : config.outputs.formats) {
     try {
-      if (registry.result_format(format).descriptor.needs_panel_fields) return true;
+      if (std::get<ResultWriterSpec>(registry.result_format(format).descriptor.spec).needs_panel_fields) return true;
     } catch (const InputError&) {
     }
   }

@@ -218,20 +218,15 @@ class FarFieldDrift final : public hydra::DriftMethod {
   int directions_;
 };
 
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "far_field";
-  d.kind = hydra::PluginKind::drift;
-  d.version = "1.0.0";
-  d.summary = "mean drift Fx, Fy, Mz from far-field momentum (Maruo 1960, Newman 1967), deep water, one body";
-  d.params = {{"directions", hydra::ParamType::integer, "", 0LL, 0.0, 100000.0, {},
-               "number of wave directions of the periodic trapezoidal rule over theta in [0, 2 pi); 0: automatic, "
-               "4 K r_max + 80 (r_max the body's horizontal extent from the origin), doubled until resolved"}};
-  return d;
-}
-
-hydra::Plugin* create(const hydra::ParamSet& p) { return new FarFieldDrift(p); }
+const hydra::ParamSpec kDirections{
+    "directions", hydra::ParamType::integer, "", 0LL, 0.0, 100000.0, {},
+    "number of wave directions of the periodic trapezoidal rule over theta in [0, 2 pi); 0: automatic, "
+    "4 K r_max + 80 (r_max the body's horizontal extent from the origin), doubled until resolved"};
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "far_field",
+              .version = "1.0.0",
+              .summary = "mean drift Fx, Fy, Mz from far-field momentum (Maruo 1960, Newman 1967), deep water, one "
+                         "body"},
+             hydra::entry<FarFieldDrift>({}, {kDirections}))

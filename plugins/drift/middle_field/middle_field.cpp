@@ -508,15 +508,10 @@ class MiddleField final : public hydra::DriftMethod {
   Options o_;
 };
 
-hydra::PluginDescriptor describe() {
+std::vector<hydra::ParamSpec> params() {
   using hydra::ParamSpec;
   using hydra::ParamType;
-  hydra::PluginDescriptor d;
-  d.name = "middle_field";
-  d.kind = hydra::PluginKind::drift;
-  d.version = "1.0.0";
-  d.summary = "mean drift from the momentum flux through a control cylinder round each body (6 dofs; surge, sway, yaw only if a ray from the centre crosses the waterline twice)";
-  d.params = {
+  return {
       ParamSpec{"radius", ParamType::real, "m", 0.0, 0.0, {}, {},
                 "control cylinder radius about the body's horizontal centre; 0: 1.5 x the body's largest horizontal "
                 "distance from it"},
@@ -528,10 +523,9 @@ hydra::PluginDescriptor describe() {
       ParamSpec{"min_circumference", ParamType::integer, "", 64LL, 8.0, 100000.0, {},
                 "least number of quadrature points round the control cylinder"},
   };
-  return d;
 }
 
-hydra::Plugin* create(const hydra::ParamSet& p) {
+MiddleField* create(const hydra::ParamSet& p) {
   Options o;
   o.radius = p.real("radius");
   o.depth = p.real("depth");
@@ -542,4 +536,8 @@ hydra::Plugin* create(const hydra::ParamSet& p) {
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "middle_field",
+              .version = "1.0.0",
+              .summary = "mean drift from the momentum flux through a control cylinder round each body (6 dofs; "
+                         "surge, sway, yaw only if a ray from the centre crosses the waterline twice)"},
+             hydra::entry<MiddleField>({}, params(), create))

@@ -400,19 +400,14 @@ class NearField final : public hydra::DriftMethod {
   mutable const hydra::BemGeometry* warned_geometry_ = nullptr;
 };
 
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "near_field";
-  d.kind = hydra::PluginKind::drift;
-  d.version = "1.0.0";
-  d.summary = "mean drift, 6 dofs, by direct pressure integration over the hull and waterline (Pinkster 1980)";
-  d.params = {{"flare_correction", hydra::ParamType::boolean, "", true, std::nullopt, std::nullopt, {},
-               "add the vertical part n_z/sqrt(1-n_z^2) of the waterline strip on flared hulls"}};
-  return d;
-}
-
-hydra::Plugin* create(const hydra::ParamSet& p) { return new NearField(p); }
+const hydra::ParamSpec kFlareCorrection{
+    "flare_correction", hydra::ParamType::boolean, "", true, std::nullopt, std::nullopt, {},
+    "add the vertical part n_z/sqrt(1-n_z^2) of the waterline strip on flared hulls"};
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "near_field",
+              .version = "1.0.0",
+              .summary = "mean drift, 6 dofs, by direct pressure integration over the hull and waterline (Pinkster "
+                         "1980)"},
+             hydra::entry<NearField>({}, {kFlareCorrection}))

@@ -164,15 +164,10 @@ class DeepWater final : public hydra::GreenFunction {
   std::vector<PanelData> data_;
 };
 
-hydra::PluginDescriptor describe() {
+std::vector<hydra::ParamSpec> params() {
   using hydra::ParamSpec;
   using hydra::ParamType;
-  hydra::PluginDescriptor d;
-  d.name = "deep_water";
-  d.kind = hydra::PluginKind::green;
-  d.version = "1.0.0";
-  d.summary = "infinite-depth pulsating source (Chebyshev-fitted wave term, exact Rankine panel integrals)";
-  d.params = {
+  return {
       ParamSpec{"far_ratio", ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0, {},
                 "Rankine terms: exact panel integrals nearer than this many panel diameters, multipole beyond"},
       ParamSpec{"near_ratio", ParamType::real, "", 3.0, 1.0, 100.0, {},
@@ -180,13 +175,15 @@ hydra::PluginDescriptor describe() {
       ParamSpec{"single_point_kd", ParamType::real, "", 0.5, 0.0, 10.0, {},
                 "wave term: one-point quadrature only on panels with K D at most this (D: panel diameter)"},
   };
-  return d;
 }
 
-hydra::Plugin* create(const hydra::ParamSet& p) {
+DeepWater* create(const hydra::ParamSet& p) {
   return new DeepWater(p.real("far_ratio"), p.real("near_ratio"), p.real("single_point_kd"));
 }
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "deep_water",
+              .version = "1.0.0",
+              .summary = "infinite-depth pulsating source (Chebyshev-fitted wave term, exact Rankine panel integrals)"},
+             hydra::entry<DeepWater>({}, params(), create))

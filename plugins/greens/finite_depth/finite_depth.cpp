@@ -200,16 +200,10 @@ class FiniteDepth final : public hydra::GreenFunction {
   mutable std::atomic<const Entry*> last_{nullptr};
 };
 
-hydra::PluginDescriptor describe() {
+std::vector<hydra::ParamSpec> params() {
   using hydra::ParamSpec;
   using hydra::ParamType;
-  hydra::PluginDescriptor d;
-  d.name = "finite_depth";
-  d.kind = hydra::PluginKind::green;
-  d.version = "1.0.0";
-  d.summary = "constant-depth pulsating source (John's series far, deep-water term plus per-frequency Chebyshev "
-              "tables near; exact Rankine panel integrals with free-surface and sea-bed images)";
-  d.params = {
+  return {
       ParamSpec{"far_ratio", ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0, {},
                 "Rankine terms (source and both images): exact panel integrals nearer than this many panel "
                 "diameters, multipole beyond"},
@@ -222,14 +216,17 @@ hydra::PluginDescriptor describe() {
                 "horizontal distance R, in units of the depth, from which John's eigenfunction series is used "
                 "(nearer: deep-water term plus tabulated remainder)"},
   };
-  return d;
 }
 
-hydra::Plugin* create(const hydra::ParamSet& p) {
+FiniteDepth* create(const hydra::ParamSet& p) {
   return new FiniteDepth(p.real("far_ratio"), p.real("near_ratio"), p.real("single_point_kd"),
                          p.real("series_radius"));
 }
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "finite_depth",
+              .version = "1.0.0",
+              .summary = "constant-depth pulsating source (John's series far, deep-water term plus per-frequency "
+                         "Chebyshev tables near; exact Rankine panel integrals with free-surface and sea-bed images)"},
+             hydra::entry<FiniteDepth>({}, params(), create))

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "plugin/registry.hpp"
 
 namespace {
@@ -20,7 +20,7 @@ TEST(CsvWriter, WritesTidyHydrostaticsWithHeaderAndRoundTripPrecision) {
   hydra::PluginRegistry registry;
   registry.add_search_path(HYDRA_PLUGIN_DIR);
   registry.load_all();
-  auto writer = registry.create_as<hydra::IoPlugin>(registry.result_format("csv"), hydra::ParamSet{});
+  auto writer = registry.create_as<hydra::ResultWriter>(registry.result_format("csv"), hydra::ParamSet{});
   hydra::RunResults r;
   r.name = "t";
   hydra::BodyResults b;
@@ -29,7 +29,7 @@ TEST(CsvWriter, WritesTidyHydrostaticsWithHeaderAndRoundTripPrecision) {
   r.bodies.push_back(b);
   const auto dir = std::filesystem::temp_directory_path() / "hydra_test_csv";
   std::filesystem::create_directories(dir);
-  writer->write_results(r, dir, "csv");
+  writer->write(r, dir);
   const std::string text = read_file(dir / "hydrostatics.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')), "body,quantity,value");
   // 2/3 printed with enough digits to read back exactly.

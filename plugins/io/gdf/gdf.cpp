@@ -14,8 +14,8 @@
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
 #include "hydra/io/line_reader.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 
@@ -323,25 +323,16 @@ std::string gdf_text(const Mesh& mesh, double ulen, double gravity, const std::s
 // ---------------------------------------------------------------------------
 // Plugin.
 
-constexpr const char* kFormat = "gdf";
-
-void require_gdf(const std::string& format, const fs::path& file) {
-  if (format != kFormat)
-    throw Error(file.string() + ": the gdf plugin was asked for mesh format '" + format +
-                "'; it handles only 'gdf'");
-}
-
-class GdfPlugin final : public IoPlugin {
+class GdfMeshReader final : public MeshReader {
  public:
-  Mesh read_mesh(const fs::path& file, const std::string& format) const override {
-    require_gdf(format, file);
+  Mesh read(const fs::path& file) const override {
     return read_gdf(file).mesh;  // coordinates as in the file; ULEN kept as length_scale()
   }
+};
 
-  void write_mesh(const Mesh& mesh, const fs::path& file, const std::string& format) const override {
-    require_gdf(format, file);
-    write_gdf(mesh, file, mesh.length_scale());
-  }
+class GdfMeshWriter final : public MeshWriter {
+ public:
+  void write(const Mesh& mesh, const fs::path& file) const override { write_gdf(mesh, file, mesh.length_scale()); }
 };
 
 }  // namespace
@@ -358,18 +349,10 @@ void write_gdf(const Mesh& mesh, const fs::path& file, double ulen, double gravi
   text::write_file(file, text, "GDF");
 }
 
-PluginDescriptor describe() {
-  PluginDescriptor d;
-  d.name = "gdf";
-  d.kind = PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "WAMIT low-order GDF panel meshes (.gdf): read and write, half/quarter meshes via ISX/ISY";
-  d.mesh_formats = {MeshFormatSpec{kFormat, {".gdf"}, true, true}};
-  return d;
-}
-
-Plugin* create(const ParamSet&) { return new GdfPlugin(); }
-
 }  // namespace hydra::gdf
 
-HYDRA_PLUGIN(hydra::gdf::describe, hydra::gdf::create)
+HYDRA_PLUGIN({.name = "gdf",
+              .version = "1.0.0",
+              .summary = "WAMIT low-order GDF panel meshes (.gdf): read and write, half/quarter meshes via ISX/ISY"},
+             hydra::entry<hydra::gdf::GdfMeshReader>({.format = "gdf", .extensions = {".gdf"}}),
+             hydra::entry<hydra::gdf::GdfMeshWriter>({.format = "gdf", .extensions = {".gdf"}}))

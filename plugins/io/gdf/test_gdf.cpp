@@ -1,6 +1,6 @@
 // Tests of the gdf I/O plugin, loaded through the plugin registry as the
 // hydra executable loads it (the plugin is a MODULE: its functions are not
-// linkable, so everything goes through hydra::IoPlugin).
+// linkable, so everything goes through hydra::MeshReader and MeshWriter).
 // Suite names start with "gdf" so that `ctest -R gdf` selects them.
 
 #include <gtest/gtest.h>
@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "plugin/registry.hpp"
 
@@ -32,11 +32,13 @@ const fs::path kRefData = fs::path(HYDRA_SOURCE_DIR) / ".." / "shared" / "refdat
 // same directory cannot fail these tests.
 struct LoadedGdf {
   hydra::PluginRegistry registry;
-  std::shared_ptr<hydra::IoPlugin> io;
+  std::shared_ptr<hydra::MeshReader> reader;
+  std::shared_ptr<hydra::MeshWriter> writer;
   LoadedGdf() {
     registry.add_search_path(HYDRA_PLUGIN_DIR);
     registry.load_library(fs::path(HYDRA_PLUGIN_DIR) / "libhydra_plugin_gdf.so");
-    io = registry.create_as<hydra::IoPlugin>(registry.mesh_format("gdf"), hydra::ParamSet{});
+    reader = registry.create_as<hydra::MeshReader>(registry.mesh_format("gdf"), hydra::ParamSet{});
+    writer = registry.create_as<hydra::MeshWriter>(registry.mesh_writer("gdf"), hydra::ParamSet{});
   }
 };
 
@@ -45,9 +47,9 @@ LoadedGdf& loaded() {
   return instance;
 }
 
-const hydra::IoPlugin& gdf() { return *loaded().io; }
+const hydra::MeshWriter& gdf() { return *loaded().writer; }
 
-Mesh read(const fs::path& file) { return gdf().read_mesh(file, "gdf"); }
+Mesh read(const fs::path& file) { return loaded().reader->read(file); }
 
 fs::path output_path(const std::string& name) {
   const fs::path dir = fs::path(HYDRA_BINARY_DIR) / "test_output" / "gdf";
@@ -115,16 +117,16 @@ TEST(gdfPlugin, DescriptorDeclaresTheGdfFormat) {
   EXPECT_FALSE(d.summary.empty());
   EXPECT_EQ(d.summary.find('\n'), std::string::npos);
   EXPECT_TRUE(d.params.empty());
-  ASSERT_EQ(d.mesh_formats.size(), 1u);
-  EXPECT_EQ(d.mesh_formats[0].name, "gdf");
-  EXPECT_EQ(d.mesh_formats[0].extensions, std::vector<std::string>{".gdf"});
-  EXPECT_TRUE(d.mesh_formats[0].can_read);
-  EXPECT_TRUE(d.mesh_formats[0].can_write);
+  // A reader and a writer of the format (each lookup finds its role's entry).
+  EXPECT_EQ(std::get<hydra::MeshReaderSpec>(d.spec).format, "gdf");
+  EXPECT_EQ(std::get<hydra::MeshReaderSpec>(d.spec).extensions, std::vector<std::string>{".gdf"});
+  const auto& w = loaded().registry.mesh_writer("gdf").descriptor;
+  EXPECT_EQ(std::get<hydra::MeshWriterSpec>(w.spec).extensions, std::vector<std::string>{".gdf"});
   EXPECT_EQ(loaded().registry.mesh_format_for_extension(".GDF").descriptor.name, "gdf");
 }
 
 TEST(gdfPlugin, RefusesOtherFormatNames) {
-  EXPECT_THROW(gdf().read_mesh(kData / "box_half_4x3.gdf", "stl"), hydra::Error);
+  EXPECT_THROW(loaded().registry.mesh_format("stl"), hydra::Error);  // one format per entry: a lookup
 }
 
 // ---------------------------------------------------------------------------
@@ -134,7 +136,7 @@ TEST(gdfRoundTrip, VerticesTrianglesAndSymmetrySurvive) {
   Mesh mesh = awkward_half_mesh();
   mesh.set_length_scale(246.0);  // written as ULEN
   const fs::path file = output_path("roundtrip.gdf");
-  gdf().write_mesh(mesh, file, "gdf");
+  gdf().write(mesh, file);
   const Mesh back = read(file);
 
   expect_same_vertices(mesh, back, 1e-12);
@@ -152,7 +154,7 @@ TEST(gdfRoundTrip, VerticesTrianglesAndSymmetrySurvive) {
 TEST(gdfRoundTrip, WritesWamitHeaderLines) {
   const Mesh mesh = awkward_half_mesh();
   const fs::path file = output_path("header.gdf");
-  gdf().write_mesh(mesh, file, "gdf");
+  gdf().write(mesh, file);
   const auto lines = lines_of(file);
   ASSERT_EQ(lines.size(), 4 + 4 * mesh.size());
   EXPECT_EQ(lines[0], "HydRA mesh: unit-test body");
@@ -168,7 +170,7 @@ TEST(gdfRoundTrip, RealTankerSurvivesWriteAndRead) {
   if (!fs::exists(src)) GTEST_SKIP() << "shared reference data not present: " << src;
   const Mesh mesh = read(src);
   const fs::path file = output_path("tanker_copy.gdf");
-  gdf().write_mesh(mesh, file, "gdf");
+  gdf().write(mesh, file);
   const Mesh back = read(file);
   expect_same_vertices(mesh, back, 0.0);  // shortest round-trip digits: exact
   EXPECT_TRUE(back.stored_symmetry().y_plane);
@@ -177,13 +179,13 @@ TEST(gdfRoundTrip, RealTankerSurvivesWriteAndRead) {
 TEST(gdfWrite, ErrorsNameTheFile) {
   const fs::path nowhere = output_path("no_such_dir") / "x.gdf";
   try {
-    gdf().write_mesh(awkward_half_mesh(), nowhere, "gdf");
+    gdf().write(awkward_half_mesh(), nowhere);
     FAIL() << "expected InputError";
   } catch (const hydra::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("x.gdf"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("cannot be opened for writing"), std::string::npos) << e.what();
   }
-  EXPECT_THROW(gdf().write_mesh(Mesh{}, output_path("empty.gdf"), "gdf"), hydra::InputError);
+  EXPECT_THROW(gdf().write(Mesh{}, output_path("empty.gdf")), hydra::InputError);
 }
 
 // ---------------------------------------------------------------------------

@@ -28,8 +28,8 @@
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
 #include "hydra/io/line_reader.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 #include "hydra/util/log.hpp"
@@ -210,20 +210,16 @@ std::string msh_text(const Mesh& mesh) {
                      ids.size(), fmt::to_string(nodes), mesh.size(), fmt::to_string(elements));
 }
 
-void require_gmsh(const std::string& format, const fs::path& file) {
-  if (format != kFormat)
-    throw Error(file.string() + ": the gmsh plugin was asked for mesh format '" + format + "'; it handles only 'gmsh'");
-}
-
-class GmshPlugin final : public IoPlugin {
+class GmshMeshReader final : public MeshReader {
  public:
-  Mesh read_mesh(const fs::path& file, const std::string& format) const override {
-    require_gmsh(format, file);
+  Mesh read(const fs::path& file) const override {
     return MshReader(file.string(), text::read_file(file, "mesh file")).read();
   }
+};
 
-  void write_mesh(const Mesh& mesh, const fs::path& file, const std::string& format) const override {
-    require_gmsh(format, file);
+class GmshMeshWriter final : public MeshWriter {
+ public:
+  void write(const Mesh& mesh, const fs::path& file) const override {
     if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
     // .msh has no symmetry flags: a half mesh is written whole.
     const std::string content = msh_text(mesh.reflected());
@@ -232,19 +228,11 @@ class GmshPlugin final : public IoPlugin {
 };
 
 }  // namespace
-
-PluginDescriptor describe() {
-  PluginDescriptor d;
-  d.name = "gmsh";
-  d.kind = PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "Gmsh meshes (.msh, ASCII 2.2 and 4.1): triangles and quadrangles read, MSH 2.2 written (full body)";
-  d.mesh_formats = {MeshFormatSpec{kFormat, {".msh"}, true, true}};
-  return d;
-}
-
-Plugin* create(const ParamSet&) { return new GmshPlugin(); }
-
 }  // namespace hydra::gmsh
 
-HYDRA_PLUGIN(hydra::gmsh::describe, hydra::gmsh::create)
+HYDRA_PLUGIN({.name = "gmsh",
+              .version = "1.0.0",
+              .summary = "Gmsh meshes (.msh, ASCII 2.2 and 4.1): triangles and quadrangles read, MSH 2.2 written "
+                         "(full body)"},
+             hydra::entry<hydra::gmsh::GmshMeshReader>({.format = hydra::gmsh::kFormat, .extensions = {".msh"}}),
+             hydra::entry<hydra::gmsh::GmshMeshWriter>({.format = hydra::gmsh::kFormat, .extensions = {".msh"}}))

@@ -8,7 +8,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "plugin/registry.hpp"
@@ -23,8 +23,6 @@ const MeshReader& reader() {
   static const MeshReader instance("gmsh", "gmsh");
   return instance;
 }
-
-const hydra::IoPlugin& gmsh() { return reader().io(); }
 
 Mesh read(const fs::path& file) { return reader().read(file); }
 
@@ -90,7 +88,7 @@ TEST(gmsh, ReadsVersion41AsVersion22) {
 TEST(gmsh, WrittenMeshReadsBack) {
   const Mesh m = read(write_text("box22.msh", box22())).translated(hydra::Vec3(0.1, 1.0 / 3.0, -0.25));
   const fs::path out = scratch_directory("gmsh") / "again.msh";
-  gmsh().write_mesh(m, out, "gmsh");
+  reader().write(m, out, "gmsh");
   const Mesh again = read(out);
   ASSERT_EQ(again.size(), m.size());
   for (std::size_t i = 0; i < m.size(); ++i)

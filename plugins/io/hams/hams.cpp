@@ -22,8 +22,8 @@
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
 #include "hydra/io/line_reader.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 
@@ -189,21 +189,16 @@ std::string pnl_text(const Mesh& mesh) {
   return fmt::to_string(out);
 }
 
-void require_pnl(const std::string& format, const fs::path& file) {
-  if (format != kFormat)
-    throw Error(file.string() + ": the hams plugin was asked for mesh format '" + format + "'; it handles only '" +
-                kFormat + "'");
-}
-
-class HamsPlugin final : public IoPlugin {
+class HamsMeshReader final : public MeshReader {
  public:
-  Mesh read_mesh(const fs::path& file, const std::string& format) const override {
-    require_pnl(format, file);
+  Mesh read(const fs::path& file) const override {
     return PnlReader(file.string(), text::read_file(file, "mesh file")).read();
   }
+};
 
-  void write_mesh(const Mesh& mesh, const fs::path& file, const std::string& format) const override {
-    require_pnl(format, file);
+class HamsMeshWriter final : public MeshWriter {
+ public:
+  void write(const Mesh& mesh, const fs::path& file) const override {
     if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
     const std::string content = pnl_text(mesh);
     text::write_file(file, content, "mesh");
@@ -211,19 +206,11 @@ class HamsPlugin final : public IoPlugin {
 };
 
 }  // namespace
-
-PluginDescriptor describe() {
-  PluginDescriptor d;
-  d.name = "hams";
-  d.kind = PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "HAMS panel meshes (.pnl: hull or waterplane lid): read and write, half/quarter meshes via the symmetry flags";
-  d.mesh_formats = {MeshFormatSpec{kFormat, {".pnl"}, true, true}};
-  return d;
-}
-
-Plugin* create(const ParamSet&) { return new HamsPlugin(); }
-
 }  // namespace hydra::hams
 
-HYDRA_PLUGIN(hydra::hams::describe, hydra::hams::create)
+HYDRA_PLUGIN({.name = "hams",
+              .version = "1.0.0",
+              .summary = "HAMS panel meshes (.pnl: hull or waterplane lid): read and write, half/quarter meshes via "
+                         "the symmetry flags"},
+             hydra::entry<hydra::hams::HamsMeshReader>({.format = hydra::hams::kFormat, .extensions = {".pnl"}}),
+             hydra::entry<hydra::hams::HamsMeshWriter>({.format = hydra::hams::kFormat, .extensions = {".pnl"}}))

@@ -10,7 +10,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "plugin/registry.hpp"
 #include "../../../tests/mesh_reader_fixture.hpp"
@@ -26,8 +26,6 @@ const MeshReader& reader() {
   static const MeshReader instance("hams", "hams_pnl");
   return instance;
 }
-
-const hydra::IoPlugin& hams() { return reader().io(); }
 
 Mesh read(const fs::path& file) { return reader().read(file); }
 
@@ -100,7 +98,7 @@ TEST(hams, ReadsTheOc4WaterplaneLid) {
 TEST(hams, WrittenMeshReadsBackBitForBit) {
   const Mesh half = read(kOc4 / "HullMesh.pnl");
   const fs::path out = scratch_directory("hams") / "roundtrip.pnl";
-  hams().write_mesh(half, out, "hams_pnl");
+  reader().write(half, out, "hams_pnl");
   const Mesh again = read(out);
   ASSERT_EQ(again.size(), half.size());
   EXPECT_EQ(again.stored_symmetry().y_plane, true);

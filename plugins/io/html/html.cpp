@@ -17,7 +17,7 @@
 
 #include "hydra/dofs.hpp"
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/plot/svg_plot.hpp"
 #include "hydra/io/text.hpp"
 
@@ -562,11 +562,11 @@ std::string report(const hydra::RunResults& r, int most_headings) {
   return page.document("HydRA report: " + r.name);
 }
 
-class HtmlWriter final : public hydra::IoPlugin {
+class HtmlWriter final : public hydra::ResultWriter {
  public:
-  explicit HtmlWriter(int headings) : headings_(headings) {}
-  void write_results(const hydra::RunResults& results, const std::filesystem::path& directory,
-                     const std::string&) const override {
+  explicit HtmlWriter(const hydra::ParamSet& params)
+      : headings_(static_cast<int>(params.has("headings") ? params.integer("headings") : 4)) {}
+  void write(const hydra::RunResults& results, const std::filesystem::path& directory) const override {
     const auto file = directory / "report.html";
     hydra::text::write_file(file, report(results, headings_), "report");
   }
@@ -575,28 +575,20 @@ class HtmlWriter final : public hydra::IoPlugin {
   int headings_;
 };
 
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "html";
-  d.kind = hydra::PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "report.html: one self-contained page (inline SVG, no scripts or network) of the run's metadata, "
-              "hydrostatics, added mass, damping, excitation, RAOs and drift";
-  d.result_formats = {"html"};
+hydra::ParamSpec headings_param() {
   hydra::ParamSpec headings;
   headings.name = "headings";
   headings.type = hydra::ParamType::integer;
   headings.default_value = 4LL;
   headings.min = 1;
   headings.doc = "most headings plotted, spread evenly over the run's (first and last included); all if fewer";
-  d.params = {headings};
-  return d;
-}
-
-hydra::Plugin* create(const hydra::ParamSet& params) {
-  return new HtmlWriter(static_cast<int>(params.has("headings") ? params.integer("headings") : 4));
+  return headings;
 }
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "html",
+              .version = "1.0.0",
+              .summary = "report.html: one self-contained page (inline SVG, no scripts or network) of the run's "
+                         "metadata, hydrostatics, added mass, damping, excitation, RAOs and drift"},
+             hydra::entry<HtmlWriter>({.format = "html"}, {headings_param()}))

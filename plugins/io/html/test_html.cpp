@@ -15,7 +15,7 @@
 
 #include <gtest/gtest.h>
 
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "plugin/registry.hpp"
 #include "xml_check.hpp"
 
@@ -99,10 +99,10 @@ class HtmlReport : public ::testing::Test {
   // The report of `r`, written into the test's output directory in the build tree.
   static std::string write(const hydra::RunResults& r, const std::string& name, fs::path* file = nullptr) {
     const auto& plugin = registry_->result_format("html");
-    auto writer = registry_->create_as<hydra::IoPlugin>(plugin, hydra::ParamSet::defaults(plugin.descriptor.params));
+    auto writer = registry_->create_as<hydra::ResultWriter>(plugin, hydra::ParamSet::defaults(plugin.descriptor.params));
     const fs::path dir = fs::path(HYDRA_BINARY_DIR) / "test_output" / "html" / name;
     fs::create_directories(dir);
-    writer->write_results(r, dir, "html");
+    writer->write(r, dir);
     if (file) *file = dir / "report.html";
     return read_file(dir / "report.html");
   }

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/io/text.hpp"
 
 namespace {
@@ -46,27 +46,17 @@ void write_json(const nlohmann::json& value, const std::filesystem::path& file) 
   hydra::text::write_file(file, value.dump(1) + "\n", "JSON results");
 }
 
-class JsonWriter final : public hydra::IoPlugin {
+class JsonWriter final : public hydra::ResultWriter {
  public:
-  void write_results(const hydra::RunResults& results, const std::filesystem::path& directory,
-                     const std::string&) const override {
+  void write(const hydra::RunResults& results, const std::filesystem::path& directory) const override {
     for (const auto& table : hydra::tidy_tables(results)) write_json(to_json(table), directory / (table.name + ".json"));
     write_json(to_json(results.metadata), directory / "metadata.json");
   }
 };
 
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "json";
-  d.kind = hydra::PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "JSON result files: each tidy table as an array of row objects, SI units; metadata.json";
-  d.result_formats = {"json"};
-  return d;
-}
-
-hydra::Plugin* create(const hydra::ParamSet&) { return new JsonWriter(); }
-
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "json",
+              .version = "1.0.0",
+              .summary = "JSON result files: each tidy table as an array of row objects, SI units; metadata.json"},
+             hydra::entry<JsonWriter>({.format = "json"}))

@@ -23,8 +23,8 @@
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
 #include "hydra/io/line_reader.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 #include "hydra/util/log.hpp"
@@ -170,20 +170,16 @@ std::string dat_text(const Mesh& mesh) {
   return fmt::to_string(out);
 }
 
-void require_nemoh(const std::string& format, const fs::path& file) {
-  if (format != kFormat)
-    throw Error(file.string() + ": the nemoh plugin was asked for mesh format '" + format + "'; it handles only 'nemoh'");
-}
-
-class NemohPlugin final : public IoPlugin {
+class NemohMeshReader final : public MeshReader {
  public:
-  Mesh read_mesh(const fs::path& file, const std::string& format) const override {
-    require_nemoh(format, file);
+  Mesh read(const fs::path& file) const override {
     return DatReader(file.string(), text::read_file(file, "mesh file")).read();
   }
+};
 
-  void write_mesh(const Mesh& mesh, const fs::path& file, const std::string& format) const override {
-    require_nemoh(format, file);
+class NemohMeshWriter final : public MeshWriter {
+ public:
+  void write(const Mesh& mesh, const fs::path& file) const override {
     if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
     // NEMOH knows only the y = 0 plane: a mesh halved about x = 0 is written whole.
     const bool whole = mesh.stored_symmetry().x_plane;
@@ -194,19 +190,11 @@ class NemohPlugin final : public IoPlugin {
 };
 
 }  // namespace
-
-PluginDescriptor describe() {
-  PluginDescriptor d;
-  d.name = "nemoh";
-  d.kind = PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "NEMOH v2/v3 panel meshes (.dat, as Capytaine's 'nemoh'): read and write, half meshes via ISYM (y = 0)";
-  d.mesh_formats = {MeshFormatSpec{kFormat, {".dat"}, true, true}};
-  return d;
-}
-
-Plugin* create(const ParamSet&) { return new NemohPlugin(); }
-
 }  // namespace hydra::nemoh
 
-HYDRA_PLUGIN(hydra::nemoh::describe, hydra::nemoh::create)
+HYDRA_PLUGIN({.name = "nemoh",
+              .version = "1.0.0",
+              .summary = "NEMOH v2/v3 panel meshes (.dat, as Capytaine's 'nemoh'): read and write, half meshes via "
+                         "ISYM (y = 0)"},
+             hydra::entry<hydra::nemoh::NemohMeshReader>({.format = hydra::nemoh::kFormat, .extensions = {".dat"}}),
+             hydra::entry<hydra::nemoh::NemohMeshWriter>({.format = hydra::nemoh::kFormat, .extensions = {".dat"}}))

@@ -9,7 +9,7 @@
 
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "plugin/registry.hpp"
@@ -24,8 +24,6 @@ const MeshReader& reader() {
   static const MeshReader instance("nemoh", "nemoh");
   return instance;
 }
-
-const hydra::IoPlugin& nemoh() { return reader().io(); }
 
 Mesh read(const fs::path& file) { return reader().read(file); }
 
@@ -88,7 +86,7 @@ TEST(nemoh, WrittenMeshReadsBackBitForBit) {
   Mesh m = read(write_text("box.dat", box("2 1")));
   m = m.translated(hydra::Vec3(0.1, 1.0 / 3.0, -1e-3));
   const fs::path out = scratch_directory("nemoh") / "again.dat";
-  nemoh().write_mesh(m, out, "nemoh");
+  reader().write(m, out, "nemoh");
   const Mesh again = read(out);
   ASSERT_EQ(again.size(), m.size());
   EXPECT_TRUE(again.stored_symmetry().y_plane);

@@ -15,7 +15,7 @@
 
 #include "hydra/bem/waves.hpp"
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/version.hpp"
 
 namespace {
@@ -273,10 +273,10 @@ void write_dataset(const hydra::RunResults& r, const std::string& green, const f
   ds.close();
 }
 
-class NetcdfWriter final : public hydra::IoPlugin {
+class NetcdfWriter final : public hydra::ResultWriter {
  public:
   // One dataset per Green function: NAME.nc for the first, NAME_GREEN.nc for the others.
-  void write_results(const hydra::RunResults& results, const fs::path& directory, const std::string&) const override {
+  void write(const hydra::RunResults& results, const fs::path& directory) const override {
     std::vector<std::string> greens;
     for (const auto& f : results.frequencies)
       if (std::find(greens.begin(), greens.end(), f.green) == greens.end()) greens.push_back(f.green);
@@ -286,19 +286,10 @@ class NetcdfWriter final : public hydra::IoPlugin {
   }
 };
 
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "netcdf";
-  d.kind = hydra::PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "NetCDF-4 dataset laid out as Capytaine's (xarray: xr.open_dataset; complex split re/im, "
-              "Capytaine's e^{-i omega t} convention)";
-  d.result_formats = {"netcdf"};
-  return d;
-}
-
-hydra::Plugin* create(const hydra::ParamSet&) { return new NetcdfWriter(); }
-
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "netcdf",
+              .version = "1.0.0",
+              .summary = "NetCDF-4 dataset laid out as Capytaine's (xarray: xr.open_dataset; complex split re/im, "
+                         "Capytaine's e^{-i omega t} convention)"},
+             hydra::entry<NetcdfWriter>({.format = "netcdf"}))

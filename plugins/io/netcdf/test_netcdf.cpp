@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "plugin/registry.hpp"
 #include "scratch.hpp"
 
@@ -20,14 +20,14 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::shared_ptr<hydra::IoPlugin> writer() {
+std::shared_ptr<hydra::ResultWriter> writer() {
   static hydra::PluginRegistry* registry = [] {
     auto* r = new hydra::PluginRegistry();  // lives for the whole test run
     r->add_search_path(HYDRA_PLUGIN_DIR);
     r->load_all();
     return r;
   }();
-  return registry->create_as<hydra::IoPlugin>(registry->result_format("netcdf"), hydra::ParamSet{});
+  return registry->create_as<hydra::ResultWriter>(registry->result_format("netcdf"), hydra::ParamSet{});
 }
 
 // Two bodies, two headings, two regular frequencies and the infinite one,
@@ -137,7 +137,7 @@ class NetcdfWriter : public ::testing::Test {
     std::srand(7);  // Eigen's Random: the same numbers every run
     results = two_bodies();
     dir = scratch_directory("hydra_test_netcdf");  // this process's: ctest -j runs the tests at once
-    writer()->write_results(results, dir, "netcdf");
+    writer()->write(results, dir);
   }
   hydra::RunResults results;
   fs::path dir;
@@ -234,7 +234,7 @@ TEST(NetcdfWriterErrors, AnUnwritableFileIsAnErrorNamingIt) {
   r.name = "x";
   r.bodies.emplace_back();
   try {
-    writer()->write_results(r, "/nonexistent_hydra_dir", "netcdf");
+    writer()->write(r, "/nonexistent_hydra_dir");
     FAIL() << "expected hydra::Error";
   } catch (const hydra::Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent_hydra_dir/x.nc"), std::string::npos) << e.what();

@@ -24,9 +24,8 @@
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/plugin/plugin.hpp"
-#include "hydra/util/suggest.hpp"
 
 namespace hydra {
 namespace {
@@ -517,7 +516,7 @@ struct Generator {
   Quads (*build)(const ParamSet&);
 };
 
-// The single list behind both the descriptor and generate_mesh.
+// The single list behind the plugin's entries, one per generator.
 const std::vector<Generator>& generators() {
   static const std::vector<Generator> list = {
       {{"hemisphere",
@@ -569,42 +568,34 @@ const std::vector<Generator>& generators() {
   return list;
 }
 
-const Generator& find_generator(const std::string& name) {
-  std::vector<std::string> names;
-  for (const auto& g : generators()) {
-    if (g.spec.name == name) return g;
-    names.push_back(g.spec.name);
-  }
-  throw InputError("plugin primitives: no mesh generator '" + name + "'" +
-                   suggestion_suffix(name, names));
-}
-
-class PrimitivesPlugin final : public IoPlugin {
+class Primitive final : public MeshGenerator {
  public:
-  Mesh generate_mesh(const std::string& name, const ParamSet& params) const override {
-    const Generator& g = find_generator(name);
+  explicit Primitive(const Generator& g) : g_(g) {}
+
+  Mesh generate(const ParamSet& params) const override {
     // Parameters the caller left out take their defaults.
-    ParamSet full = ParamSet::defaults(g.spec.params);
+    ParamSet full = ParamSet::defaults(g_.spec.params);
     for (const auto& [key, value] : params.values()) full.set(key, value);
-    Mesh mesh = Mesh::from_quads(g.build(full));
-    mesh.set_source("generator " + name);
+    Mesh mesh = Mesh::from_quads(g_.build(full));
+    mesh.set_source("generator " + g_.spec.name);
     return mesh;
   }
+
+ private:
+  const Generator& g_;  // of the static list
 };
 
-PluginDescriptor describe() {
-  PluginDescriptor d;
-  d.name = "primitives";
-  d.kind = PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "mesh generators: hemisphere, sphere, cylinder, barge, Wigley hull, half-ellipsoid";
-  for (const auto& g : generators()) d.generators.push_back(g.spec);
-  return d;
+std::vector<PluginEntry> entries() {
+  std::vector<PluginEntry> out;
+  for (const Generator& g : generators())
+    out.push_back(entry<Primitive>(g.spec, {}, [&g](const ParamSet&) { return new Primitive(g); }));
+  return out;
 }
-
-Plugin* create(const ParamSet&) { return new PrimitivesPlugin(); }
 
 }  // namespace
 }  // namespace hydra
 
-HYDRA_PLUGIN(hydra::describe, hydra::create)
+HYDRA_PLUGIN({.name = "primitives",
+              .version = "1.0.0",
+              .summary = "mesh generators: hemisphere, sphere, cylinder, barge, Wigley hull, half-ellipsoid"},
+             hydra::entries())

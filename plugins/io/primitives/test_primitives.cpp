@@ -18,7 +18,7 @@
 #include <gtest/gtest.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "mesh/checks.hpp"
 #include "plugin/registry.hpp"
 
@@ -45,17 +45,17 @@ const hydra::PluginRegistry& registry() {
 }
 
 const hydra::GeneratorSpec& spec_of(const hydra::LoadedPlugin& plugin, const std::string& name) {
-  for (const auto& g : plugin.descriptor.generators)
-    if (g.name == name) return g;
-  throw std::runtime_error("no generator " + name);
+  const auto& g = std::get<hydra::GeneratorSpec>(plugin.descriptor.spec);
+  if (g.name != name) throw std::runtime_error("no generator " + name);
+  return g;
 }
 
 Mesh generate(const std::string& generator, const Values& values = {}) {
   const auto& plugin = registry().generator(generator);
-  auto io = registry().create_as<hydra::IoPlugin>(plugin, hydra::ParamSet{});
+  auto io = registry().create_as<hydra::MeshGenerator>(plugin, hydra::ParamSet{});
   hydra::ParamSet params = hydra::ParamSet::defaults(spec_of(plugin, generator).params);
   for (const auto& [k, v] : values) params.set(k, v);
-  return io->generate_mesh(generator, params);
+  return io->generate(params);
 }
 
 Vec3 volumes(const Mesh& mesh) {
@@ -205,14 +205,12 @@ TEST(primitivesPlugin, Descriptor) {
   const auto& d = registry().get("primitives", hydra::PluginKind::io).descriptor;
   EXPECT_EQ(d.version, "1.0.0");
   EXPECT_TRUE(d.params.empty());
-  EXPECT_EQ(d.generators.size(), 6u);
+  EXPECT_EQ(registry().entries("primitives", hydra::PluginRole::mesh_generator).size(), 6u);
 }
 
 TEST(primitivesPlugin, UnknownGeneratorIsAnInputError) {
-  const auto& plugin = registry().get("primitives");
-  auto io = registry().create_as<hydra::IoPlugin>(plugin, hydra::ParamSet{});
   try {
-    io->generate_mesh("spher", hydra::ParamSet{});
+    registry().generator("spher");
     ADD_FAILURE() << "unknown generator accepted";
   } catch (const hydra::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("sphere"), std::string::npos) << e.what();

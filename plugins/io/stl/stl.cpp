@@ -42,8 +42,8 @@
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
 #include "hydra/io/line_reader.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/plugin/plugin.hpp"
 #include "hydra/util/log.hpp"
@@ -421,43 +421,42 @@ std::string ascii_text(const std::vector<std::array<Vec3, 3>>& tris) {
   return fmt::to_string(out);
 }
 
-class StlPlugin final : public IoPlugin {
+class StlMeshReader final : public MeshReader {
  public:
-  Mesh read_mesh(const fs::path& file, const std::string& format) const override {
-    require(format, file);
-    return read_stl(file);  // either kind, whichever the format name
-  }
+  Mesh read(const fs::path& file) const override { return read_stl(file); }
+};
 
-  void write_mesh(const Mesh& mesh, const fs::path& file, const std::string& format) const override {
-    require(format, file);
+class StlMeshWriter final : public MeshWriter {
+ public:
+  explicit StlMeshWriter(bool ascii) : ascii_(ascii) {}
+
+  void write(const Mesh& mesh, const fs::path& file) const override {
     if (mesh.size() == 0) throw InputError(SourceLocation{file.string()}, "cannot write an empty mesh");
     const auto tris = triangles_of(mesh.reflected());
-    const std::string content = format == kAscii ? ascii_text(tris) : binary_bytes(tris, mesh.source());
+    const std::string content = ascii_ ? ascii_text(tris) : binary_bytes(tris, mesh.source());
     text::write_file(file, content, "mesh");
   }
 
  private:
-  static void require(const std::string& format, const fs::path& file) {
-    if (format != kBinary && format != kAscii)
-      throw Error(file.string() + ": the stl plugin was asked for mesh format '" + format + "'; it handles 'stl' and 'stl_ascii'");
-  }
+  bool ascii_;
 };
 
 }  // namespace
 
-PluginDescriptor describe() {
-  PluginDescriptor d;
-  d.name = "stl";
-  d.kind = PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "STL triangle meshes (.stl, ASCII or binary, detected): read, welded and clipped at z = 0; written "
-              "binary ('stl') or ASCII ('stl_ascii')";
-  d.mesh_formats = {MeshFormatSpec{kBinary, {".stl"}, true, true}, MeshFormatSpec{kAscii, {}, true, true}};
-  return d;
+// Both formats are read by one reader, which tells ASCII from binary by the
+// file; they differ in what is written.
+std::vector<PluginEntry> entries() {
+  const auto writer = [](bool ascii) { return [ascii](const ParamSet&) { return new StlMeshWriter(ascii); }; };
+  return {entry<StlMeshReader>({.format = kBinary, .extensions = {".stl"}}),
+          entry<StlMeshReader>({.format = kAscii}),
+          entry<StlMeshWriter>({.format = kBinary, .extensions = {".stl"}}, {}, writer(false)),
+          entry<StlMeshWriter>({.format = kAscii}, {}, writer(true))};
 }
-
-Plugin* create(const ParamSet&) { return new StlPlugin(); }
 
 }  // namespace hydra::stl
 
-HYDRA_PLUGIN(hydra::stl::describe, hydra::stl::create)
+HYDRA_PLUGIN({.name = "stl",
+              .version = "1.0.0",
+              .summary = "STL triangle meshes (.stl, ASCII or binary, detected): read, welded and clipped at z = 0; "
+                         "written binary ('stl') or ASCII ('stl_ascii')"},
+             hydra::stl::entries())

@@ -19,7 +19,7 @@
 #include "bem/lid.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "plugin/registry.hpp"
@@ -37,8 +37,6 @@ const MeshReader& reader() {
   static const MeshReader instance("stl", "stl");
   return instance;
 }
-
-const hydra::IoPlugin& stl() { return reader().io(); }
 
 Mesh read(const fs::path& file) { return reader().read(file); }
 
@@ -270,7 +268,7 @@ TEST(stl, WrittenMeshReadsBackInBothEncodings) {
   for (const char* format : {"stl", "stl_ascii"}) {
     SCOPED_TRACE(format);
     const fs::path out = scratch(std::string("again_") + format + ".stl");
-    stl().write_mesh(m, out, format);
+    reader().write(m, out, format);
     const Mesh again = read(out);
     const auto a = hydrostatics(m), b = hydrostatics(again);
     EXPECT_EQ(again.size(), m.size() + [&] { std::size_t q = 0; for (const auto& p : m.panels()) q += p.vertex_count == 4; return q; }());

@@ -12,7 +12,7 @@
 
 #include "bem/solver.hpp"
 #include "config/config.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "run/pipeline.hpp"
 #include "scratch.hpp"
 #include "xml_check.hpp"
@@ -205,7 +205,7 @@ TEST(VtkTwoBodies, EachFileHasItsOwnPanelsAndEveryBodysModes) {
   registry.add_search_path(HYDRA_PLUGIN_DIR);
   registry.load_all();
   const fs::path dir = scratch_directory("hydra_test_vtk_pair");
-  registry.create_as<hydra::IoPlugin>(registry.result_format("vtk"), hydra::ParamSet{})->write_results(r, dir, "vtk");
+  registry.create_as<hydra::ResultWriter>(registry.result_format("vtk"), hydra::ParamSet{})->write(r, dir);
   const XmlElement a = XmlParser(read_text(dir / "pair_a/000.vtp")).document();
   const XmlElement b = XmlParser(read_text(dir / "pair_b/000.vtp")).document();
   EXPECT_EQ(a.all("Piece").at(0)->attribute("NumberOfPolys"), "1");

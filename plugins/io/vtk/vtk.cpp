@@ -15,7 +15,7 @@
 
 #include "hydra/dofs.hpp"
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/io/text.hpp"
 
 namespace {
@@ -168,11 +168,11 @@ void write_collection(const hydra::RunResults& r, const std::string& green, std:
   hydra::text::write_file(pvd, out.str(), "VTK collection");
 }
 
-class VtkWriter final : public hydra::IoPlugin {
+class VtkWriter final : public hydra::ResultWriter {
  public:
   // Per body: NAME_BODY.vtp (geometry), and NAME_BODY.pvd with NAME_BODY/NNN.vtp
   // per regular frequency of the first Green function (NAME_BODY_GREEN for the others).
-  void write_results(const hydra::RunResults& results, const fs::path& directory, const std::string&) const override {
+  void write(const hydra::RunResults& results, const fs::path& directory) const override {
     const auto& bodies = results.panel_fields.bodies;
     if (bodies.empty())
       throw hydra::Error("vtk: the run kept no panel fields (RunResults::panel_fields is empty): run through the "
@@ -190,20 +190,10 @@ class VtkWriter final : public hydra::IoPlugin {
   }
 };
 
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "vtk";
-  d.kind = hydra::PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "ParaView files: each body's panels (.vtp) with normal, area and the pressure amplitude and phase of "
-              "every radiation mode and heading, one file per frequency in a .pvd collection";
-  d.result_formats = {"vtk"};
-  d.needs_panel_fields = true;
-  return d;
-}
-
-hydra::Plugin* create(const hydra::ParamSet&) { return new VtkWriter(); }
-
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "vtk",
+              .version = "1.0.0",
+              .summary = "ParaView files: each body's panels (.vtp) with normal, area and the pressure amplitude and "
+                         "phase of every radiation mode and heading, one file per frequency in a .pvd collection"},
+             hydra::entry<VtkWriter>({.format = "vtk", .needs_panel_fields = true}))

@@ -16,7 +16,7 @@
 
 #include "compare/compare.hpp"
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "plugin/registry.hpp"
 
 namespace fs = std::filesystem;
@@ -31,21 +31,24 @@ constexpr double kPrint = 5e-7;
 
 struct Fixture {
   hydra::PluginRegistry registry;
-  const hydra::LoadedPlugin* plugin = nullptr;
+  const hydra::LoadedPlugin* plugin = nullptr;  // the reader
   Fixture() {
     registry.add_search_path(HYDRA_PLUGIN_DIR);
     registry.load_all();
     plugin = &registry.result_reader("wamit");
   }
-  std::shared_ptr<hydra::IoPlugin> writer(const std::string& first_column) const {
-    hydra::ParamSet p = hydra::ParamSet::defaults(plugin->descriptor.params);
+  std::shared_ptr<hydra::ResultWriter> writer(const std::string& first_column) const {
+    const hydra::LoadedPlugin& w = registry.result_format("wamit");
+    hydra::ParamSet p = hydra::ParamSet::defaults(w.descriptor.params);
     p.set("first_column", first_column);
-    return registry.create_as<hydra::IoPlugin>(*plugin, p);
+    return registry.create_as<hydra::ResultWriter>(w, p);
   }
   hydra::RunResults read(const std::vector<fs::path>& paths, hydra::ParamSet p) const {
-    return writer("period")->read_results(paths, "wamit", p);
+    return registry.create_as<hydra::ResultReader>(*plugin, hydra::ParamSet{})->read(paths, p);
   }
-  hydra::ParamSet reader_params() const { return hydra::ParamSet::defaults(plugin->descriptor.reader_params); }
+  hydra::ParamSet reader_params() const {
+    return hydra::ParamSet::defaults(std::get<hydra::ResultReaderSpec>(plugin->descriptor.spec).params);
+  }
 };
 
 fs::path scratch(const std::string& name) {
@@ -176,7 +179,7 @@ TEST(Wamit, RoundTripToPrintPrecisionWithPeriodsAndOmegas) {
   const auto in = sample();
   for (const std::string column : {"period", "omega"}) {
     const auto dir = scratch("hydra_test_wamit_" + column);
-    f.writer(column)->write_results(in, dir, "wamit");
+    f.writer(column)->write(in, dir);
     for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".4", ".hst", ".7", ".8", ".9"})
       EXPECT_TRUE(fs::exists(dir / (std::string("pair") + ext))) << ext;
     expect_round_trip(in, f.read({dir / "pair"}, reading(f, column)));
@@ -189,7 +192,7 @@ TEST(Wamit, WritesWamitColumnsAndLimitingRows) {
   const Fixture f;
   const auto dir = scratch("hydra_test_wamit_columns");
   hydra::RunResults in = sample();
-  f.writer("omega")->write_results(in, dir, "wamit");
+  f.writer("omega")->write(in, dir);
   std::ifstream one(dir / "pair.1");
   std::string line;
   std::getline(one, line);
@@ -230,7 +233,7 @@ TEST(Wamit, NormalisationOfEachFile) {
   const Fixture f;
   const auto dir = scratch("hydra_test_wamit_norm");
   const auto in = sample();
-  f.writer("omega")->write_results(in, dir, "wamit");
+  f.writer("omega")->write(in, dir);
   const double rho = 1000.0, g = 9.81, L = 2.5, w = 0.5;
   const auto& fr = in.frequencies[2];
   auto v = row(dir / "pair.1", {w, 1, 5});
@@ -427,7 +430,7 @@ TEST(WamitCompare, SelfIsZeroAndAnAlterationIsFoundWhereItIs) {
   const Fixture f;
   const auto dir = scratch("hydra_test_wamit_compare");
   const auto in = sample();
-  f.writer("period")->write_results(in, dir, "wamit");
+  f.writer("period")->write(in, dir);
   const auto a = f.read({dir / "pair"}, reading(f, "period"));
   auto b = a;
   for (const auto& row : hydra::compare_results(a, b)) {
@@ -466,7 +469,7 @@ TEST(WamitCompare, SelfIsZeroAndAnAlterationIsFoundWhereItIs) {
 TEST(WamitCompare, PeakIsTheReferencesOverAllItsFrequencies) {
   const Fixture f;
   const auto dir = scratch("hydra_test_wamit_subset");
-  f.writer("period")->write_results(sample(), dir, "wamit");
+  f.writer("period")->write(sample(), dir);
   const auto reference = f.read({dir / "pair"}, reading(f, "period"));
   auto subset = reference;
   subset.frequencies.erase(subset.frequencies.begin(), subset.frequencies.begin() + 3);  // limits and the first wave
@@ -494,7 +497,7 @@ namespace {
 TEST(WamitCompare, UpToOmegaLeavesOutShortWavesOnBothSides) {
   const Fixture f;
   const auto dir = scratch("hydra_test_wamit_upto");
-  f.writer("period")->write_results(sample(), dir, "wamit");
+  f.writer("period")->write(sample(), dir);
   const auto all = f.read({dir / "pair"}, reading(f, "period"));
   double top = 0.0;
   for (const auto& fr : all.frequencies)

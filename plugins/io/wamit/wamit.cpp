@@ -30,7 +30,7 @@
 #include <fmt/format.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/io/text.hpp"
 #include "hydra/util/log.hpp"
 
@@ -373,11 +373,12 @@ std::vector<fs::path> expand(const fs::path& path) {
   return files;
 }
 
-class Wamit final : public hydra::IoPlugin {
+class WamitWriter final : public hydra::ResultWriter {
  public:
-  explicit Wamit(Column column) : column_(column) {}
+  explicit WamitWriter(const hydra::ParamSet& params)
+      : column_(column_from(params.has("first_column") ? params.string("first_column") : "period")) {}
 
-  void write_results(const hydra::RunResults& r, const fs::path& directory, const std::string&) const override {
+  void write(const hydra::RunResults& r, const fs::path& directory) const override {
     const double rho = r.environment.rho, g = r.environment.g, L = r.length_scale;
     std::vector<const hydra::FrequencyResults*> freqs;
     for (const auto& f : r.frequencies)
@@ -453,8 +454,14 @@ class Wamit final : public hydra::IoPlugin {
     }
   }
 
-  hydra::RunResults read_results(const std::vector<fs::path>& paths, const std::string&,
-                                 const hydra::ParamSet& params) const override {
+
+ private:
+  Column column_;
+};
+
+class WamitReader final : public hydra::ResultReader {
+ public:
+  hydra::RunResults read(const std::vector<fs::path>& paths, const hydra::ParamSet& params) const override {
     std::vector<fs::path> files;
     for (const auto& p : paths)
       for (auto& f : expand(p)) files.push_back(std::move(f));
@@ -553,8 +560,6 @@ class Wamit final : public hydra::IoPlugin {
     }
     return r;
   }
-
-  Column column_;
 };
 
 hydra::ParamSpec first_column_spec(std::vector<std::string> choices, const std::string& doc) {
@@ -577,31 +582,30 @@ hydra::ParamSpec positive(const std::string& name, const std::string& unit, cons
   return p;
 }
 
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "wamit";
-  d.kind = hydra::PluginKind::io;
-  d.version = "1.0.0";
-  d.summary = "WAMIT numeric output files (.1 .3 .3fk .3sc .4 .hst .7 .8 .9), written and read back (with .out drift)";
-  d.result_formats = {"wamit"};
-  d.readable_result_formats = {"wamit"};
-  d.params = {first_column_spec({"period", "omega"},
-                                "first column of the files: wave period [s] or frequency omega [rad/s] "
-                                "(limits: period -1 zero frequency, 0 infinite; omega 0 zero frequency, -1 infinite)")};
-  d.reader_params = {
-      positive("rho", "kg/m^3", "water density for the dimensions (0: the .out's, else 1025)"),
-      positive("g", "m/s^2", "gravity for the dimensions and wavenumbers (0: the .out's, else 9.80665)"),
-      positive("ULEN", "m", "WAMIT's length scale (0: the .out's, else 1)"),
-      first_column_spec({"period", "omega", "wavenumber"},
-                        "first column: period [s], omega [rad/s] or finite-depth wavenumber k [rad/m] (HAMS)"),
-      positive("depth", "m", "water depth for wavenumbers (0: the .out's, else infinite)")};
-  return d;
-}
-
-hydra::Plugin* create(const hydra::ParamSet& params) {
-  return new Wamit(column_from(params.has("first_column") ? params.string("first_column") : "period"));
+// The writer's parameter goes to its constructor, the reader's to each read
+// (hydra compare reads the result and the reference with different ones).
+std::vector<hydra::PluginEntry> entries() {
+  return {hydra::entry<WamitWriter>(
+              {.format = "wamit"},
+              {first_column_spec({"period", "omega"},
+                                 "first column of the files: wave period [s] or frequency omega [rad/s] "
+                                 "(limits: period -1 zero frequency, 0 infinite; omega 0 zero frequency, -1 infinite)")}),
+          hydra::entry<WamitReader>(
+              {.format = "wamit",
+               .params = {
+                   positive("rho", "kg/m^3", "water density for the dimensions (0: the .out's, else 1025)"),
+                   positive("g", "m/s^2", "gravity for the dimensions and wavenumbers (0: the .out's, else 9.80665)"),
+                   positive("ULEN", "m", "WAMIT's length scale (0: the .out's, else 1)"),
+                   first_column_spec({"period", "omega", "wavenumber"},
+                                     "first column: period [s], omega [rad/s] or finite-depth wavenumber k [rad/m] "
+                                     "(HAMS)"),
+                   positive("depth", "m", "water depth for wavenumbers (0: the .out's, else infinite)")}})};
 }
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "wamit",
+              .version = "1.0.0",
+              .summary = "WAMIT numeric output files (.1 .3 .3fk .3sc .4 .hst .7 .8 .9), written and read back (with "
+                         ".out drift)"},
+             entries())

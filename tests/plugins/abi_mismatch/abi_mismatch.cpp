@@ -3,12 +3,9 @@
 // plugin built against another core version would.
 #include <boost/config.hpp>
 
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/plugin/plugin.hpp"
 
 extern "C" BOOST_SYMBOL_EXPORT int hydra_plugin_abi_version() { return hydra::kAbiVersion + 1; }
-extern "C" BOOST_SYMBOL_EXPORT const hydra::PluginDescriptor* hydra_plugin_descriptor() {
+extern "C" BOOST_SYMBOL_EXPORT const std::vector<hydra::PluginEntry>* hydra_plugin_entries() {
   __builtin_trap();  // must never be called
-}
-extern "C" BOOST_SYMBOL_EXPORT hydra::Plugin* hydra_plugin_create(const hydra::ParamSet*) {
-  __builtin_trap();
 }

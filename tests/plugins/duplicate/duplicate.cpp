@@ -1,18 +1,13 @@
-// A second plugin calling itself "csv": loading it beside the real csv plugin
-// must fail, naming both library files.
-#include "hydra/io/io_plugin.hpp"
+// A second plugin calling itself "csv" (and writing "csv"): loading it beside
+// the real csv plugin must fail, naming both library files.
+#include "hydra/io/result_io.hpp"
 
 namespace {
-class Duplicate final : public hydra::IoPlugin {};
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "csv";
-  d.kind = hydra::PluginKind::io;
-  d.version = "0.0.1";
-  d.summary = "test fixture: a duplicate plugin name";
-  return d;
-}
-hydra::Plugin* create(const hydra::ParamSet&) { return new Duplicate(); }
+class Duplicate final : public hydra::ResultWriter {
+ public:
+  void write(const hydra::RunResults&, const std::filesystem::path&) const override {}
+};
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "csv", .version = "0.0.1", .summary = "test fixture: a duplicate plugin name"},
+             hydra::entry<Duplicate>({.format = "csv"}))

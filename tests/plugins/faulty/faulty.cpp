@@ -38,25 +38,20 @@ class Faulty final : public hydra::DriftMethod {
   double delay_;
 };
 
-hydra::PluginDescriptor describe() {
+std::vector<hydra::ParamSpec> params() {
   using hydra::ParamSpec;
   using hydra::ParamType;
-  hydra::PluginDescriptor d;
-  d.name = "faulty";
-  d.kind = hydra::PluginKind::drift;
-  d.version = "0.1.0";
-  d.summary = "test fixture: fails at the frequencies it is told (NaN, error or abort)";
-  d.params = {
+  return {
       ParamSpec{"fail_omegas", ParamType::real_list, "rad/s", std::vector<double>{}, 0.0, {}, {}, "where to fail"},
       ParamSpec{"failure", ParamType::string, "", std::string("error"), {}, {}, {"nan", "error", "abort"},
                 "how: a NaN value, a hydra::Error, or std::abort()"},
       ParamSpec{"delay", ParamType::real, "s", 0.0, 0.0, 60.0, {}, "time taken per heading"},
   };
-  return d;
 }
-
-hydra::Plugin* create(const hydra::ParamSet& p) { return new Faulty(p); }
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+HYDRA_PLUGIN({.name = "faulty",
+              .version = "0.1.0",
+              .summary = "test fixture: fails at the frequencies it is told (NaN, error or abort)"},
+             hydra::entry<Faulty>({}, params()))

@@ -52,6 +52,8 @@ struct DriftValue {
 
 class BOOST_SYMBOL_VISIBLE DriftMethod : public Plugin {
  public:
+  using Spec = DriftMethodSpec;
+  static constexpr PluginRole kRole = PluginRole::drift_method;
   ~DriftMethod() override;
 
   // Whether the method needs fluid velocities (the source formulation) from

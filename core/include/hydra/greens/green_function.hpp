@@ -54,6 +54,8 @@ inline constexpr double kInfiniteFrequency = std::numeric_limits<double>::infini
 
 class BOOST_SYMBOL_VISIBLE GreenFunction : public Plugin {
  public:
+  using Spec = GreenFunctionSpec;
+  static constexpr PluginRole kRole = PluginRole::green_function;
   ~GreenFunction() override;
 
   // Whether this Green function applies in `environment` (e.g. its depth).

@@ -1,6 +1,12 @@
 #pragma once
 // What a plugin says about itself: the single source for `hydra plugins`,
 // `hydra describe NAME` and for validating the plugin's part of a config.
+//
+// A plugin is one shared library holding one or more entries (plugin.hpp:
+// HYDRA_PLUGIN, hydra::entry<T>), each a class the core can make an object
+// of, in the role of the interface the class derives from: a gdf library
+// holds a mesh reader and a mesh writer, primitives six mesh generators. A
+// PluginDescriptor describes one entry; its role data is the role's Spec.
 
 #include <optional>
 #include <string>
@@ -9,9 +15,31 @@
 
 namespace hydra {
 
+// The kind of a plugin, as `hydra plugins` and the run's metadata name it.
 enum class PluginKind { green, drift, io };
 
 const char* to_string(PluginKind kind);
+
+// What an entry is: the interface its class derives from (GreenFunction,
+// DriftMethod, MeshReader, MeshWriter, MeshGenerator, ResultWriter,
+// ResultReader), in RoleSpec's order.
+enum class PluginRole {
+  green_function,
+  drift_method,
+  mesh_reader,
+  mesh_writer,
+  mesh_generator,
+  result_writer,
+  result_reader
+};
+
+const char* to_string(PluginRole role);  // "green function", "mesh reader", ...
+
+constexpr PluginKind kind_of(PluginRole role) {
+  if (role == PluginRole::green_function) return PluginKind::green;
+  if (role == PluginRole::drift_method) return PluginKind::drift;
+  return PluginKind::io;
+}
 
 enum class ParamType { real, integer, boolean, string, real_list };
 
@@ -35,40 +63,68 @@ struct ParamSpec {
   bool min_exclusive = false;             // true: values must be > min (e.g. a length > 0)
 };
 
-// A named mesh generator offered by an I/O plugin (config: mesh: {generator: NAME, ...}).
+// The role data of each interface (its Spec, given to hydra::entry<T>): the
+// name the registry finds the entry by in its role, and what the run must
+// know of it before making one. (Members other than the name default to
+// empty, so that a designated initializer may leave them out.)
+struct GreenFunctionSpec {};  // found by its plugin's name (config: green)
+struct DriftMethodSpec {};    // found by its plugin's name (config: drift)
+
+// A mesh file format read (config: mesh: {file, format}; `hydra mesh-info`).
+struct MeshReaderSpec {
+  std::string format;                   // config: mesh: {format: NAME}
+  std::vector<std::string> extensions{};  // ".gdf"; used when `format` is omitted
+};
+
+// A mesh file format written (`hydra mesh-convert`).
+struct MeshWriterSpec {
+  std::string format;
+  std::vector<std::string> extensions{};
+};
+
+// A mesh generator (config: mesh: {generator: NAME, PARAM: VALUE, ...}).
 struct GeneratorSpec {
   std::string name;
-  std::string summary;
-  std::vector<ParamSpec> params;
+  std::string summary{};            // one line
+  std::vector<ParamSpec> params{};  // given to MeshGenerator::generate()
 };
 
-// A mesh file format an I/O plugin reads and/or writes.
-struct MeshFormatSpec {
-  std::string name;                     // config: mesh: {format: NAME}
-  std::vector<std::string> extensions;  // ".gdf"; used when `format` is omitted
-  bool can_read = false;
-  bool can_write = false;
+// A result format written into outputs.directory (config: outputs.formats).
+struct ResultWriterSpec {
+  std::string format;
+  // The writer reads RunResults::panel_fields (per-panel geometry and
+  // pressures, large): the pipeline fills them only when a writer chosen in
+  // outputs.formats says so.
+  bool needs_panel_fields = false;
 };
 
+// A result format read back (`hydra compare`).
+struct ResultReaderSpec {
+  std::string format;
+  std::vector<ParamSpec> params{};  // given to ResultReader::read()
+};
+
+// In PluginRole's order: the alternative an entry holds is its role.
+using RoleSpec = std::variant<GreenFunctionSpec, DriftMethodSpec, MeshReaderSpec, MeshWriterSpec, GeneratorSpec,
+                              ResultWriterSpec, ResultReaderSpec>;
+
+// One entry of a plugin. hydra::entry<T> fills it from T and its Spec,
+// HYDRA_PLUGIN with the plugin's name, version and summary: kind, role and
+// spec follow T, so they cannot disagree with the class.
 struct PluginDescriptor {
-  std::string name;
+  std::string name;  // the plugin's (one for all entries of a library): `hydra describe NAME`
   PluginKind kind = PluginKind::io;
+  PluginRole role = PluginRole::result_writer;
   std::string version;
   int abi_version = 0;
-  std::string summary;            // one line
-  std::vector<ParamSpec> params;  // parameters of the plugin itself
-
-  // I/O plugins only: what they provide.
-  std::vector<MeshFormatSpec> mesh_formats;
-  std::vector<std::string> result_formats;  // config: outputs.formats (written; `params` go to the writer)
-  std::vector<std::string> readable_result_formats;  // read back by IoPlugin::read_results (hydra compare)
-  std::vector<ParamSpec> reader_params;               // parameters of read_results
-  // A result writer that reads RunResults::panel_fields (per-panel geometry
-  // and pressures, large): the pipeline fills them only when a writer chosen
-  // in outputs.formats says so.
-  bool needs_panel_fields = false;
-  std::vector<GeneratorSpec> generators;
+  std::string summary;            // one line, the plugin's
+  std::vector<ParamSpec> params;  // given to the entry's create(): a Green function's, drift method's, result writer's
+  RoleSpec spec;
 };
+
+// The name an entry is found by in its role: its format or generator, or
+// for a Green function or drift method its plugin's name.
+const std::string& entry_name(const PluginDescriptor& descriptor);
 
 // Finds a parameter spec by name, nullptr if absent.
 const ParamSpec* find_param(const std::vector<ParamSpec>& specs, const std::string& name);

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "bem/solver.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "plugin/registry.hpp"
 
 int main(int argc, char** argv) {
@@ -16,9 +16,9 @@ int main(int argc, char** argv) {
   registry.add_search_path(HYDRA_PLUGIN_DIR);
   registry.load_all();
   const auto& gen = registry.generator("hemisphere");
-  hydra::ParamSet params = hydra::ParamSet::defaults(gen.descriptor.generators[0].params);
+  hydra::ParamSet params = hydra::ParamSet::defaults(std::get<hydra::GeneratorSpec>(gen.descriptor.spec).params);
   params.set("panels", std::atoll(argv[1]));
-  const hydra::Mesh mesh = registry.create_as<hydra::IoPlugin>(gen, {})->generate_mesh("hemisphere", params);
+  const hydra::Mesh mesh = registry.create_as<hydra::MeshGenerator>(gen, {})->generate(params);
   for (const std::string name : {"deep_water", "finite_depth"}) {
     const auto& p = registry.get(name, hydra::PluginKind::green);
     hydra::Environment env;
