@@ -1,10 +1,12 @@
 // Plugin discovery, loading errors and object lifetime (Boost.DLL).
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 
 #include <gtest/gtest.h>
 
 #include "hydra/drift/drift_method.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/io/result_io.hpp"
 #include "test_support.hpp"
 #include "scratch.hpp"
@@ -154,4 +156,118 @@ TEST(Registry, WrongInterfaceIsReported) {
   r.load_all();
   expect_input_error([&] { r.create_as<hydra::DriftMethod>(r.get("csv"), hydra::ParamSet{}); },
                      {"does not implement"});
+}
+
+// ---- entries and roles (plugin.hpp: hydra::entry<T>, HYDRA_PLUGIN) ----------
+
+namespace {
+
+class SomeWriter final : public hydra::ResultWriter {
+ public:
+  explicit SomeWriter(const hydra::ParamSet& p) : label(p.has("label") ? p.string("label") : "") {}
+  void write(const hydra::RunResults&, const std::filesystem::path&) const override {}
+  std::string label;
+};
+
+class SomeDrift final : public hydra::DriftMethod {
+ public:
+  std::vector<hydra::DriftValue> compute(const hydra::DriftInput&, int) const override { return {}; }
+};
+
+}  // namespace
+
+TEST(Registry, AnEntrysKindAndRoleAreThoseOfItsClass) {
+  const auto entries = hydra::plugin_entries({.name = "p", .version = "2.0", .summary = "s"},
+                                             hydra::entry<SomeWriter>({.format = "w", .needs_panel_fields = true}),
+                                             hydra::entry<SomeDrift>());
+  ASSERT_EQ(entries.size(), 2u);
+  const auto& w = entries[0].descriptor;
+  EXPECT_EQ(w.role, hydra::PluginRole::result_writer);
+  EXPECT_EQ(w.kind, hydra::PluginKind::io);
+  EXPECT_TRUE(std::get<hydra::ResultWriterSpec>(w.spec).needs_panel_fields);
+  EXPECT_EQ(hydra::entry_name(w), "w");  // found by its format
+  const auto& d = entries[1].descriptor;
+  EXPECT_EQ(d.role, hydra::PluginRole::drift_method);
+  EXPECT_EQ(d.kind, hydra::PluginKind::drift);
+  EXPECT_EQ(hydra::entry_name(d), "p");  // a drift method by its plugin's name
+  for (const auto& e : entries) {  // the plugin's part, once for every entry
+    EXPECT_EQ(e.descriptor.name, "p");
+    EXPECT_EQ(e.descriptor.version, "2.0");
+    EXPECT_EQ(e.descriptor.summary, "s");
+    EXPECT_EQ(e.descriptor.abi_version, hydra::kAbiVersion);
+  }
+  // Made as T(params) when T has that constructor.
+  hydra::ParamSet params;
+  params.set("label", std::string("given"));
+  std::unique_ptr<hydra::Plugin> made(entries[0].create(params));
+  ASSERT_NE(dynamic_cast<SomeWriter*>(made.get()), nullptr);
+  EXPECT_EQ(dynamic_cast<SomeWriter*>(made.get())->label, "given");
+}
+
+TEST(Registry, ALibraryHoldsEntriesOfSeveralRoles) {
+  PluginRegistry r;
+  r.load_library(test_plugins + "/multi/libhydra_plugin_multi.so");
+  ASSERT_EQ(r.plugins().size(), 4u);
+  std::vector<hydra::PluginRole> roles;
+  for (const auto& p : r.plugins()) {
+    roles.push_back(p.descriptor.role);
+    EXPECT_EQ(p.descriptor.name, "multi");
+    EXPECT_EQ(p.library.filename(), "libhydra_plugin_multi.so");
+  }
+  EXPECT_EQ(roles, (std::vector<hydra::PluginRole>{hydra::PluginRole::result_writer, hydra::PluginRole::result_reader,
+                                                   hydra::PluginRole::mesh_generator,
+                                                   hydra::PluginRole::drift_method}));
+  // One lookup per role, each finding its entry; the kinds follow the classes.
+  EXPECT_EQ(r.get("multi", hydra::PluginKind::drift).descriptor.role, hydra::PluginRole::drift_method);
+  EXPECT_EQ(r.get("multi", hydra::PluginKind::io).descriptor.role, hydra::PluginRole::result_writer);
+  EXPECT_EQ(r.entries("multi", hydra::PluginRole::result_reader).size(), 1u);
+  const auto& writer = r.result_format("multi");
+  const auto& reader = r.result_reader("multi");
+  const auto& square = r.generator("multi_square");
+  EXPECT_EQ(&r.entry(hydra::PluginRole::mesh_generator, "multi_square"), &square);
+  // The writer's parameter goes to its constructor, the reader's to each read.
+  const auto dir = scratch_directory("hydra_test_multi");
+  std::filesystem::create_directories(dir);
+  hydra::RunResults results;
+  results.bodies.resize(1);
+  results.bodies[0].hydrostatics.volume = 1.5;
+  r.create_as<hydra::ResultWriter>(writer, hydra::ParamSet::defaults(writer.descriptor.params))->write(results, dir);
+  auto read_params = hydra::ParamSet::defaults(std::get<hydra::ResultReaderSpec>(reader.descriptor.spec).params);
+  read_params.set("offset", 0.25);
+  const auto back = r.create_as<hydra::ResultReader>(reader, hydra::ParamSet{})->read({dir}, read_params);
+  EXPECT_EQ(back.bodies.at(0).hydrostatics.volume, 2 * 1.5 + 0.25);
+  const auto mesh = r.create_as<hydra::MeshGenerator>(square, hydra::ParamSet{})
+                        ->generate(hydra::ParamSet::defaults(std::get<hydra::GeneratorSpec>(square.descriptor.spec).params));
+  ASSERT_EQ(mesh.size(), 1u);
+  EXPECT_DOUBLE_EQ(mesh.panels()[0].area, 1.0);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Registry, ALookupOfARoleAPluginLacksNamesWhatExists) {
+  PluginRegistry r;
+  r.add_search_path(HYDRA_PLUGIN_DIR);
+  r.load_all();
+  // csv writes csv and reads nothing; wamit is the one reader.
+  expect_input_error([&] { r.result_reader("csv"); },
+                     {"no I/O plugin provides the readable result format 'csv' (there is a result writer of plugin "
+                      "'csv'); valid: wamit"});
+  expect_input_error([&] { r.mesh_writer_for_extension(".OBJ"); },
+                     {"no I/O plugin provides a writable mesh format for the extension '.obj'; valid: .gdf"});
+  expect_input_error([&] { r.generator("gdf"); },
+                     {"the mesh generator 'gdf' (there is a mesh reader of plugin 'gdf' and a mesh writer of plugin "
+                      "'gdf')"});
+  // An entry made as another role's interface is refused before anything is made.
+  expect_input_error([&] { r.create_as<hydra::MeshReader>(r.result_format("csv"), hydra::ParamSet{}); },
+                     {"libhydra_plugin_csv.so", "plugin 'csv' is a result writer 'csv': it does not implement the "
+                      "mesh reader interface"});
+}
+
+TEST(Registry, AnEntryWithTheRoleAndNameOfAnotherIsRefusedNamingBothLibraries) {
+  PluginRegistry r;
+  r.add_search_path(HYDRA_PLUGIN_DIR);
+  r.add_search_path(test_plugins + "/role_clash");
+  expect_input_error([&] { r.load_all(); },
+                     {"libhydra_plugin_role_clash.so", "a mesh reader 'gdf' is already loaded from",
+                      "libhydra_plugin_gdf.so (plugin 'gdf')"});
+  EXPECT_EQ(r.find("gdf_again"), nullptr);  // refused whole
 }
