@@ -45,7 +45,7 @@ GdfFile read_gdf(const std::filesystem::path& file);
 // Writes `mesh` as a low-order GDF, one vertex per line, with enough digits
 // (17 significant) that read_gdf gives back the same doubles. ISX/ISY come
 // from mesh.stored_symmetry(). An empty header writes "HydRA mesh: <source>".
-// (The plugin's write_mesh passes ulen = mesh.length_scale().)
+// (The plugin's MeshWriter passes ulen = mesh.length_scale().)
 void write_gdf(const Mesh& mesh, const std::filesystem::path& file, double ulen = 1.0,
                double gravity = kStandardGravity, std::string header = {});
 
