@@ -85,20 +85,18 @@ class DoubleBody final : public hydra::GreenFunction {
   std::vector<hydra::bem::PanelGeometry> direct_, image_;
 };
 
-hydra::PluginDescriptor describe() {
-  hydra::PluginDescriptor d;
-  d.name = "double_body";
-  d.kind = hydra::PluginKind::green;
-  d.version = "1.0.0";
-  d.summary = "zero-frequency (rigid free surface) source 1/r + 1/r', the double-body flow; omega = 0 only "
-              "(out-of-tree template)";
-  d.params = {hydra::ParamSpec{"far_ratio", hydra::ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0,
-                               {}, "exact panel integrals nearer than this many panel diameters, multipole beyond"}};
-  return d;
+std::vector<hydra::ParamSpec> params() {
+  return {hydra::ParamSpec{"far_ratio", hydra::ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0, {},
+                           "exact panel integrals nearer than this many panel diameters, multipole beyond"}};
 }
 
-hydra::Plugin* create(const hydra::ParamSet& p) { return new DoubleBody(p.real("far_ratio")); }
+DoubleBody* create(const hydra::ParamSet& p) { return new DoubleBody(p.real("far_ratio")); }
 
 }  // namespace
 
-HYDRA_PLUGIN(describe, create)
+// One entry, a Green function (the role follows the class): its name is the plugin's.
+HYDRA_PLUGIN({.name = "double_body",
+              .version = "1.0.0",
+              .summary = "zero-frequency (rigid free surface) source 1/r + 1/r', the double-body flow; omega = 0 only "
+                         "(out-of-tree template)"},
+             hydra::entry<DoubleBody>({}, params(), create))

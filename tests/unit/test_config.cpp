@@ -354,7 +354,7 @@ TEST(Defaults, TheShippedFileNamesInstalledPluginsInTheirRoles) {
   for (const auto& format : d.formats) EXPECT_NO_THROW(registry.result_format(format)) << format;
   const auto& reader = registry.result_reader(d.compare_format);
   for (const auto& [setting, name] : d.compare_parameters) {
-    const auto& specs = reader.descriptor.reader_params;
+    const auto& specs = std::get<hydra::ResultReaderSpec>(reader.descriptor.spec).params;
     EXPECT_TRUE(std::any_of(specs.begin(), specs.end(), [&](const hydra::ParamSpec& s) { return s.name == name; }))
         << setting << " -> " << name;
   }

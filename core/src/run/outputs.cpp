@@ -21,7 +21,7 @@ void write_outputs(const RunResults& results, const PreparedRun& run) {
     throw InputError(SourceLocation{dir.string()},
                      fmt::format("cannot create the output directory ({}); choose a writable outputs.directory",
                                  ec.message()));
-  for (const auto& writer : run.writers) writer.object->write_results(results, staging, writer.name);
+  for (const auto& writer : run.writers) writer.object->write(results, staging);
   std::vector<fs::path> written;  // listed first: renaming while listing may skip files
   for (const auto& e : fs::recursive_directory_iterator(staging))
     if (e.is_regular_file()) written.push_back(e.path());

@@ -8,6 +8,7 @@
 
 #include "bem/lid.hpp"
 #include "hydra/error.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "mesh/checks.hpp"
 
 namespace hydra {
@@ -54,14 +55,13 @@ struct LoadedHull {
 };
 
 LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, const Environment& env) {
-  const LoadedPlugin& plugin = registry.get(body.mesh.plugin, PluginKind::io);
-  auto io = registry.create_as<IoPlugin>(plugin, ParamSet{});
   Mesh mesh;
   if (body.mesh.generator.empty()) {
-    mesh = io->read_mesh(body.mesh.file, body.mesh.format);
+    mesh = registry.create_as<MeshReader>(registry.mesh_format(body.mesh.format), ParamSet{})->read(body.mesh.file);
   } else {
     try {
-      mesh = io->generate_mesh(body.mesh.generator, body.mesh.generator_params);
+      const auto generator = registry.create_as<MeshGenerator>(registry.generator(body.mesh.generator), ParamSet{});
+      mesh = generator->generate(body.mesh.generator_params);
     } catch (const InputError& e) {
       // A generator knows its parameters, not where the config set them.
       if (!e.where().empty()) throw;
@@ -143,8 +143,8 @@ Mesh load_lid(const BodyConfig& body, const Mesh& hull, Mesh file_lid, const Plu
       images = lid_symmetry(body, lid, hull);
       return lid;
     }
-    auto io = registry.create_as<IoPlugin>(registry.get(body.lid_mesh.plugin, PluginKind::io), ParamSet{});
-    Mesh lid = io->read_mesh(body.lid_mesh.file, body.lid_mesh.format).reflected();
+    auto reader = registry.create_as<MeshReader>(registry.mesh_format(body.lid_mesh.format), ParamSet{});
+    Mesh lid = reader->read(body.lid_mesh.file).reflected();
     if (lid.source().empty()) lid.set_source(body.lid_mesh.file.string());
     check_lid(lid, hull, body.name);
     images = lid_symmetry(body, lid, hull);
@@ -349,8 +349,8 @@ PreparedRun prepare_run(const RunConfig& config, const PluginRegistry& registry)
     const LoadedPlugin& plugin = registry.result_format(format);
     ParamSet params = i < config.outputs.format_params.size() ? config.outputs.format_params[i]
                                                               : ParamSet::defaults(plugin.descriptor.params);
-    run.writers.push_back(make_instance<IoPlugin>(registry, plugin, format, std::move(params), SourceLocation{}));
-    run.panel_fields = run.panel_fields || plugin.descriptor.needs_panel_fields;
+    run.writers.push_back(make_instance<ResultWriter>(registry, plugin, format, std::move(params), SourceLocation{}));
+    run.panel_fields = run.panel_fields || std::get<ResultWriterSpec>(plugin.descriptor.spec).needs_panel_fields;
   }
   if (frequencies) {
     run.size = frequency_size(hull_panels, lid_panels, run.symmetry, run.velocities);

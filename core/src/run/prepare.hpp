@@ -14,7 +14,7 @@
 #include "config/config.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "plugin/registry.hpp"
 #include "run/memory.hpp"
@@ -63,7 +63,7 @@ struct PreparedRun {
   Symmetry symmetry;  // the planes every body has: those the solver uses
   std::vector<Instance<GreenFunction>> greens;  // validated; none for hydrostatics only
   std::vector<Instance<DriftMethod>> drifts;    // none for hydrostatics only
-  std::vector<Instance<IoPlugin>> writers;      // one per outputs.formats entry, in its order
+  std::vector<Instance<ResultWriter>> writers;      // one per outputs.formats entry, in its order
   bool panel_fields = false;  // a writer reads RunResults::panel_fields (panel pressures)
   bool velocities = false;    // a drift method needs the fluid velocities (source formulation)
   FrequencySize size;         // of one frequency (memory.hpp); zero for hydrostatics only

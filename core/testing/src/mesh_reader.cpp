@@ -1,6 +1,5 @@
 #include "hydra/testing/mesh_reader.hpp"
 
-#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -11,14 +10,27 @@
 
 namespace hydra::testing {
 
-MeshReader::MeshReader(const std::string& plugin, std::string format, const PluginDirectories& dirs)
-    : format_(std::move(format)) {
+namespace {
+
+// The entry of plugin `plugin` in `role` whose format is `format`.
+template <class Interface>
+std::shared_ptr<Interface> format_entry(const PluginDirectories& dirs, const std::string& plugin,
+                                        const std::string& format) {
   const PluginRegistry& registry = registry_of(dirs);
-  const LoadedPlugin& p = registry.get(plugin, PluginKind::io);
-  const auto& formats = p.descriptor.mesh_formats;
-  if (std::none_of(formats.begin(), formats.end(), [&](const MeshFormatSpec& f) { return f.name == format_; }))
-    throw Error("MeshReader: plugin '" + plugin + "' (" + p.library.string() + ") has no mesh format '" + format_ + "'");
-  io_ = registry.create_as<IoPlugin>(p, ParamSet{});
+  for (const LoadedPlugin* e : registry.entries(plugin, Interface::kRole))
+    if (entry_name(e->descriptor) == format) return registry.create_as<Interface>(*e, ParamSet{});
+  throw Error(std::string("MeshReader: plugin '") + plugin + "' has no " + to_string(Interface::kRole) +
+              " of format '" + format + "'");
+}
+
+}  // namespace
+
+MeshReader::MeshReader(const std::string& plugin, std::string format, const PluginDirectories& dirs)
+    : plugin_(plugin), format_(std::move(format)), dirs_(dirs),
+      reader_(format_entry<hydra::MeshReader>(dirs_, plugin_, format_)) {}
+
+void MeshReader::write(const Mesh& mesh, const std::filesystem::path& file, const std::string& format) const {
+  format_entry<hydra::MeshWriter>(dirs_, plugin_, format)->write(mesh, file);
 }
 
 std::filesystem::path MeshReader::write_text(const std::string& name, const std::string& content) const {

@@ -11,11 +11,9 @@ namespace hydra::testing {
 Mesh generate_mesh(const std::string& generator, const ParamValues& values, const PluginDirectories& dirs) {
   const PluginRegistry& registry = registry_of(dirs);
   const LoadedPlugin& plugin = registry.generator(generator);
-  ParamSet params;
-  for (const auto& g : plugin.descriptor.generators)
-    if (g.name == generator) params = ParamSet::defaults(g.params);
+  ParamSet params = ParamSet::defaults(std::get<GeneratorSpec>(plugin.descriptor.spec).params);
   for (const auto& [k, v] : values) params.set(k, v);
-  return registry.create_as<IoPlugin>(plugin, ParamSet{})->generate_mesh(generator, params);
+  return registry.create_as<MeshGenerator>(plugin, ParamSet{})->generate(params);
 }
 
 Mesh hemisphere_mesh(double radius, long long panels, const PluginDirectories& dirs) {

@@ -84,8 +84,23 @@ std::shared_ptr<DriftMethod> drift_method(const std::string& name, const ParamVa
   return create_typed<DriftMethod>(name, PluginKind::drift, values, dirs);
 }
 
-std::shared_ptr<IoPlugin> io_plugin(const std::string& name, const ParamValues& values, const PluginDirectories& dirs) {
-  return create_typed<IoPlugin>(name, PluginKind::io, values, dirs);
+std::shared_ptr<ResultWriter> result_writer(const std::string& format, const ParamValues& values,
+                                            const PluginDirectories& dirs) {
+  const PluginRegistry& registry = registry_for(dirs);
+  const LoadedPlugin& plugin = registry.result_format(format);
+  ParamSet params = ParamSet::defaults(plugin.descriptor.params);
+  for (const auto& [k, v] : values) params.set(k, v);
+  return registry.create_as<ResultWriter>(plugin, params);
+}
+
+std::shared_ptr<ResultReader> result_reader(const std::string& format, const PluginDirectories& dirs) {
+  const PluginRegistry& registry = registry_for(dirs);
+  return registry.create_as<ResultReader>(registry.result_reader(format), ParamSet{});
+}
+
+std::shared_ptr<MeshWriter> mesh_writer(const std::string& format, const PluginDirectories& dirs) {
+  const PluginRegistry& registry = registry_for(dirs);
+  return registry.create_as<MeshWriter>(registry.mesh_writer(format), ParamSet{});
 }
 
 // For mesh_reader.cpp and meshes.cpp: the registry of `dirs`.

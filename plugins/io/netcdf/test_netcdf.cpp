@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "hydra/error.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/testing/plugins.hpp"
 #include "hydra/testing/scratch.hpp"
 
@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-std::shared_ptr<hydra::IoPlugin> writer() { return hydra::testing::io_plugin("netcdf"); }
+std::shared_ptr<hydra::ResultWriter> writer() { return hydra::testing::result_writer("netcdf"); }
 
 // Two bodies, two headings, two regular frequencies and the infinite one,
 // with distinct numbers everywhere (a transposed or conjugated entry shows).
@@ -129,7 +129,7 @@ class NetcdfWriter : public ::testing::Test {
     std::srand(7);  // Eigen's Random: the same numbers every run
     results = two_bodies();
     dir = hydra::testing::scratch_directory("hydra_test_netcdf");  // this process's: ctest -j runs the tests at once
-    writer()->write_results(results, dir, "netcdf");
+    writer()->write(results, dir);
   }
   hydra::RunResults results;
   fs::path dir;
@@ -226,7 +226,7 @@ TEST(NetcdfWriterErrors, AnUnwritableFileIsAnErrorNamingIt) {
   r.name = "x";
   r.bodies.emplace_back();
   try {
-    writer()->write_results(r, "/nonexistent_hydra_dir", "netcdf");
+    writer()->write(r, "/nonexistent_hydra_dir");
     FAIL() << "expected hydra::Error";
   } catch (const hydra::Error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent_hydra_dir/x.nc"), std::string::npos) << e.what();

@@ -1,12 +1,12 @@
 #pragma once
-// One mesh reader's I/O plugin, loaded through the registry as the hydra
-// executable loads it, with scratch files for its tests (the tests of mesh
-// reader plugins: gmsh, nemoh, hams, stl).
+// One mesh format's reader (and the writers of its plugin), loaded through
+// the registry as the hydra executable loads them, with scratch files for
+// its tests (the tests of mesh format plugins: gmsh, nemoh, hams, stl).
 #include <filesystem>
 #include <memory>
 #include <string>
 
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "hydra/testing/plugins.hpp"
 
@@ -14,10 +14,12 @@ namespace hydra::testing {
 
 class MeshReader {
  public:
-  // Plugin `plugin` (libhydra_plugin_<plugin>.so of `dirs`), reading mesh format `format`.
+  // The mesh reader of format `format` of plugin `plugin` (libhydra_plugin_<plugin>.so
+  // of `dirs`): an Error if that plugin has none.
   MeshReader(const std::string& plugin, std::string format, const PluginDirectories& dirs = plugin_directories());
-  const IoPlugin& io() const { return *io_; }
-  Mesh read(const std::filesystem::path& file) const { return io_->read_mesh(file, format_); }
+  Mesh read(const std::filesystem::path& file) const { return reader_->read(file); }
+  // Writes `mesh` in mesh format `format` of the same plugin (an Error if it writes none such).
+  void write(const Mesh& mesh, const std::filesystem::path& file, const std::string& format) const;
 
   // `content` as the file `name` of this reader's scratch directory.
   std::filesystem::path write_text(const std::string& name, const std::string& content) const;
@@ -27,8 +29,9 @@ class MeshReader {
   void expect_error(const std::string& name, const std::string& content, int line, const std::string& fragment) const;
 
  private:
-  std::string format_;
-  std::shared_ptr<IoPlugin> io_;
+  std::string plugin_, format_;
+  PluginDirectories dirs_;
+  std::shared_ptr<hydra::MeshReader> reader_;
 };
 
 }  // namespace hydra::testing

@@ -16,7 +16,8 @@
 
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/greens/green_function.hpp"
-#include "hydra/io/io_plugin.hpp"
+#include "hydra/io/mesh_io.hpp"
+#include "hydra/io/result_io.hpp"
 #include "hydra/plugin/plugin.hpp"
 
 namespace hydra::testing {
@@ -48,8 +49,8 @@ std::filesystem::path plugin_library(const std::string& name, const PluginDirect
 ParamSet plugin_params(const std::string& name, const ParamValues& values = {},
                        const PluginDirectories& dirs = plugin_directories());
 
-// A new object of plugin `name`, which must be of `kind` (an InputError
-// otherwise), made with `params` as given (no defaults filled in).
+// A new object of plugin `name`'s first entry, which must be of `kind` (an
+// InputError otherwise), made with `params` as given (no defaults filled in).
 std::shared_ptr<Plugin> create_plugin(const std::string& name, PluginKind kind, const ParamSet& params,
                                       const PluginDirectories& dirs = plugin_directories());
 
@@ -58,7 +59,13 @@ std::shared_ptr<GreenFunction> green_function(const std::string& name, const Par
                                               const PluginDirectories& dirs = plugin_directories());
 std::shared_ptr<DriftMethod> drift_method(const std::string& name, const ParamValues& values = {},
                                           const PluginDirectories& dirs = plugin_directories());
-std::shared_ptr<IoPlugin> io_plugin(const std::string& name, const ParamValues& values = {},
-                                    const PluginDirectories& dirs = plugin_directories());
+// The I/O entries by role and format (or generator) name, as the run finds
+// them (whichever plugin provides them): a result writer made with its
+// plugin's defaults overridden by `values`, the others without parameters.
+std::shared_ptr<ResultWriter> result_writer(const std::string& format, const ParamValues& values = {},
+                                            const PluginDirectories& dirs = plugin_directories());
+std::shared_ptr<ResultReader> result_reader(const std::string& format,
+                                            const PluginDirectories& dirs = plugin_directories());
+std::shared_ptr<MeshWriter> mesh_writer(const std::string& format, const PluginDirectories& dirs = plugin_directories());
 
 }  // namespace hydra::testing
