@@ -65,7 +65,12 @@ target_compile_features(hydra_core PUBLIC cxx_std_20)  # the SDK headers are C++
 # The installed executable's plugin folder, relative to its own (registry.cpp).
 set_property(SOURCE src/plugin/registry.cpp APPEND PROPERTY COMPILE_DEFINITIONS
              HYDRA_INSTALLED_PLUGIN_DIR_FROM_EXE="${HYDRA_BIN_TO_PLUGINS}")
-set_target_properties(hydra_core PROPERTIES EXPORT_NAME core)
+# SONAME libhydra_core.so.MAJOR.MINOR: a 0.x release keeps its ABI only
+# within a minor version (HydraConfigVersion: SameMinorVersion), so two
+# minors install side by side and a program linked against one never loads
+# the other.
+set_target_properties(hydra_core PROPERTIES EXPORT_NAME core VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_compile_definitions(hydra_core PUBLIC BOOST_DLL_USE_STD_FS)
 target_link_libraries(hydra_core
   PUBLIC Eigen3::Eigen Boost::headers fmt::fmt

@@ -380,7 +380,7 @@ int main(int argc, char** argv) {
       const RunConfig config = load_config(config_file, registry, overrides);
       RunMetadata metadata;
       metadata.config_file = config_file;
-      metadata.config_text = text::read_file(config_file, "config");  // as given (load_config has read it)
+      metadata.config_text = config.text;  // what was parsed, even if the file changes during the run
       metadata.overrides = overrides;
       catch_interrupts();
       const RunResults results = run_pipeline(config, registry, std::move(metadata), RunOptions{resume});

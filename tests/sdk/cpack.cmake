@@ -27,7 +27,8 @@ endif()
 foreach(expected
     "usr/bin/hydra\n"
     "usr/share/hydra/defaults\\.yaml\n"
-    "usr/lib/libhydra_core\\.so"
+    "usr/lib/libhydra_core\\.so\\.0\\.1\\.0\n"
+    "usr/lib/libhydra_core\\.so\\.0\\.1 -> libhydra_core\\.so\\.0\\.1\\.0\n"
     "usr/include/hydra/plugin/plugin\\.hpp\n"
     "usr/include/hydra/testing/first_order\\.hpp\n"
     "usr/lib/hydra/plugins/libhydra_plugin_deep_water\\.so\n"
@@ -43,3 +44,7 @@ if(files MATCHES "test_plugins|libhydra_plugin_(testabi|fixture|faulty|duplicate
 endif()
 execute_process(COMMAND ${DPKG_DEB} -f ${debs} Package Depends Maintainer OUTPUT_VARIABLE fields)
 message(STATUS "cpack test: ${debs}\n${fields}")
+# Debian policy 5.6.2: "Name <email>", the builder's (DEBFULLNAME, DEBEMAIL or user@host).
+if(NOT fields MATCHES "Maintainer: [^\n<]+ <[^ @>\n]+@[^ >\n]+>")
+  message(FATAL_ERROR "cpack test: ${debs} has no Maintainer of the form Name <email>:\n${fields}")
+endif()

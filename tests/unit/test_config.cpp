@@ -328,6 +328,13 @@ TEST(Config, HeadingsAsARange) {
                      {"hrange2.yaml:5", "'to' (0) is smaller than 'from' (90)"});
 }
 
+TEST(Config, EmptyOrRepeatedHeadingsAreRefusedAtTheirNode) {
+  expect_input_error([] { load("hempty", body + "headings: []\n"); },
+                     {"hempty.yaml:5:11", "headings: the list is empty; give at least one heading"});
+  expect_input_error([] { load("htwice", body + "headings: [0, 90, 0]\n"); },
+                     {"htwice.yaml:5:19", "0 deg is the heading of entry [0] too"});
+}
+
 // ---- the defaults (core/defaults.yaml, config/defaults.hpp) -------------------------
 
 // The defaults file beside the executables (the build's copy of

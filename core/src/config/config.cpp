@@ -15,6 +15,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "config/defaults.hpp"
+#include "hydra/io/text.hpp"
 #include "plugin/registry.hpp"
 #include "hydra/util/suggest.hpp"
 
@@ -495,10 +496,20 @@ std::vector<double> frequencies(const Node& n) {
   return w;
 }
 
+// An empty list would solve no diffraction problem without a word (no
+// excitation, no RAOs, no drift); a heading listed twice would be written
+// twice under one key. Both are mistakes.
 std::vector<double> headings(const Node& n) {
   if (n.is_scalar()) return {n.real()};
   if (n.is_map()) return range_values(n, -kInf);
-  return n.reals();
+  if (n.is_sequence() && n.size() == 0)
+    n.fail("the list is empty; give at least one heading [deg], or leave out 'headings' for [0]");
+  const std::vector<double> v = n.reals();
+  for (std::size_t i = 1; i < v.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (v[i] == v[j])
+        n.at(i).fail(fmt::format("{} deg is the heading of entry [{}] too; list each heading once", v[i], j));
+  return v;
 }
 
 // `outputs`; `root` names the place of a default format's refusal when the
@@ -620,10 +631,10 @@ ParallelConfig parallel(const std::optional<Node>& n) {
   return p;
 }
 
-YAML::Node parse_yaml(const fs::path& file) {
-  if (!fs::is_regular_file(file)) throw InputError(SourceLocation{file.string()}, "config file not found");
+// `text`: the file's text, parsed (and kept: RunConfig::text).
+YAML::Node parse_yaml(const fs::path& file, const std::string& text) {
   try {
-    return YAML::LoadFile(file.string());
+    return YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1},
                      "YAML syntax error: " + e.msg);
@@ -678,7 +689,9 @@ RunConfig load_config(const fs::path& file, PluginRegistry& registry, const std:
   RunConfig c;
   c.file = fs::absolute(file);
   const fs::path base = c.file.parent_path();
-  YAML::Node yaml = parse_yaml(file);
+  if (!fs::is_regular_file(file)) throw InputError(SourceLocation{file.string()}, "config file not found");
+  c.text = text::read_file(file, "config");
+  YAML::Node yaml = parse_yaml(file, c.text);
   auto set = std::make_shared<Overrides>();
   for (const auto& option : overrides) set->emplace_back(apply_override(yaml, file, option), option);
   const Node root(yaml, std::make_shared<std::string>(file.string()), "", set);

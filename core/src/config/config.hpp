@@ -76,6 +76,7 @@ struct ParallelConfig {
 
 struct RunConfig {
   std::filesystem::path file;
+  std::string text;  // the file as read and parsed, before --set (RunMetadata::config_text)
   std::string name;
   Environment environment;
   std::vector<BodyConfig> bodies;
