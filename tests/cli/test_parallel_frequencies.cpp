@@ -270,7 +270,8 @@ TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
 TEST(CliParallelFrequencies, AnInputErrorAtAFrequencyStopsTheRunAsInTheSerialSweep) {
   const std::string config = hemisphere_run("frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}\n"
                                             "drift: [{plugin: middle_field, radius: 0.9}]\n");
-  const std::string error = "hydra: error: deep_water at omega = 0.5 rad/s (frequency 1 of 4): middle_field: body "
+  // At the drift's place in the config (line 7, column 9: `{plugin: middle_field, ...}`).
+  const std::string error = "failing.yaml:7:9: deep_water at omega = 0.5 rad/s (frequency 1 of 4): middle_field: body "
                             "'hemi': the control surface";
   std::string first;
   for (const std::string parallel : {"{threads: 3, frequencies: false}", "{threads: 3, frequencies: true}"}) {
@@ -279,7 +280,7 @@ TEST(CliParallelFrequencies, AnInputErrorAtAFrequencyStopsTheRunAsInTheSerialSwe
     const auto r = hydra("run " + quote(dir.write("failing.yaml", config + "parallel: " + parallel + "\n").string()),
                          dir.dir());
     EXPECT_EQ(r.exit_code, 2) << r.output;
-    EXPECT_EQ(error_line(r).rfind(error, 0), 0u) << r.output;
+    EXPECT_NE(error_line(r).find(error), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir.dir() / "out"));
     if (first.empty()) first = error_line(r);
     EXPECT_EQ(error_line(r), first);

@@ -576,6 +576,7 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
   return o;
 }
 
+        o.format_where.push_back(item.where());
 // `solver: {method: automatic | lu | mixed | gmres, tolerance: 1e-10, max_iterations: N}`
 // (linear_solve.hpp). The tolerance is a relative residual: below 1e-14 it is
 // under double round-off in the residual itself, above 1e-3 the results
@@ -588,6 +589,7 @@ LinearSolveOptions linear_solver(const std::optional<Node>& n) {
   if (auto m = n->get("method")) {
     const std::string s = m->scalar();
     if (!parse_linear_method(s, o.method))
+      o.format_where.push_back(item.where());
       m->fail("'" + s + "' is not a linear solver (automatic, lu, mixed or gmres)" +
               suggestion_suffix(s, linear_method_names()));
   }
@@ -595,6 +597,7 @@ LinearSolveOptions linear_solver(const std::optional<Node>& n) {
   if (auto k = n->get("max_iterations")) o.max_iterations = static_cast<int>(k->integer(1, 100000));
   return o;
 }
+        o.format_where.push_back(n ? n->where() : SourceLocation{root.file()});
 
 // `parallel: {threads: automatic | N, frequencies: automatic | true | false}`.
 ParallelConfig parallel(const std::optional<Node>& n) {

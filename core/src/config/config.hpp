@@ -60,6 +60,9 @@ struct OutputConfig {
   // The writer's parameters, one per format (its descriptor's defaults for a
   // plain name, validated values for `{plugin: NAME, PARAM: VALUE, ...}`).
   std::vector<ParamSet> format_params;
+  // Where each format was given (its list entry; `outputs` or the file for
+  // the defaults), for a writer's refusal of its parameters.
+  std::vector<SourceLocation> format_where;
   int kochin_directions = 0;  // > 0: write kochin.csv at this many equally spaced directions (deep water)
 };
 

@@ -84,6 +84,17 @@ void check_finite(const FrequencyRecord& r) {
                               "leave this frequency or the method out", d.method, d.term, d.body, d.heading_deg));
 }
 
+// A drift method that refuses its input (InputError: its control surface
+// inside the body) knows its parameters, not where the config gave them.
+std::vector<DriftValue> drift_values(const Instance<DriftMethod>& drift, const DriftInput& input, int heading) {
+  try {
+    return drift.object->compute(input, heading);
+  } catch (const InputError& e) {
+    if (!e.where().empty() || drift.where.empty()) throw;
+    throw InputError(drift.where, e.what());
+  }
+}
+
 }  // namespace
 
 FrequencyRecord postprocess(const FirstOrderSolution& solution, const Postprocessing& p,
@@ -97,7 +108,7 @@ FrequencyRecord postprocess(const FirstOrderSolution& solution, const Postproces
     input.external = p.bodies.external;
     for (const auto& drift : p.drifts)
       for (int h = 0; h < static_cast<int>(p.headings_deg.size()); ++h)
-        for (const DriftValue& v : drift.object->compute(input, h))
+        for (const DriftValue& v : drift_values(drift, input, h))
           r.drift.push_back(DriftResult{p.green, drift.name, omega, p.headings_deg[h], v.body, v.dof, v.term, v.value});
   }
   check_finite(r);

@@ -282,12 +282,19 @@ void check_memory(const PreparedRun& run, int hull_panels, int lid_panels) {
 
 // ---- plugins ----------------------------------------------------------------------
 
+// A plugin that refuses its parameters in create() (InputError) knows them,
+// not where the config gave them: its refusal gets the place of its node.
 template <class Interface>
 Instance<Interface> make_instance(const PluginRegistry& registry, const LoadedPlugin& plugin, std::string name,
                                   ParamSet params, SourceLocation where) {
-  Instance<Interface> i{&plugin, registry.create_as<Interface>(plugin, params), std::move(name), std::move(params),
-                        std::move(where)};
-  return i;
+  try {
+    Instance<Interface> i{&plugin, registry.create_as<Interface>(plugin, params), std::move(name), std::move(params),
+                          where};
+    return i;
+  } catch (const InputError& e) {
+    if (!e.where().empty() || where.empty()) throw;
+    throw InputError(where, e.what());
+  }
 }
 
 // The first refusal of a Green function (GreenFunction::validate), at the
@@ -349,7 +356,9 @@ PreparedRun prepare_run(const RunConfig& config, const PluginRegistry& registry)
     const LoadedPlugin& plugin = registry.result_format(format);
     ParamSet params = i < config.outputs.format_params.size() ? config.outputs.format_params[i]
                                                               : ParamSet::defaults(plugin.descriptor.params);
-    run.writers.push_back(make_instance<ResultWriter>(registry, plugin, format, std::move(params), SourceLocation{}));
+    const SourceLocation where =
+        i < config.outputs.format_where.size() ? config.outputs.format_where[i] : SourceLocation{};
+    run.writers.push_back(make_instance<ResultWriter>(registry, plugin, format, std::move(params), where));
     run.panel_fields = run.panel_fields || std::get<ResultWriterSpec>(plugin.descriptor.spec).needs_panel_fields;
   }
   if (frequencies) {
