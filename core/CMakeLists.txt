@@ -23,6 +23,8 @@ add_library(hydra_core SHARED
   src/plot/svg_plot.cpp
   src/config/config.cpp
   src/config/defaults.cpp
+  src/config/schema.cpp
+  src/config/describe.cpp
   src/run/prepare.cpp
   src/run/memory.cpp
   src/run/sweep.cpp

@@ -17,13 +17,14 @@ add_executable(test_core
   unit/test_registry.cpp
   unit/test_line_reader.cpp
   unit/test_config.cpp
+  unit/test_schema.cpp
   unit/test_results.cpp
   unit/test_compare.cpp
   unit/test_svg_plot.cpp
   unit/test_linear_solve.cpp
   unit/test_parallel.cpp
   unit/test_checkpoint.cpp)
-target_link_libraries(test_core PRIVATE hydra::core_internal GTest::gtest_main)
+target_link_libraries(test_core PRIVATE hydra::core_internal nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_core PRIVATE ${hydra_test_definitions})
 target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # scratch.hpp
 add_dependencies(test_core ${hydra_plugins} hydra_test_plugins)
@@ -36,7 +37,7 @@ target_link_libraries(test_deep_water_wave_term PRIVATE hydra::core_internal Boo
 gtest_discover_tests(test_deep_water_wave_term DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(test_cli cli/test_cli.cpp cli/test_parallel_frequencies.cpp cli/test_resume.cpp)
-target_link_libraries(test_cli PRIVATE hydra::core_internal GTest::gtest_main)
+target_link_libraries(test_cli PRIVATE hydra::core_internal nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE ${hydra_test_definitions})
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_cli hydra ${hydra_plugins} hydra_test_plugins)

@@ -19,6 +19,7 @@
 
 #include "compare/compare.hpp"
 #include "config/config.hpp"
+#include "config/describe.hpp"
 #include "config/defaults.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
@@ -46,19 +47,6 @@ void set_up_logging(int verbosity, bool quiet) {
   spdlog::set_default_logger(logger);
 }
 
-void print_params(const std::vector<ParamSpec>& params, const std::string& indent) {
-  for (const auto& p : params) {
-    std::string line = fmt::format("{}{} ({}", indent, p.name, to_string(p.type));
-    if (!p.unit.empty()) line += ", " + p.unit;
-    line += p.default_value ? ", default " + to_string(*p.default_value) : ", required";
-    if (p.min || p.max)
-      line += fmt::format(", range {}{}, {}]", p.min_exclusive ? "(" : "[", p.min ? fmt::format("{}", *p.min) : "-inf",
-                          p.max ? fmt::format("{}", *p.max) : "inf");
-    if (!p.choices.empty()) line += fmt::format(", one of {}", fmt::join(p.choices, "|"));
-    fmt::print("{}): {}\n", line, p.doc);
-  }
-}
-
 // A generator's own summary, else its plugin's.
 const std::string& entry_summary(const PluginDescriptor& d) {
   const auto* g = std::get_if<GeneratorSpec>(&d.spec);
@@ -80,37 +68,9 @@ int cmd_plugins(const PluginRegistry& registry) {
   return 0;
 }
 
-// One entry of `hydra describe`: its role, what it provides there, and the
-// parameters it takes (a generator's and a reader's at each call).
-void print_entry(const PluginDescriptor& d) {
-  if (const auto* r = std::get_if<MeshReaderSpec>(&d.spec)) {
-    fmt::print("mesh reader: {} ({})\n", r->format, fmt::join(r->extensions, ", "));
-  } else if (const auto* w = std::get_if<MeshWriterSpec>(&d.spec)) {
-    fmt::print("mesh writer: {} ({})\n", w->format, fmt::join(w->extensions, ", "));
-  } else if (const auto* g = std::get_if<GeneratorSpec>(&d.spec)) {
-    fmt::print("generator:   {}: {}\n", g->name, g->summary);
-    print_params(g->params, "  ");
-  } else if (const auto* rw = std::get_if<ResultWriterSpec>(&d.spec)) {
-    fmt::print("result writer: {} (outputs.formats){}\n", rw->format,
-               rw->needs_panel_fields ? "; needs panel fields (the run keeps every panel's pressure per frequency)"
-                                      : "");
-    print_params(d.params, "  ");
-  } else if (const auto* rr = std::get_if<ResultReaderSpec>(&d.spec)) {
-    fmt::print("result reader: {} (hydra compare)\n", rr->format);
-    print_params(rr->params, "  ");
-  } else {  // a Green function or drift method, by its plugin's name
-    fmt::print("{}: {}\n", to_string(d.role), d.name);
-    print_params(d.params, "  ");
-  }
-}
-
-int cmd_describe(const PluginRegistry& registry, const std::string& name) {
-  const LoadedPlugin& p = registry.get(name);
-  const PluginDescriptor& d = p.descriptor;
-  fmt::print("name:        {}\nkind:        {}\nversion:     {}\nabi:         {}\nlibrary:     {}\nsummary:     {}\n",
-             d.name, to_string(d.kind), d.version, d.abi_version, p.library.string(), d.summary);
-  for (const auto& e : registry.plugins())
-    if (e.descriptor.name == name) print_entry(e.descriptor);
+// `hydra describe NAME|SECTION`: a plugin's entries, or a config section's keys.
+int cmd_describe(const PluginRegistry& registry, const std::string& name, const std::string& format) {
+  fmt::print("{}", describe(registry, name, describe_format(format)));
   return 0;
 }
 
@@ -322,8 +282,12 @@ int main(int argc, char** argv) {
   check->add_option("config", config_file, "YAML config")->required();
   check->add_option("--set", overrides, "KEY=VALUE: as for run");
   auto* plugins = app.add_subcommand("plugins", "list the plugins found");
-  auto* describe = app.add_subcommand("describe", "print a plugin's full descriptor");
-  describe->add_option("name", name, "plugin name")->required();
+  auto* describe = app.add_subcommand("describe", "print a plugin's parameters or a config section's keys");
+  describe->add_option("name", name, "a plugin's name, or a config section (environment, bodies, frequencies, "
+                                     "headings, solver, parallel, outputs, plugins, config)")
+      ->required();
+  std::string describe_format_name = "text";
+  describe->add_option("--format", describe_format_name, "text, markdown or json");
   auto* mesh_info = app.add_subcommand("mesh-info", "read a mesh file, check it and print its geometry");
   mesh_info->add_option("mesh", mesh_file, "mesh file")->required();
   mesh_info->add_option("--format", mesh_format, "mesh format (default: from the extension)");
@@ -389,7 +353,7 @@ int main(int argc, char** argv) {
     if (*check) return cmd_check(registry, config_file, overrides);
     registry.load_all();
     if (*plugins) return cmd_plugins(registry);
-    if (*describe) return cmd_describe(registry, name);
+    if (*describe) return cmd_describe(registry, name, describe_format_name);
     if (*mesh_info) return cmd_mesh_info(registry, mesh_file, mesh_format);
     if (*mesh_convert) return cmd_mesh_convert(registry, convert_in, convert_out, convert_in_format, convert_out_format);
     if (*compare) return cmd_compare(registry, compare_args);

@@ -18,6 +18,7 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include "cli_support.hpp"
 #include "scratch.hpp"
 #include "xml_check.hpp"
@@ -65,6 +66,38 @@ TEST(Cli, DescribePrintsParametersWithUnitsAndDefaults) {
   r = hydra("describe primitivs");
   expect_one_line_error(r);
   expect_contains(r, "did you mean 'primitives'");
+}
+
+// A config section, as JSON: every key with its place, type, unit, default, range, doc.
+TEST(Cli, DescribeSectionAsJson) {
+  const auto r = hydra("describe environment --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto j = nlohmann::json::parse(r.output);
+  EXPECT_EQ(j["section"], "environment");
+  ASSERT_EQ(j["keys"].size(), 3u) << r.output;
+  EXPECT_EQ(j["keys"][0]["location"], "environment.rho");
+  EXPECT_EQ(j["keys"][0]["unit"], "kg/m^3");
+  EXPECT_EQ(j["keys"][0]["default"], 1000.0);
+  EXPECT_EQ(j["keys"][0]["range"], "(0, 100000]");
+  EXPECT_EQ(j["keys"][2]["name"], "depth");
+  EXPECT_EQ(hydra("describe top").output, hydra("describe config").output);
+}
+
+TEST(Cli, DescribePluginAsMarkdown) {
+  const auto r = hydra("describe deep_water --format markdown");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "# Plugin `deep_water`");
+  expect_contains(r, "| key | type | unit | default | range/choices | meaning |");
+  expect_contains(r, "| `far_ratio` | real |");
+}
+
+TEST(Cli, DescribeUnknownNameOrFormatExits2WithASuggestion) {
+  auto r = hydra("describe enviroment");
+  expect_one_line_error(r);
+  expect_contains(r, "'enviroment' is neither a plugin nor a config section; did you mean 'environment'?");
+  r = hydra("describe solver --format mardown");
+  expect_one_line_error(r);
+  expect_contains(r, "did you mean 'markdown'?");
 }
 
 // report.html of the hemisphere example (plugins/io/html; its plots are

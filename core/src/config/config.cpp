@@ -15,6 +15,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "config/defaults.hpp"
+#include "config/schema.hpp"
 #include "plugin/registry.hpp"
 #include "hydra/util/suggest.hpp"
 
@@ -195,6 +196,31 @@ class Node {
 // Smallest positive value accepted where a physical quantity must be > 0.
 constexpr double kTiny = std::numeric_limits<double>::min();
 
+// ---- core keys, by their schema (schema.hpp) ----------------------------------
+
+// A key's bounds as Node checks them. An exclusive minimum of 0 is Node's
+// "> 0" (kTiny), whose message reads "in (0, 100000]" or "> 0" as before.
+double lower(const ParamSpec& p) {
+  if (!p.min) return -kInf;
+  if (!p.min_exclusive) return *p.min;
+  return *p.min == 0.0 ? kTiny : std::nextafter(*p.min, kInf);
+}
+
+double upper(const ParamSpec& p) { return p.max.value_or(kInf); }
+
+double real_key(const Node& n, const KeySpec& k) { return n.real(lower(k.param), upper(k.param)); }
+
+long long integer_key(const Node& n, const KeySpec& k) { return n.integer(lower(k.param), upper(k.param)); }
+
+std::vector<double> reals_key(const Node& n, const KeySpec& k, std::size_t count) {
+  return n.reals(count, lower(k.param), upper(k.param));
+}
+
+double default_real(const KeySpec& k) { return std::get<double>(*k.param.default_value); }
+
+// Refuses the keys of `n` that `s` does not declare, suggesting the nearest.
+void allow_section_keys(const Node& n, const SectionSpec& s) { n.allow_keys(key_names(s)); }
+
 // ---- plugin parameters ------------------------------------------------------
 
 // An exclusive lower bound (a length > 0) on a value already within [min, max].
@@ -296,16 +322,17 @@ std::vector<PluginChoice> plugin_choices(const Node& n, PluginKind kind, const P
 // ---- sections -----------------------------------------------------------------
 
 Environment environment(const std::optional<Node>& n) {
+  const SectionSpec& s = section("environment");
   Environment env;
-  env.rho = 1000.0;
-  env.g = 9.81;
+  env.rho = default_real(key(s, "rho"));
+  env.g = default_real(key(s, "g"));
   if (!n) return env;
-  n->allow_keys({"rho", "g", "depth"});
-  if (auto v = n->get("rho")) env.rho = v->real(kTiny, 1e5);
-  if (auto v = n->get("g")) env.g = v->real(kTiny, 1e3);
+  allow_section_keys(*n, s);
+  if (auto v = n->get("rho")) env.rho = real_key(*v, key(s, "rho"));
+  if (auto v = n->get("g")) env.g = real_key(*v, key(s, "g"));
   if (auto v = n->get("depth")) {
-    const std::string s = v->scalar();
-    env.depth = (s == "infinite" || s == "inf") ? kInf : v->real(kTiny);
+    const std::string text = v->scalar();
+    env.depth = (text == "infinite" || text == "inf") ? kInf : real_key(*v, key(s, "depth"));
   }
   return env;
 }
@@ -353,15 +380,16 @@ MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry
 }
 
 MassProperties mass_properties(const Node& n) {
-  n.allow_keys({"mass", "cog", "radii_of_gyration", "inertia"});
+  const SectionSpec& s = section("bodies.mass");
+  allow_section_keys(n, s);
   MassProperties mp;
-  mp.mass = n.require("mass").real(kTiny);
+  mp.mass = real_key(n.require("mass"), key(s, "mass"));
   mp.cog = n.require("cog").vec3();
   const auto radii = n.get("radii_of_gyration");
   const auto inertia = n.get("inertia");
   if (radii && inertia) inertia->fail("give either 'radii_of_gyration' or 'inertia', not both");
   if (radii) {
-    const auto k = radii->reals(3, 0.0);
+    const auto k = reals_key(*radii, key(s, "radii_of_gyration"), 3);
     mp.inertia = mp.mass * Vec3(k[0] * k[0], k[1] * k[1], k[2] * k[2]).asDiagonal();
   } else if (inertia) {
     mp.inertia = inertia->matrix<3>();
@@ -382,7 +410,7 @@ MassProperties mass_properties(const Node& n) {
 Symmetry symmetry_planes(const Node& n) {
   Symmetry s;
   if (n.is_map()) {
-    n.allow_keys({"x_plane", "y_plane"});
+    allow_section_keys(n, section("bodies.symmetry"));
     if (auto x = n.get("x_plane")) s.x_plane = x->boolean();
     if (auto y = n.get("y_plane")) s.y_plane = y->boolean();
     return s;
@@ -415,8 +443,7 @@ void lid_choice(const Node& n, const fs::path& base, const PluginRegistry& regis
 }
 
 BodyConfig body(const Node& n, std::size_t index, const fs::path& base, const PluginRegistry& registry) {
-  n.allow_keys({"name", "mesh", "mass", "fixed", "reference_point", "external_stiffness", "external_damping",
-                "symmetry", "lid"});
+  allow_section_keys(n, section("bodies"));
   BodyConfig b;
   b.where = n.where();
   b.name = n.get("name") ? n.get("name")->scalar() : fmt::format("body{}", index + 1);
@@ -434,20 +461,21 @@ BodyConfig body(const Node& n, std::size_t index, const fs::path& base, const Pl
   return b;
 }
 
-// A frequency list entry: a number >= 0 or 'infinite'.
-double frequency_value(const Node& n) {
+// A frequency list entry: a number in the range of `k` (omega or period) or 'infinite'.
+double frequency_value(const Node& n, const KeySpec& k) {
   const std::string s = n.scalar();
   if (s == "infinite" || s == "inf") return kInf;
-  return n.real(0.0);
+  return real_key(n, k);
 }
 
 // {from, to, count}: `count` values evenly spaced from `from` to `to`, both
 // included (WAMIT's NPER < 0 / NBETA < 0 give first value and step instead).
-std::vector<double> range_values(const Node& n, double min) {
-  n.allow_keys({"from", "to", "count"});
-  const double from = n.require("from").real(min);
-  const double to = n.require("to").real(min);
-  const long long count = n.require("count").integer(1, 100000);
+// `s` declares the range's keys and bounds (frequencies.range, headings).
+std::vector<double> range_values(const Node& n, const SectionSpec& s) {
+  allow_section_keys(n, s);
+  const double from = real_key(n.require("from"), key(s, "from"));
+  const double to = real_key(n.require("to"), key(s, "to"));
+  const long long count = integer_key(n.require("count"), key(s, "count"));
   if (to < from) n.require("to").fail(fmt::format("'to' ({}) is smaller than 'from' ({})", to, from));
   if (count == 1 && to != from) n.require("count").fail("a range from != to needs count >= 2");
   std::vector<double> v;
@@ -455,18 +483,18 @@ std::vector<double> range_values(const Node& n, double min) {
   return v;
 }
 
-std::vector<double> frequency_values(const Node& n) {
+std::vector<double> frequency_values(const Node& n, const KeySpec& k) {
   std::vector<double> v;
   if (n.is_sequence()) {
     // An empty list would run hydrostatics only without a word: absent
     // 'frequencies' says that, an empty list is a mistake.
     if (n.size() == 0)
       n.fail("the list is empty; give at least one frequency, or leave out 'frequencies' for hydrostatics only");
-    for (std::size_t i = 0; i < n.size(); ++i) v.push_back(frequency_value(n.at(i)));
+    for (std::size_t i = 0; i < n.size(); ++i) v.push_back(frequency_value(n.at(i), k));
     return v;
   }
   if (!n.is_map()) n.fail("expected a list [a, b, ...] or a range {from, to, count}");
-  return range_values(n, 0.0);
+  return range_values(n, section("frequencies.range"));
 }
 
 // A frequency listed twice would be solved twice and written twice, and a
@@ -481,15 +509,16 @@ void require_distinct(const Node& list, const std::vector<double>& omegas) {
 }
 
 std::vector<double> frequencies(const Node& n) {
-  n.allow_keys({"omega", "period"});
+  const SectionSpec& s = section("frequencies");
+  allow_section_keys(n, s);
   const auto omega = n.get("omega"), period = n.get("period");
   if (omega.has_value() == period.has_value()) n.fail("give exactly one of 'omega' (rad/s) or 'period' (s)");
   std::vector<double> w;
   if (omega) {
-    w = frequency_values(*omega);
+    w = frequency_values(*omega, key(s, "omega"));
   } else {
     // WAMIT's convention: period 0 is infinite frequency, infinite period zero frequency.
-    for (double T : frequency_values(*period)) w.push_back(T == 0.0 ? kInf : T == kInf ? 0.0 : 2.0 * std::numbers::pi / T);
+    for (double T : frequency_values(*period, key(s, "period"))) w.push_back(T == 0.0 ? kInf : T == kInf ? 0.0 : 2.0 * std::numbers::pi / T);
   }
   require_distinct(omega ? *omega : *period, w);
   return w;
@@ -497,7 +526,7 @@ std::vector<double> frequencies(const Node& n) {
 
 std::vector<double> headings(const Node& n) {
   if (n.is_scalar()) return {n.real()};
-  if (n.is_map()) return range_values(n, -kInf);
+  if (n.is_map()) return range_values(n, section("headings"));
   return n.reals();
 }
 
@@ -509,8 +538,10 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
   o.directory = fs::path("out") / name;
   o.formats = run_defaults().formats;  // defaults.yaml
   if (n) {
-    n->allow_keys({"directory", "formats", "kochin_directions"});
-    if (auto k = n->get("kochin_directions")) o.kochin_directions = static_cast<int>(k->integer(0, 100000));
+    const SectionSpec& s = section("outputs");
+    allow_section_keys(*n, s);
+    if (auto k = n->get("kochin_directions"))
+      o.kochin_directions = static_cast<int>(integer_key(*k, key(s, "kochin_directions")));
     if (auto d = n->get("directory")) o.directory = d->scalar();
   }
   if (auto f = n ? n->get("formats") : std::nullopt) {
@@ -545,6 +576,7 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
         }
         const LoadedPlugin& p = own != writers.end() ? **own : *writers.front();
         o.formats.push_back(entry_name(p.descriptor));
+        o.format_where.push_back(item.where());
         o.format_params.push_back(
             validate_params(item, p.descriptor.params, {"plugin"}, "output plugin '" + p.descriptor.name + "'"));
         continue;
@@ -557,6 +589,7 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
         item.fail(e.what());
       }
       o.formats.push_back(format);
+      o.format_where.push_back(item.where());
     }
   } else {
     // A default format is refused like a listed one, by `hydra check` too
@@ -564,6 +597,7 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
     for (const auto& format : o.formats) {
       try {
         o.format_params.push_back(ParamSet::defaults(registry.result_format(format).descriptor.params));
+        o.format_where.push_back(n ? n->where() : SourceLocation{root.file()});
       } catch (const InputError&) {
         const std::string why = fmt::format("no I/O plugin provides the default output format '{}' ({}; `hydra "
                                             "plugins` lists those found); install its plugin, or list the formats to "
@@ -576,40 +610,40 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
   return o;
 }
 
-        o.format_where.push_back(item.where());
 // `solver: {method: automatic | lu | mixed | gmres, tolerance: 1e-10, max_iterations: N}`
 // (linear_solve.hpp). The tolerance is a relative residual: below 1e-14 it is
 // under double round-off in the residual itself, above 1e-3 the results
 // would be no better than a coarse mesh's.
 LinearSolveOptions linear_solver(const std::optional<Node>& n) {
+  const SectionSpec& s = section("solver");
   LinearSolveOptions o;
+  o.tolerance = default_real(key(s, "tolerance"));
   if (!n) return o;
   if (!n->is_map()) n->fail("expected a mapping {method: automatic | lu | mixed | gmres, tolerance: 1e-10}");
-  n->allow_keys({"method", "tolerance", "max_iterations"});
+  allow_section_keys(*n, s);
   if (auto m = n->get("method")) {
     const std::string s = m->scalar();
     if (!parse_linear_method(s, o.method))
-      o.format_where.push_back(item.where());
       m->fail("'" + s + "' is not a linear solver (automatic, lu, mixed or gmres)" +
               suggestion_suffix(s, linear_method_names()));
   }
-  if (auto t = n->get("tolerance")) o.tolerance = t->real(1e-14, 1e-3);
-  if (auto k = n->get("max_iterations")) o.max_iterations = static_cast<int>(k->integer(1, 100000));
+  if (auto t = n->get("tolerance")) o.tolerance = real_key(*t, key(s, "tolerance"));
+  if (auto k = n->get("max_iterations")) o.max_iterations = static_cast<int>(integer_key(*k, key(s, "max_iterations")));
   return o;
 }
-        o.format_where.push_back(n ? n->where() : SourceLocation{root.file()});
 
 // `parallel: {threads: automatic | N, frequencies: automatic | true | false}`.
 ParallelConfig parallel(const std::optional<Node>& n) {
+  const SectionSpec& spec = section("parallel");
   ParallelConfig p;
   if (!n) return p;
-  n->allow_keys({"threads", "frequencies"});
+  allow_section_keys(*n, spec);
   if (auto t = n->get("threads")) {
     const std::string s = t->scalar();
     if (s.empty() || s.find_first_not_of("0123456789") != std::string::npos) {
       if (s != "automatic") t->fail("'" + s + "' is not a number of threads: expected automatic or an integer >= 1");
     } else {
-      p.threads = static_cast<int>(t->integer(1, 4096));
+      p.threads = static_cast<int>(integer_key(*t, key(spec, "threads")));
     }
   }
   if (auto f = n->get("frequencies")) {
@@ -686,12 +720,11 @@ RunConfig load_config(const fs::path& file, PluginRegistry& registry, const std:
   for (const auto& option : overrides) set->emplace_back(apply_override(yaml, file, option), option);
   const Node root(yaml, std::make_shared<std::string>(file.string()), "", set);
   if (!root.is_map()) root.fail("the config must be a mapping of keys (name, environment, bodies, ...)");
-  root.allow_keys({"name", "environment", "bodies", "frequencies", "headings", "green", "drift", "outputs", "plugins",
-                  "solver", "parallel"});
+  allow_section_keys(root, section("config"));
 
   // Plugins first: the rest is validated against their descriptors.
   if (auto p = root.get("plugins")) {
-    p->allow_keys({"paths"});
+    allow_section_keys(*p, section("plugins"));
     if (auto paths = p->get("paths")) {
       if (!paths->is_sequence()) paths->fail("expected a list of directories");
       for (std::size_t i = 0; i < paths->size(); ++i)
