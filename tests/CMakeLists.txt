@@ -70,5 +70,10 @@ target_link_libraries(test_sdk_headers PRIVATE hydra::core)
 # ... and the plugin ABI version changed with the last change of those headers.
 add_test(NAME Sdk.AbiVersionFollowsTheHeaders COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-abi)
 set_tests_properties(Sdk.AbiVersionFollowsTheHeaders PROPERTIES LABELS unit)
+# docs/config.md's tables and docs/plugins/*.md are `hydra describe`'s
+# markdown (scripts/docs-tables): the committed ones must be what this build prints.
+add_test(NAME Docs.TablesMatchHydraDescribe
+         COMMAND ${PROJECT_SOURCE_DIR}/scripts/docs-tables --check --hydra $<TARGET_FILE:hydra>)
+set_tests_properties(Docs.TablesMatchHydraDescribe PROPERTIES LABELS unit)
 # HydRA installed and consumed as a package (find_package(Hydra), cpack).
 add_subdirectory(sdk)
