@@ -59,7 +59,7 @@ if(NOT out MATCHES "100% tests passed")
 endif()
 
 step("hydra plugins --plugin-path" COMMAND ${prefix}/bin/hydra plugins --plugin-path ${build})
-if(NOT out MATCHES "\ngreen +double_body +1\\.0\\.0")
+if(NOT out MATCHES "\ngreen +double_body +green function +double_body +1\\.0\\.0")
   message(FATAL_ERROR "sdk test: `hydra plugins --plugin-path ${build}` does not list double_body:\n${out}")
 endif()
 if(NOT out MATCHES "\ngreen +deep_water ")
