@@ -360,10 +360,12 @@ TEST(Defaults, TheShippedFileNamesInstalledPluginsInTheirRoles) {
   }
   for (const auto& format : d.formats) EXPECT_NO_THROW(registry.result_format(format)) << format;
   const auto& reader = registry.result_reader(d.compare_format);
-  for (const auto& [setting, name] : d.compare_parameters) {
+  // (Pairs rather than structured bindings: clang before 16 cannot capture those in a lambda.)
+  for (const auto& parameter : d.compare_parameters) {
+    const std::string& name = parameter.second;
     const auto& specs = std::get<hydra::ResultReaderSpec>(reader.descriptor.spec).params;
     EXPECT_TRUE(std::any_of(specs.begin(), specs.end(), [&](const hydra::ParamSpec& s) { return s.name == name; }))
-        << setting << " -> " << name;
+        << parameter.first << " -> " << name;
   }
   const auto c = load("defaults", body + "frequencies: {omega: [1.0]}\n");
   ASSERT_EQ(c.greens.size(), 1u);
@@ -388,9 +390,9 @@ TEST(Defaults, MistakesInTheFileNameItsLine) {
       {good.substr(0, good.find("  parameters")) + "  parameters: {rho: rho}\n",
        {"bad_defaults.yaml:5:15", "parameters: missing key 'g'"}},
   };
-  for (const auto& [text, fragments] : cases) {
-    SCOPED_TRACE(text);
-    expect_input_error([&] { hydra::read_defaults(write_config("bad_defaults", text)); }, fragments);
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.first);
+    expect_input_error([&] { hydra::read_defaults(write_config("bad_defaults", c.first)); }, c.second);
   }
   expect_input_error([&] { hydra::read_defaults("/nonexistent/defaults.yaml"); },
                      {"/nonexistent/defaults.yaml", "defaults file not found"});
