@@ -177,7 +177,7 @@ double distance_to_panel(const Vec3& x, const Panel& p) {
 // The panels by the cells of a uniform grid that their bounding boxes overlap.
 class PanelGrid {
  public:
-  explicit PanelGrid(const Mesh& mesh) : mesh_(mesh) {
+  explicit PanelGrid(const Mesh& mesh) {
     double area = 0.0;
     for (const auto& p : mesh.panels()) area += p.area;
     cell_ = 2.0 * std::sqrt(area / static_cast<double>(mesh.size()));
@@ -210,7 +210,6 @@ class PanelGrid {
     return {static_cast<long long>(std::floor(v.x() / cell_)), static_cast<long long>(std::floor(v.y() / cell_)),
             static_cast<long long>(std::floor(v.z() / cell_))};
   }
-  const Mesh& mesh_;
   double cell_ = 1.0;
   std::map<std::array<long long, 3>, std::vector<std::size_t>> cells_;
 };
