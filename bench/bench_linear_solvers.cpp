@@ -51,23 +51,31 @@ struct System {
   std::vector<hydra::Vec3> points;
 };
 
-// (2 pi I - D) and -S q at omega, as in FirstOrderSolver::solve.
-System assemble(const hydra::Mesh& mesh, hydra::GreenFunction& green, const hydra::Environment& env, double omega,
-                int headings) {
+// (2 pi I - D) and -S q at omega, as in FirstOrderSolver::solve: the
+// kernel's blocks column by column (every centroid, one panel).
+System assemble(const hydra::Mesh& mesh, const hydra::GreenFunction& green, const hydra::Environment& env,
+                double omega, int headings) {
   const auto& panels = mesh.panels();
   const int n = static_cast<int>(panels.size());
-  green.prepare(panels, env);
+  const auto kernel = green.bind(panels, env);
   System s;
   s.A.resize(n, n);
   Eigen::MatrixXcd S(n, n), q(n, 6 + headings);
+  std::vector<hydra::Vec3> centroids;
+  for (const auto& p : panels) centroids.push_back(p.centroid);
 #pragma omp parallel for schedule(dynamic, 8)
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const auto r = green.influence_rankine(j, panels[i].centroid);
-      const auto w = green.influence_wave(j, panels[i].centroid, omega);
-      S(i, j) = r.single_layer + w.single_layer;
-      s.A(i, j) = -(r.double_layer + w.double_layer);
-    }
+  for (int j = 0; j < n; ++j) {
+    Eigen::MatrixXd rs(n, 1), rd(n, 1), none;
+    Eigen::MatrixXcd ws(n, 1), wd(n, 1), wave_none;
+    hydra::RankineBlock rankine{rs, rd, none, none, none};
+    hydra::WaveBlock wave{ws, wd, wave_none, wave_none, wave_none};
+    const int column[] = {j};
+    const hydra::BlockRequest request{column, centroids};
+    kernel->rankine_block(request, rankine);
+    kernel->wave_block(request, omega, wave);
+    S.col(j) = rs.col(0).cast<std::complex<double>>() + ws.col(0);
+    s.A.col(j) = -(rd.col(0).cast<std::complex<double>>() + wd.col(0));
+  }
   s.A.diagonal().array() += 2.0 * std::numbers::pi;
   for (int i = 0; i < n; ++i) {
     const auto& p = panels[i];

@@ -16,6 +16,7 @@
 // mirrored panel's own), with the multipole expansion beyond `far_ratio`
 // panel diameters, as the deep_water plugin does for its Rankine part.
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,60 @@ namespace {
 using hydra::PanelInfluence;
 using hydra::Vec3;
 using Cd = std::complex<double>;
+
+// The kernel bound to one panel list (the contract:
+// hydra/greens/green_function.hpp): each panel's exact-integration geometry
+// and its mirror's, immutable. The core allocates the blocks, chooses the
+// field points (mirror images too, for symmetric bodies) and the order of
+// the loops; fill_block() writes them entry by entry.
+class DoubleBodyKernel final : public hydra::GreenKernel {
+ public:
+  DoubleBodyKernel(const std::vector<hydra::Panel>& panels, double far_ratio) : far_ratio_(far_ratio) {
+    for (const auto& p : panels) {
+      direct_.push_back(hydra::bem::make_panel_geometry(p));
+      image_.push_back(hydra::bem::make_panel_geometry(hydra::bem::mirrored_in_free_surface(p)));
+    }
+  }
+
+  // G(x, xi) = G(xi, x), symmetric about every vertical plane; no wave part,
+  // so no centroid rule to share (the defaults of centroid_weight()).
+  hydra::KernelProperties properties() const override { return {.reciprocal = true}; }
+
+  hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, const hydra::WaveFrequency&) const override {
+    const Vec3 image(xi.x(), xi.y(), -xi.z());
+    const Vec3 d = x - xi, e = x - image;
+    const double r = d.norm(), s = e.norm();
+    hydra::GreenValue v;
+    v.value = 1.0 / r + 1.0 / s;
+    v.gradient = (-d / (r * r * r) - e / (s * s * s)).cast<Cd>();
+    return v;
+  }
+
+  void rankine_block(const hydra::BlockRequest& request, hydra::RankineBlock& block) const override {
+    hydra::fill_block(request, block, [&](int panel, const Vec3& x) { return rankine(panel, x); });
+  }
+
+  // No wave part: G does not depend on the frequency.
+  void wave_block(const hydra::BlockRequest& request, const hydra::WaveFrequency&,
+                  hydra::WaveBlock& block) const override {
+    hydra::fill_block(request, block, [](int, const Vec3&) { return PanelInfluence{}; });
+  }
+
+ private:
+  PanelInfluence rankine(int panel, const Vec3& x) const {
+    const auto i = static_cast<std::size_t>(panel);
+    const auto direct = hydra::bem::rankine(direct_[i], x, far_ratio_);
+    const auto image = hydra::bem::rankine(image_[i], x, far_ratio_);
+    PanelInfluence f;
+    f.single_layer = direct.source + image.source;
+    f.double_layer = direct.dipole + image.dipole;
+    f.gradient = (direct.source_gradient + image.source_gradient).cast<Cd>();
+    return f;
+  }
+
+  double far_ratio_;
+  std::vector<hydra::bem::PanelGeometry> direct_, image_;
+};
 
 class DoubleBody final : public hydra::GreenFunction {
  public:
@@ -47,42 +102,13 @@ class DoubleBody final : public hydra::GreenFunction {
     return refusals;
   }
 
-  hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double) const override {
-    const Vec3 image(xi.x(), xi.y(), -xi.z());
-    const Vec3 d = x - xi, e = x - image;
-    const double r = d.norm(), s = e.norm();
-    hydra::GreenValue v;
-    v.value = 1.0 / r + 1.0 / s;
-    v.gradient = (-d / (r * r * r) - e / (s * s * s)).cast<Cd>();
-    return v;
+  std::shared_ptr<const hydra::GreenKernel> bind(const std::vector<hydra::Panel>& panels,
+                                                  const hydra::Environment&) const override {
+    return std::make_shared<DoubleBodyKernel>(panels, far_ratio_);
   }
-
-  void prepare(const std::vector<hydra::Panel>& panels, const hydra::Environment&) override {
-    direct_.clear();
-    image_.clear();
-    for (const auto& p : panels) {
-      direct_.push_back(hydra::bem::make_panel_geometry(p));
-      image_.push_back(hydra::bem::make_panel_geometry(hydra::bem::mirrored_in_free_surface(p)));
-    }
-  }
-
-  PanelInfluence influence_rankine(int panel, const Vec3& x) const override {
-    const auto i = static_cast<std::size_t>(panel);
-    const auto direct = hydra::bem::rankine(direct_[i], x, far_ratio_);
-    const auto image = hydra::bem::rankine(image_[i], x, far_ratio_);
-    PanelInfluence f;
-    f.single_layer = direct.source + image.source;
-    f.double_layer = direct.dipole + image.dipole;
-    f.gradient = (direct.source_gradient + image.source_gradient).cast<Cd>();
-    return f;
-  }
-
-  // No wave part: G does not depend on the frequency.
-  PanelInfluence influence_wave(int, const Vec3&, double) const override { return {}; }
 
  private:
   double far_ratio_;
-  std::vector<hydra::bem::PanelGeometry> direct_, image_;
 };
 
 hydra::PluginDescriptor describe() {

@@ -40,11 +40,12 @@ TEST(DoubleBody, DescribesItself) {
 // G = 1/r + 1/r': the source and its image in z = 0, dG/dz = 0 on z = 0.
 TEST(DoubleBody, PointValueIsSourcePlusImage) {
   const auto g = green_function("double_body");
+  const auto kernel = g->bind({}, water());
   const Vec3 x(1.0, 2.0, -0.5), xi(-0.5, 0.5, -1.5);
-  const auto v = g->evaluate(x, xi, 0.0);
+  const auto v = kernel->evaluate(x, xi, 0.0);
   EXPECT_NEAR(v.value.real(), 1.0 / (x - xi).norm() + 1.0 / (x - Vec3(-0.5, 0.5, 1.5)).norm(), 1e-15);
   EXPECT_EQ(v.value.imag(), 0.0);
-  EXPECT_NEAR(g->evaluate(Vec3(0.3, -0.2, 0.0), xi, 0.0).gradient.z().real(), 0.0, 1e-15);
+  EXPECT_NEAR(kernel->evaluate(Vec3(0.3, -0.2, 0.0), xi, 0.0).gradient.z().real(), 0.0, 1e-15);
   const auto refusals = g->validate(water(), {}, {0.0, 1.0});
   ASSERT_EQ(refusals.size(), 1u);
   EXPECT_NE(refusals[0].find("omega = 1"), std::string::npos) << refusals[0];

@@ -154,7 +154,7 @@ TEST(Velocities, FieldFlowIsKeptPerPointsAndDroppedWithNewSources) {
   EXPECT_EQ(sol.field_flow(a).velocity[0], fa.velocity[0]);
   EXPECT_NE(fa.velocity[0](0, 0), fb.velocity[0](0, 0));
   EXPECT_NEAR(fa.velocity[0](0, 0).real(), dipole_velocity(a[0]).x(), 0.03);
-  FirstOrderAccess::set_sources(sol, 2.0 * sol.panel_sources(), green);
+  FirstOrderAccess::set_sources(sol, 2.0 * sol.panel_sources(), solver.kernel());
   const FlowValues doubled = sol.field_flow(a);
   for (int c = 0; c < 3; ++c) EXPECT_TRUE(doubled.velocity[c].isApprox(2.0 * fa.velocity[c], 1e-14));
 }

@@ -11,7 +11,7 @@
 namespace hydra {
 
 inline constexpr const char* kVersion = "0.1.0";
-inline constexpr int kAbiVersion = 9;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
+inline constexpr int kAbiVersion = 10;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
                                        // 4: IoPlugin::read_results, RunResults::length_scale,
                                        //    PluginDescriptor::readable_result_formats/reader_params;
                                        // 5: DriftInput::external
@@ -26,5 +26,8 @@ inline constexpr int kAbiVersion = 9;  // 2: GreenFunction::supports_frequency; 
                                        //    panels and frequencies) replaces supports() and
                                        //    supports_frequency(); prepare() no longer refuses
                                        //    and io/line_reader.hpp (the mesh readers' line-reader toolkit)
+                                       // 10: stateless GreenFunction (validate, bind) and the immutable
+                                       //    GreenKernel filling core-allocated blocks (BlockRequest,
+                                       //    WaveFrequency, KernelProperties); no prepare(), influence_*()
 
 }  // namespace hydra

@@ -6,6 +6,8 @@
 #include <deque>
 #include <mutex>
 #include <numbers>
+#include <numeric>
+#include <span>
 #include <string>
 
 #include "hydra/error.hpp"
@@ -112,7 +114,7 @@ void FirstOrderAccess::set_state(FirstOrderSolution& s, FirstOrderSolution::Solv
 }
 
 void FirstOrderAccess::set_sources(FirstOrderSolution& s, Eigen::MatrixXcd sources,
-                                   std::shared_ptr<const GreenFunction> green,
+                                   std::shared_ptr<const GreenKernel> green,
                                    std::shared_ptr<const PanelOrbits> orbits) {
   auto state = std::make_shared<FirstOrderSolution::SolverState>(*s.solver_);
   state->sources = std::move(sources);
@@ -127,6 +129,44 @@ Eigen::MatrixXcd FirstOrderSolution::panel_pressure() const {
 }
 
 namespace {
+
+std::vector<int> every_panel(int n) {
+  std::vector<int> panels(static_cast<std::size_t>(n));
+  std::iota(panels.begin(), panels.end(), 0);
+  return panels;
+}
+
+// The influences of `panels` at one field point x, Rankine and wave parts, as
+// two 1 x panels blocks of the kernel.
+class PointInfluences {
+ public:
+  PointInfluences(const GreenKernel& kernel, const std::vector<int>& panels, const Vec3& x, double omega) {
+    const auto n = static_cast<Eigen::Index>(panels.size());
+    for (auto* m : {&rankine_.single, &rankine_.dipole, &rankine_.gx, &rankine_.gy, &rankine_.gz}) m->resize(1, n);
+    for (auto* m : {&wave_.single, &wave_.dipole, &wave_.gx, &wave_.gy, &wave_.gz}) m->resize(1, n);
+    RankineBlock r{rankine_.single, rankine_.dipole, rankine_.gx, rankine_.gy, rankine_.gz};
+    WaveBlock w{wave_.single, wave_.dipole, wave_.gx, wave_.gy, wave_.gz};
+    const BlockRequest request{panels, std::span<const Vec3>(&x, 1)};
+    kernel.rankine_block(request, r);
+    kernel.wave_block(request, WaveFrequency(omega), w);
+  }
+  // G's influence of panel j: the Rankine part, then the wave part added.
+  PanelInfluence influence(int j) const {
+    PanelInfluence f{rankine_.single(0, j), rankine_.dipole(0, j),
+                     Eigen::Vector3d(rankine_.gx(0, j), rankine_.gy(0, j), rankine_.gz(0, j)).cast<std::complex<double>>()};
+    f += PanelInfluence{wave_.single(0, j), wave_.dipole(0, j),
+                        Eigen::Vector3cd(wave_.gx(0, j), wave_.gy(0, j), wave_.gz(0, j))};
+    return f;
+  }
+
+ private:
+  template <class Matrix>
+  struct Parts {
+    Matrix single, dipole, gx, gy, gz;
+  };
+  Parts<Eigen::MatrixXd> rankine_;
+  Parts<Eigen::MatrixXcd> wave_;
+};
 
 FlowValues zero_flow(Eigen::Index points, Eigen::Index problems) {
   FlowValues f;
@@ -154,14 +194,16 @@ FlowValues FirstOrderSolution::evaluate_field_flow(const std::vector<Vec3>& poin
   const auto n = static_cast<int>(solver.sources.rows());
   const auto m = static_cast<int>(points.size());
   FlowValues f = zero_flow(m, solver.sources.cols());
+  const std::vector<int> panels = every_panel(n);
 #pragma omp parallel for schedule(dynamic, 4)
-  for (int i = 0; i < m; ++i)
+  for (int i = 0; i < m; ++i) {
+    const PointInfluences w(*solver.green, panels, points[static_cast<std::size_t>(i)], omega_);
     for (int j = 0; j < n; ++j) {
-      PanelInfluence w = solver.green->influence_rankine(j, points[i]);
-      w += solver.green->influence_wave(j, points[i], omega_);
-      f.potential.row(i) += w.single_layer * solver.sources.row(j);
-      for (int c = 0; c < 3; ++c) f.velocity[c].row(i) += w.gradient[c] * solver.sources.row(j);
+      const PanelInfluence influence = w.influence(j);
+      f.potential.row(i) += influence.single_layer * solver.sources.row(j);
+      for (int c = 0; c < 3; ++c) f.velocity[c].row(i) += influence.gradient[c] * solver.sources.row(j);
     }
+  }
   return f;
 }
 
@@ -181,12 +223,13 @@ FlowValues FirstOrderSolution::evaluate_centroid_flow_by_symmetry() const {
   const auto order = static_cast<int>(o.reflections.size());
   std::vector<FlowValues> part;  // per reflection: the sums above at the fundamental centroids
   for (int r = 0; r < order; ++r) part.push_back(zero_flow(fundamental, solver.sources.cols()));
+  const std::vector<int> every = every_panel(n);
 #pragma omp parallel for schedule(dynamic, 4)
   for (int f = 0; f < fundamental; ++f) {
     const Vec3& x = panels[static_cast<std::size_t>(o.hull_images[0][static_cast<std::size_t>(f)])].centroid;
+    const PointInfluences influences(*solver.green, every, x, omega_);
     for (int k = 0; k < n; ++k) {
-      PanelInfluence w = solver.green->influence_rankine(k, x);
-      w += solver.green->influence_wave(k, x, omega_);
+      const PanelInfluence w = influences.influence(k);
       for (int r = 0; r < order; ++r) {
         const auto sigma = solver.sources.row(o.image_of[static_cast<std::size_t>(o.reflections[r])][static_cast<std::size_t>(k)]);
         part[r].potential.row(f) += w.single_layer * sigma;

@@ -36,11 +36,11 @@ struct SolveTimings {
 
 struct FirstOrderSolution::SolverState {
   // Source strengths of the source formulation ((hull + lid panels) x
-  // problems; empty without velocities), the Green function prepared with
-  // the same panels in that order, and the orbits when the solver used
-  // symmetry planes (null: none).
+  // problems; empty without velocities), the Green function bound to the
+  // same panels in that order, and the orbits when the solver used symmetry
+  // planes (null: none).
   Eigen::MatrixXcd sources;
-  std::shared_ptr<const GreenFunction> green;
+  std::shared_ptr<const GreenKernel> green;
   std::shared_ptr<const PanelOrbits> orbits;
   SolveTimings timings;
 };
@@ -51,7 +51,7 @@ struct FirstOrderAccess {
   static const SolveTimings& timings(const FirstOrderSolution& s) { return s.solver_->timings; }
   static void set_state(FirstOrderSolution& s, FirstOrderSolution::SolverState state);
   // Drops the kept field_flow() results: flows of other sources do not apply.
-  static void set_sources(FirstOrderSolution& s, Eigen::MatrixXcd sources, std::shared_ptr<const GreenFunction> green,
+  static void set_sources(FirstOrderSolution& s, Eigen::MatrixXcd sources, std::shared_ptr<const GreenKernel> green,
                           std::shared_ptr<const PanelOrbits> orbits = nullptr);
 };
 

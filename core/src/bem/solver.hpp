@@ -5,7 +5,9 @@
 // Rankine parts of S and D assembled once, the wave parts per frequency;
 // velocities from the source formulation solved alongside; vertical symmetry
 // planes reduce each problem to one per symmetry class; a lid (SolverBody::lid)
-// removes the irregular frequencies by the extended equations. The
+// removes the irregular frequencies by the extended equations. The Green
+// function fills blocks the solver asks for (GreenKernel); reflections and
+// the pair shortcut are the solver's (influence_pairs.hpp). The
 // derivations, references and measurements: docs/theory/solver.md.
 
 #include <memory>
@@ -46,12 +48,23 @@ struct SolverOptions {
 // SolverOptions::symmetry uses).
 Symmetry common_symmetry(const std::vector<SolverBody>& bodies);
 
-struct SymmetryPlan;  // solver.cpp: fundamental panels, their images, Rankine blocks
+struct SymmetryPlan;   // solver.cpp: fundamental panels, their images, Rankine blocks
+struct ClassMatrices;  // solver.cpp: one system's matrices per symmetry class
+struct WaveTile;       // solver.cpp: a block of wave parts the kernel fills
+struct TileRange;      // solver.cpp: a pair of tiles of the class matrices
 
+// `green` bound to `panels` (GreenFunction::bind), the kernel keeping the
+// plugin object, and so its library, alive as long as itself.
+std::shared_ptr<const GreenKernel> bind_kernel(std::shared_ptr<const GreenFunction> green,
+                                               const std::vector<Panel>& panels, const Environment& environment);
+
+// One assembly and solve path: without symmetry planes the problem is the
+// trivial group's, one class (SymmetryPlan); a lid adds its panels'
+// fundamentals after the hulls' in the same systems.
 class FirstOrderSolver {
  public:
   FirstOrderSolver(const std::vector<SolverBody>& bodies, const Environment& environment,
-                   std::shared_ptr<GreenFunction> green, SolverOptions options = {});
+                   std::shared_ptr<const GreenFunction> green, SolverOptions options = {});
 
   // Solves radiation and diffraction at omega (0 and infinity: radiation only).
   FirstOrderSolution solve(double omega, const std::vector<double>& headings_rad) const;
@@ -60,26 +73,28 @@ class FirstOrderSolver {
   double rankine_assembly_seconds() const { return rankine_seconds_; }
   // The planes this solver reduces the problems by (none: the full problem).
   Symmetry symmetry() const;
+  // The Green function bound to the hull panels, then the lids'.
+  const std::shared_ptr<const GreenKernel>& kernel() const { return kernel_; }
 
  private:
+  const Vec3& collocation(int k) const;  // centroid of panel k of the bound list (hull, then lid panels)
+  const Vec3& normal(int k) const;
+  std::vector<std::vector<Vec3>> reflected_collocation() const;
   void assemble_rankine();
-  void assemble_rankine_symmetric();
-  void assemble_rankine_lid();
-  FirstOrderSolution solve_with_lid(double omega, const std::vector<double>& headings) const;
-  FirstOrderSolution factor_and_solve(Eigen::MatrixXcd& lhs, Eigen::MatrixXcd& single, Eigen::MatrixXcd& source_lhs,
-                                      double omega, const std::vector<double>& headings, SolveTimings timings) const;
-  const Vec3& collocation(int i) const;  // centroid of hull panel i, or of lid panel i - hull panels
-  FirstOrderSolution solve_symmetric(double omega, const std::vector<double>& headings) const;
+  void rankine_columns(int a, int j0, int j1, const std::vector<Vec3>& points);
+  ClassMatrices assemble(double omega, int F) const;
+  void wave_tiles(int a, const TileRange& tiles, const std::vector<Vec3>& points, const WaveFrequency& frequency,
+                  WaveTile& lower, WaveTile& upper) const;
+  FirstOrderSolution solve_classes(double omega, const std::vector<double>& headings, ClassMatrices& M,
+                                   SolveTimings timings) const;
   std::shared_ptr<BemGeometry> geometry_;
   Environment environment_;
-  std::shared_ptr<GreenFunction> green_;
+  std::shared_ptr<const GreenFunction> green_;  // validates each frequency
   SolverOptions options_;
-  Eigen::MatrixXd rankine_single_;  // frequency-independent parts, panels x panels
-  Eigen::MatrixXd rankine_double_;
-  Eigen::MatrixXd rankine_normal_gradient_;  // n_i . grad S, for the source formulation
+  std::vector<Panel> bound_;  // hull panels, then all bodies' lid panels: the kernel's list
+  std::shared_ptr<const GreenKernel> kernel_;
   double rankine_seconds_ = 0.0;
-  std::vector<Panel> lid_panels_;  // all bodies' lids, after the hull panels in the Green function's list
-  std::shared_ptr<SymmetryPlan> symmetry_;  // null: the full problem
+  std::shared_ptr<SymmetryPlan> plan_;  // the trivial group's without symmetry planes
 };
 
 }  // namespace hydra

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -38,6 +39,92 @@ using PanelData = hydra::greens::PanelIntegration;
 
 constexpr double kDeepEnoughKh = 6.0 * std::numbers::pi;
 constexpr double kDeepEnoughDepthPerSize = 10.0;
+
+// The kernel bound to one panel list: each panel's exact-integration
+// geometry and Gauss rules (panel_integration.hpp), immutable.
+class DeepWaterKernel final : public hydra::GreenKernel {
+ public:
+  DeepWaterKernel(const std::vector<hydra::Panel>& panels, double g, double far_ratio, double near_ratio,
+                  double single_point_kd)
+      : g_(g), far_ratio_(far_ratio), near_ratio_(near_ratio), single_point_kd_(single_point_kd) {
+    data_.reserve(panels.size());
+    for (const auto& p : panels) data_.push_back(hydra::greens::make_panel_integration(p));
+  }
+
+  // G(x, xi) = G(xi, x), and G depends on the horizontal distance: symmetric
+  // about every vertical plane.
+  hydra::KernelProperties properties() const override { return {.reciprocal = true}; }
+
+  hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, const hydra::WaveFrequency& f) const override {
+    hydra::refuse_forward_speed(f, "deep_water");
+    const auto v = hydra::greens::deep_water::green(x, xi, wavenumber(f));
+    return {v.G, v.grad};
+  }
+
+  void rankine_block(const hydra::BlockRequest& request, hydra::RankineBlock& block) const override {
+    hydra::fill_block(request, block, [&](int panel, const Vec3& x) { return rankine(panel, x); });
+  }
+
+  void wave_block(const hydra::BlockRequest& request, const hydra::WaveFrequency& f,
+                  hydra::WaveBlock& block) const override {
+    hydra::refuse_forward_speed(f, "deep_water");
+    const double K = wavenumber(f);
+    hydra::fill_block(request, block, [&](int panel, const Vec3& x) { return wave(panel, x, K); });
+  }
+
+  double centroid_weight(int panel, const Vec3& x, const hydra::WaveFrequency& f) const override {
+    const PanelData& d = data_[static_cast<std::size_t>(panel)];
+    const double K = wavenumber(f);
+    return K > 0.0 && std::isfinite(K) && d.one_point(x, K, near_ratio_, single_point_kd_) ? d.geometry.area : 0.0;
+  }
+
+  hydra::KernelPoint centroid_point(int panel, const Vec3& x, const hydra::WaveFrequency& f) const override {
+    return kernel_point(x, data_[static_cast<std::size_t>(panel)].centroid, wavenumber(f));
+  }
+
+ private:
+  PanelInfluence rankine(int panel, const Vec3& x) const {
+    const PanelData& d = data_[static_cast<std::size_t>(panel)];
+    const auto direct = hydra::bem::rankine(d.geometry, x, far_ratio_);
+    const auto image = hydra::bem::rankine(d.surface_image, x, far_ratio_);
+    // Image relations (rankine.hpp): ∫_P 1/r' dS = S of the mirrored panel at
+    // x, with the same gradient, and dipole w.r.t. the mirrored normal.
+    PanelInfluence f;
+    f.single_layer = direct.source + image.source;
+    f.double_layer = direct.dipole + image.dipole;
+    f.gradient = (direct.source_gradient + image.source_gradient).cast<Cd>();
+    return f;
+  }
+
+  PanelInfluence wave(int panel, const Vec3& x, double K) const {
+    const PanelData& d = data_[static_cast<std::size_t>(panel)];
+    PanelInfluence f;
+    if (K == 0.0) return f;
+    if (!std::isfinite(K)) {  // wave part -> -2/r'
+      const auto image = hydra::bem::rankine(d.surface_image, x, far_ratio_);
+      f.single_layer = -2.0 * image.source;
+      f.double_layer = -2.0 * image.dipole;
+      f.gradient = (-2.0 * image.source_gradient).cast<Cd>();
+      return f;
+    }
+    if (d.one_point(x, K, near_ratio_, single_point_kd_))
+      return hydra::centroid_influence(kernel_point(x, d.centroid, K), d.normal, d.geometry.area);
+    for (const auto& q : d.gauss_rule(x)) hydra::add_point(f, kernel_point(x, q.x, K), d.normal, q.weight);
+    return f;
+  }
+
+  double wavenumber(const hydra::WaveFrequency& f) const {
+    return std::isfinite(f.encounter) ? f.encounter * f.encounter / g_ : f.encounter;
+  }
+
+  static hydra::KernelPoint kernel_point(const Vec3& x, const Vec3& xi, double K) {
+    const auto v = hydra::greens::deep_water::wave_part(x, xi, K);
+    return {v.G, v.grad, v.grad.z()};  // G depends on z + zeta: dG/dzeta = dG/dz
+  }
+
+  double g_, far_ratio_, near_ratio_, single_point_kd_;
+  std::vector<PanelData> data_;
+};
 
 class DeepWater final : public hydra::GreenFunction {
  public:
@@ -77,68 +164,9 @@ class DeepWater final : public hydra::GreenFunction {
     return refusals;
   }
 
-  hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double omega) const override {
-    const auto v = hydra::greens::deep_water::green(x, xi, wavenumber(omega));
-    return {v.G, v.grad};
-  }
-
-  void prepare(const std::vector<hydra::Panel>& panels, const hydra::Environment& env) override {
-    g_ = env.g;
-    data_.clear();
-    data_.reserve(panels.size());
-    for (const auto& p : panels) data_.push_back(hydra::greens::make_panel_integration(p));
-  }
-
-  PanelInfluence influence_rankine(int panel, const Vec3& x) const override {
-    const PanelData& d = data_[static_cast<std::size_t>(panel)];
-    const auto direct = hydra::bem::rankine(d.geometry, x, far_ratio_);
-    const auto image = hydra::bem::rankine(d.surface_image, x, far_ratio_);
-    // Image relations (rankine.hpp): ∫_P 1/r' dS = S of the mirrored panel at
-    // x, with the same gradient, and dipole w.r.t. the mirrored normal.
-    PanelInfluence f;
-    f.single_layer = direct.source + image.source;
-    f.double_layer = direct.dipole + image.dipole;
-    f.gradient = (direct.source_gradient + image.source_gradient).cast<Cd>();
-    return f;
-  }
-
-  PanelInfluence influence_wave(int panel, const Vec3& x, double omega) const override {
-    const PanelData& d = data_[static_cast<std::size_t>(panel)];
-    const double K = wavenumber(omega);
-    PanelInfluence f;
-    if (K == 0.0) return f;
-    if (!std::isfinite(K)) {  // wave part -> -2/r'
-      const auto image = hydra::bem::rankine(d.surface_image, x, far_ratio_);
-      f.single_layer = -2.0 * image.source;
-      f.double_layer = -2.0 * image.dipole;
-      f.gradient = (-2.0 * image.source_gradient).cast<Cd>();
-      return f;
-    }
-    if (d.one_point(x, K, near_ratio_, single_point_kd_)) {
-      add_point(f, x, d.centroid, d.normal, d.geometry.area, K);
-      return f;
-    }
-    for (const auto& q : d.gauss_rule(x)) add_point(f, x, q.x, d.normal, q.weight, K);
-    return f;
-  }
-
-  // One kernel evaluation for both panels where both take the one-point rule
-  // (panel_integration.hpp): bit for bit the two influence_wave() calls, the
-  // kernel depending on the horizontal offset and on z + zeta.
-  void influence_wave_pair(int i, const Vec3& x_i, int j, const Vec3& x_j, int reflection, double omega,
-                           PanelInfluence& j_at_i, PanelInfluence& i_at_j) const override {
-    const PanelData& a = data_[static_cast<std::size_t>(i)];
-    const PanelData& b = data_[static_cast<std::size_t>(j)];
-    const double K = wavenumber(omega);
-    const bool at_centroids = hydra::greens::at_reflected_centroids(a, x_i, b, x_j, reflection);
-    if (!(at_centroids && K > 0.0 && std::isfinite(K) && b.one_point(x_i, K, near_ratio_, single_point_kd_) &&
-          a.one_point(x_j, K, near_ratio_, single_point_kd_))) {
-      j_at_i = influence_wave(j, x_i, omega);
-      i_at_j = influence_wave(i, x_j, omega);
-      return;
-    }
-    j_at_i = i_at_j = PanelInfluence{};
-    hydra::greens::add_one_point_pair(a, b, reflection, kernel_point(x_i, b.centroid, K), j_at_i, i_at_j);
+  std::shared_ptr<const hydra::GreenKernel> bind(const std::vector<hydra::Panel>& panels,
+                                                  const hydra::Environment& env) const override {
+    return std::make_shared<DeepWaterKernel>(panels, env.g, far_ratio_, near_ratio_, single_point_kd_);
   }
 
  private:
@@ -150,20 +178,7 @@ class DeepWater final : public hydra::GreenFunction {
     return std::max({hi.x() - lo.x(), hi.y() - lo.y(), -lo.z()});
   }
 
-  double wavenumber(double omega) const { return std::isfinite(omega) ? omega * omega / g_ : omega; }
-
-  static hydra::greens::KernelPoint kernel_point(const Vec3& x, const Vec3& xi, double K) {
-    const auto v = hydra::greens::deep_water::wave_part(x, xi, K);
-    return {v.G, v.grad, v.grad.z()};  // G depends on z + zeta: dG/dzeta = dG/dz
-  }
-
-  static void add_point(PanelInfluence& f, const Vec3& x, const Vec3& xi, const Vec3& n, double w, double K) {
-    hydra::greens::add_point(f, kernel_point(x, xi, K), n, w);
-  }
-
   double far_ratio_, near_ratio_, single_point_kd_;
-  double g_ = 9.81;
-  std::vector<PanelData> data_;
 };
 
 hydra::PluginDescriptor describe() {

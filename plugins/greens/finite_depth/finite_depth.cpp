@@ -16,8 +16,8 @@
 //     one diameter (the logarithmic free-surface singularity, carried by the
 //     deep-water term, is the only non-smooth feature).
 //   Per-frequency data (roots, tables) are built on first use of each omega
-//   and kept for the plugin's life (a few kB each) behind a mutex; the last
-//   one used is read lock-free.
+//   and kept for the bound kernel's life (a few kB each) behind a mutex; the
+//   last one used is read lock-free.
 #include <atomic>
 #include <cmath>
 #include <map>
@@ -28,7 +28,6 @@
 
 #include "finite_depth_kernel.hpp"
 #include "hydra/bem/rankine.hpp"
-#include "hydra/error.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "hydra/greens/panel_integration.hpp"
 
@@ -54,6 +53,116 @@ hydra::Panel mirrored_in_sea_bed(const hydra::Panel& panel, double h) {
 
 struct PanelData : hydra::greens::PanelIntegration {
   hydra::bem::PanelGeometry bed_image;  // mirror in the sea bed z = -h
+};
+
+// The kernel bound to one panel list and depth: each panel's integration
+// data with its sea-bed image; the per-frequency tables are built on first
+// use of each encounter frequency and kept for the kernel's life behind a
+// mutex (a few kB each), the last one used read lock-free.
+class FiniteDepthKernel final : public hydra::GreenKernel {
+ public:
+  FiniteDepthKernel(const std::vector<hydra::Panel>& panels, const hydra::Environment& env, double far_ratio,
+                    double near_ratio, double single_point_kd, double series_radius)
+      : far_ratio_(far_ratio), near_ratio_(near_ratio), single_point_kd_(single_point_kd),
+        series_radius_(series_radius), g_(env.g), h_(env.depth) {
+    data_.reserve(panels.size());
+    for (const auto& p : panels) {
+      PanelData d{hydra::greens::make_panel_integration(p), {}};
+      d.bed_image = hydra::bem::make_panel_geometry(mirrored_in_sea_bed(p, h_));
+      data_.push_back(std::move(d));
+    }
+  }
+
+  // G(x, xi) = G(xi, x) with the sea bed too, and G depends on the
+  // horizontal distance: symmetric about every vertical plane.
+  hydra::KernelProperties properties() const override { return {.reciprocal = true}; }
+
+  hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, const hydra::WaveFrequency& f) const override {
+    const auto w = kernel(f).green(x, xi);
+    return {w.G, w.grad};
+  }
+
+  void rankine_block(const hydra::BlockRequest& request, hydra::RankineBlock& block) const override {
+    hydra::fill_block(request, block, [&](int panel, const Vec3& x) { return rankine(panel, x); });
+  }
+
+  void wave_block(const hydra::BlockRequest& request, const hydra::WaveFrequency& f,
+                  hydra::WaveBlock& block) const override {
+    const FrequencyKernel& k = kernel(f);
+    hydra::fill_block(request, block, [&](int panel, const Vec3& x) { return wave(panel, x, k); });
+  }
+
+  double centroid_weight(int panel, const Vec3& x, const hydra::WaveFrequency& f) const override {
+    const PanelData& d = data_[static_cast<std::size_t>(panel)];
+    return d.one_point(x, largest_wavenumber(kernel(f)), near_ratio_, single_point_kd_) ? d.geometry.area : 0.0;
+  }
+
+  hydra::KernelPoint centroid_point(int panel, const Vec3& x, const hydra::WaveFrequency& f) const override {
+    return kernel_point(kernel(f), x, data_[static_cast<std::size_t>(panel)].centroid);
+  }
+
+ private:
+  PanelInfluence rankine(int panel, const Vec3& x) const {
+    const PanelData& d = data_[static_cast<std::size_t>(panel)];
+    PanelInfluence f;
+    // Image relations of rankine.hpp, for either mirror plane.
+    for (const auto* g : {&d.geometry, &d.surface_image, &d.bed_image}) {
+      const auto r = hydra::bem::rankine(*g, x, far_ratio_);
+      f.single_layer += r.source;
+      f.double_layer += r.dipole;
+      f.gradient += r.source_gradient.cast<Cd>();
+    }
+    return f;
+  }
+
+  PanelInfluence wave(int panel, const Vec3& x, const FrequencyKernel& k) const {
+    const PanelData& d = data_[static_cast<std::size_t>(panel)];
+    if (d.one_point(x, largest_wavenumber(k), near_ratio_, single_point_kd_))
+      return hydra::centroid_influence(kernel_point(k, x, d.centroid), d.normal, d.geometry.area);
+    PanelInfluence f;
+    for (const auto& q : d.gauss_rule(x)) hydra::add_point(f, kernel_point(k, x, q.x), d.normal, q.weight);
+    return f;
+  }
+
+  static hydra::KernelPoint kernel_point(const FrequencyKernel& k, const Vec3& x, const Vec3& xi) {
+    const auto v = k.wave_part(x, xi);
+    return {v.G, v.grad, v.dG_dzeta};
+  }
+
+  // The wavenumber the wave part varies on horizontally (k0 = the
+  // propagating one; k1 the first evanescent mode's decay).
+  static double largest_wavenumber(const FrequencyKernel& k) {
+    return std::isfinite(k.K()) ? std::max(k.k0(), k.k1()) : k.k1();
+  }
+
+  // Entries are immutable once built and live as long as the kernel, so the
+  // lock-free fast path may hand out the last one used.
+  struct Entry {
+    double omega;
+    FrequencyKernel kernel;
+  };
+
+  const FrequencyKernel& kernel(const hydra::WaveFrequency& f) const {
+    hydra::refuse_forward_speed(f, "finite_depth");
+    const double omega = f.encounter;
+    const Entry* last = last_.load(std::memory_order_acquire);
+    if (last && last->omega == omega) return last->kernel;
+    std::lock_guard lock(mutex_);
+    auto& slot = kernels_[omega];
+    if (!slot) {
+      const double K = std::isfinite(omega) ? omega * omega / g_ : omega;
+      slot = std::make_unique<Entry>(Entry{omega, FrequencyKernel(h_, K, series_radius_)});
+    }
+    last_.store(slot.get(), std::memory_order_release);
+    return slot->kernel;
+  }
+
+  double far_ratio_, near_ratio_, single_point_kd_, series_radius_;
+  double g_, h_;
+  std::vector<PanelData> data_;
+  mutable std::mutex mutex_;
+  mutable std::map<double, std::unique_ptr<Entry>> kernels_;
+  mutable std::atomic<const Entry*> last_{nullptr};
 };
 
 class FiniteDepth final : public hydra::GreenFunction {
@@ -90,115 +199,13 @@ class FiniteDepth final : public hydra::GreenFunction {
     return refusals;
   }
 
-  hydra::GreenValue evaluate(const Vec3& x, const Vec3& xi, double omega) const override {
-    const auto w = kernel(omega).green(x, xi);
-    return {w.G, w.grad};
-  }
-
-  void prepare(const std::vector<hydra::Panel>& panels, const hydra::Environment& env) override {
-    const double h = env.depth;
-    {
-      std::lock_guard lock(mutex_);
-      last_.store(nullptr);
-      kernels_.clear();
-    }
-    g_ = env.g;
-    h_ = h;
-    data_.clear();
-    data_.reserve(panels.size());
-    for (const auto& p : panels) {
-      PanelData d{hydra::greens::make_panel_integration(p), {}};
-      d.bed_image = hydra::bem::make_panel_geometry(mirrored_in_sea_bed(p, h));
-      data_.push_back(std::move(d));
-    }
-  }
-
-  PanelInfluence influence_rankine(int panel, const Vec3& x) const override {
-    const PanelData& d = data_[static_cast<std::size_t>(panel)];
-    PanelInfluence f;
-    // Image relations of rankine.hpp, for either mirror plane.
-    for (const auto* g : {&d.geometry, &d.surface_image, &d.bed_image}) {
-      const auto r = hydra::bem::rankine(*g, x, far_ratio_);
-      f.single_layer += r.source;
-      f.double_layer += r.dipole;
-      f.gradient += r.source_gradient.cast<Cd>();
-    }
-    return f;
-  }
-
-  PanelInfluence influence_wave(int panel, const Vec3& x, double omega) const override {
-    const PanelData& d = data_[static_cast<std::size_t>(panel)];
-    const FrequencyKernel& k = kernel(omega);
-    const double kappa = largest_wavenumber(k);
-    PanelInfluence f;
-    if (d.one_point(x, kappa, near_ratio_, single_point_kd_)) {
-      add_point(f, k, x, d.centroid, d.normal, d.geometry.area);
-      return f;
-    }
-    for (const auto& q : d.gauss_rule(x)) add_point(f, k, x, q.x, d.normal, q.weight);
-    return f;
-  }
-
-  // One kernel evaluation for both panels where both take the one-point rule
-  // (panel_integration.hpp; G(x, xi) = G(xi, x) with the sea bed too).
-  void influence_wave_pair(int i, const Vec3& x_i, int j, const Vec3& x_j, int reflection, double omega,
-                           PanelInfluence& j_at_i, PanelInfluence& i_at_j) const override {
-    const PanelData& a = data_[static_cast<std::size_t>(i)];
-    const PanelData& b = data_[static_cast<std::size_t>(j)];
-    const FrequencyKernel& k = kernel(omega);
-    const double kappa = largest_wavenumber(k);
-    const bool at_centroids = hydra::greens::at_reflected_centroids(a, x_i, b, x_j, reflection);
-    if (!(at_centroids && b.one_point(x_i, kappa, near_ratio_, single_point_kd_) &&
-          a.one_point(x_j, kappa, near_ratio_, single_point_kd_))) {
-      j_at_i = influence_wave(j, x_i, omega);
-      i_at_j = influence_wave(i, x_j, omega);
-      return;
-    }
-    const auto v = k.wave_part(x_i, b.centroid);  // x_i = g c_i, source at c_j
-    j_at_i = i_at_j = PanelInfluence{};
-    hydra::greens::add_one_point_pair(a, b, reflection, {v.G, v.grad, v.dG_dzeta}, j_at_i, i_at_j);
+  std::shared_ptr<const hydra::GreenKernel> bind(const std::vector<hydra::Panel>& panels,
+                                                  const hydra::Environment& env) const override {
+    return std::make_shared<FiniteDepthKernel>(panels, env, far_ratio_, near_ratio_, single_point_kd_, series_radius_);
   }
 
  private:
-  static void add_point(PanelInfluence& f, const FrequencyKernel& k, const Vec3& x, const Vec3& xi, const Vec3& n,
-                        double w) {
-    const auto v = k.wave_part(x, xi);
-    hydra::greens::add_point(f, {v.G, v.grad, v.dG_dzeta}, n, w);
-  }
-
-  // The wavenumber the wave part varies on horizontally (k0 = the
-  // propagating one; k1 the first evanescent mode's decay).
-  static double largest_wavenumber(const FrequencyKernel& k) {
-    return std::isfinite(k.K()) ? std::max(k.k0(), k.k1()) : k.k1();
-  }
-
-  // Entries are immutable once built and live until the next prepare(), so
-  // the lock-free fast path may hand out the last one used.
-  struct Entry {
-    double omega;
-    FrequencyKernel kernel;
-  };
-
-  const FrequencyKernel& kernel(double omega) const {
-    const Entry* last = last_.load(std::memory_order_acquire);
-    if (last && last->omega == omega) return last->kernel;
-    if (!(h_ > 0)) throw hydra::Error("finite_depth: evaluate() or influence_*() called before prepare()");
-    std::lock_guard lock(mutex_);
-    auto& slot = kernels_[omega];
-    if (!slot) {
-      const double K = std::isfinite(omega) ? omega * omega / g_ : omega;
-      slot = std::make_unique<Entry>(Entry{omega, FrequencyKernel(h_, K, series_radius_)});
-    }
-    last_.store(slot.get(), std::memory_order_release);
-    return slot->kernel;
-  }
-
   double far_ratio_, near_ratio_, single_point_kd_, series_radius_;
-  double g_ = 9.81, h_ = 0.0;
-  std::vector<PanelData> data_;
-  mutable std::mutex mutex_;
-  mutable std::map<double, std::unique_ptr<Entry>> kernels_;
-  mutable std::atomic<const Entry*> last_{nullptr};
 };
 
 hydra::PluginDescriptor describe() {

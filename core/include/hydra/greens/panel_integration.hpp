@@ -35,43 +35,4 @@ struct PanelIntegration {
 
 PanelIntegration make_panel_integration(const Panel& panel);
 
-// A kernel value at one point pair: G(x, xi), grad_x G and dG/dzeta (zeta the
-// source's z).
-struct KernelPoint {
-  std::complex<double> G;
-  Eigen::Vector3cd grad_x;
-  std::complex<double> dG_dzeta;
-};
-
-// One quadrature point xi of weight w of panel normal n for field point x:
-// adds G, dG/dn_xi and grad_x G. G depends on x - xi horizontally, so
-// grad_xi G = (-dG/dx, -dG/dy, dG/dzeta).
-inline void add_point(PanelInfluence& f, const KernelPoint& v, const Vec3& n, double w) {
-  f.single_layer += w * v.G;
-  f.double_layer += w * (-v.grad_x.x() * n.x() - v.grad_x.y() * n.y() + v.dG_dzeta * n.z());
-  f.gradient += w * v.grad_x;
-}
-
-// The one-point influences of panels a and b at each other's centroids
-// reflected by g (green_function.hpp, influence_wave_pair) from one kernel
-// value v at (x = g a.centroid, xi = b.centroid). G(x, xi) = G(xi, x) for the
-// free-surface Green functions and G is invariant under g, so at the swapped
-// pair (g b.centroid, a.centroid) the value is the same, the horizontal offset
-// is -g times the first one (so is the horizontal gradient, exactly in
-// floating point), and d/dz and d/dzeta exchange.
-inline void add_one_point_pair(const PanelIntegration& a, const PanelIntegration& b, int reflection,
-                               const KernelPoint& v, PanelInfluence& b_at_a, PanelInfluence& a_at_b) {
-  add_point(b_at_a, v, b.normal, b.geometry.area);
-  const double sx = reflection & kReflectX ? 1.0 : -1.0, sy = reflection & kReflectY ? 1.0 : -1.0;
-  const KernelPoint swapped{v.G, Eigen::Vector3cd(sx * v.grad_x.x(), sy * v.grad_x.y(), v.dG_dzeta), v.grad_x.z()};
-  add_point(a_at_b, swapped, a.normal, a.geometry.area);
-}
-
-// Whether x_i, x_j are the centroids of a, b reflected by g (the case
-// add_one_point_pair serves).
-inline bool at_reflected_centroids(const PanelIntegration& a, const Vec3& x_i, const PanelIntegration& b,
-                                   const Vec3& x_j, int reflection) {
-  return x_i == reflect(a.centroid, reflection) && x_j == reflect(b.centroid, reflection);
-}
-
 }  // namespace hydra::greens

@@ -5,10 +5,13 @@
 // below at the distances where it switches rule.
 #include <array>
 #include <cstdio>
+#include <memory>
 #include <numbers>
+#include <numeric>
 
 #include <gtest/gtest.h>
 
+#include "bem/influence_pairs.hpp"
 #include "hydra/error.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "plugin/registry.hpp"
@@ -74,7 +77,7 @@ TEST(deepWaterPlugin, WaveInfluenceMatchesHighOrderQuadrature) {
   const hydra::Mesh mesh = hydra::Mesh::from_quads(
       {{Vec3(0, -0.1, -0.25), Vec3(0, 0.1, -0.25), Vec3(0, 0.1, -0.05), Vec3(0, -0.1, -0.05)},
        {Vec3(-0.1, -0.1, -0.6), Vec3(-0.1, 0.1, -0.6), Vec3(0.1, 0.1, -0.6), Vec3(0.1, -0.1, -0.6)}});
-  green->prepare(mesh.panels(), env);
+  const auto kernel = green->bind(mesh.panels(), env);
   double worst = 0;
   for (int j = 0; j < 2; ++j)
     for (double K : {1.0, 5.0})
@@ -84,7 +87,7 @@ TEST(deepWaterPlugin, WaveInfluenceMatchesHighOrderQuadrature) {
           const Vec3 x = p.centroid + diameters * 0.2 * std::sqrt(2.0) * dir.normalized();
           if (x.z() > -0.01) continue;
           const double omega = std::sqrt(K * env.g);
-          const double e = relative_error(green->influence_wave(j, x, omega), reference(p, x, K));
+          const double e = relative_error(kernel->wave_influence(j, x, omega), reference(p, x, K));
           worst = std::max(worst, e);
           const double D = 0.2 * std::sqrt(2.0), R = diameters * D;
           const bool single_point = diameters >= 3.0 && K * D <= 0.5;
@@ -125,20 +128,20 @@ TEST(deepWaterPlugin, LimitsAndPointValues) {
   EXPECT_TRUE(refused(bed, mesh.panels(), {}));
   bed.depth = 2.6;
   EXPECT_FALSE(refused(bed, mesh.panels(), {}));
-  EXPECT_NO_THROW(green->prepare(mesh.panels(), bed));
-  green->prepare(mesh.panels(), env);
+  EXPECT_NO_THROW(green->bind(mesh.panels(), bed));
+  const auto kernel = green->bind(mesh.panels(), env);
   const Vec3 x(0.3, 0.1, -0.2);
   // omega = 0: no wave part; omega = infinity: minus twice the image (G = 1/r - 1/r').
-  EXPECT_EQ(std::abs(green->influence_wave(0, x, 0.0).single_layer), 0.0);
-  const auto inf = green->influence_wave(0, x, hydra::kInfiniteFrequency);
-  const auto rk = green->influence_rankine(0, x);
-  // influence_rankine is ∫1/r + ∫1/r' and the wave part at infinity -2∫1/r',
+  EXPECT_EQ(std::abs(kernel->wave_influence(0, x, 0.0).single_layer), 0.0);
+  const auto inf = kernel->wave_influence(0, x, hydra::kInfiniteFrequency);
+  const auto rk = kernel->rankine_influence(0, x);
+  // The Rankine part is ∫1/r + ∫1/r' and the wave part at infinity -2∫1/r',
   // so their sum ∫1/r - ∫1/r' > 0 (x is nearer the panel than its image).
   EXPECT_LT(inf.single_layer.real(), 0.0);
   EXPECT_GT(rk.single_layer.real() + inf.single_layer.real(), 0.0);
   EXPECT_NEAR(inf.single_layer.imag(), 0.0, 1e-15);
   // Point values are the kernel's (wave_term.hpp is tested against the integral).
-  const auto g = green->evaluate(x, Vec3(0, 0, -0.5), 2.0);
+  const auto g = kernel->evaluate(x, Vec3(0, 0, -0.5), 2.0);
   const auto k = hydra::greens::deep_water::green(x, Vec3(0, 0, -0.5), 4.0 / env.g);
   EXPECT_EQ(g.value, k.G);
 }
@@ -165,42 +168,101 @@ TEST(deepWaterPlugin, ValidateReturnsEveryRefusal) {
   EXPECT_TRUE(green->validate(hydra::Environment{}, wide.panels(), {0.0, 1.0}).empty());  // deep water: anything
 }
 
-// influence_wave_pair evaluates the kernel once where both panels take the
-// one-point rule; it must give exactly (bit for bit) the two influence_wave()
-// calls it replaces, for near and far pairs, small and large panels (the
-// one-point rule holding for one panel of the pair only), the limits, and
-// field points reflected in the symmetry planes. The panels sit off both
-// planes (x, y != 0), so a wrong sign in a reflected gradient shows.
-TEST(deepWaterPlugin, PairOfInfluencesEqualsTwoCalls) {
-  hydra::PluginRegistry r;
-  auto green = plugin(r);
-  hydra::Environment env;
+// The panels of the block and pair tests: small vertical panels along x,
+// then large ones, and a tilted one, all off both symmetry planes (x, y != 0)
+// so that a wrong sign in a reflected gradient shows.
+hydra::Mesh test_panels() {
   std::vector<std::array<Vec3, 4>> quads;
-  for (int k = 0; k < 6; ++k) {  // small vertical panels along x, then large ones
+  for (int k = 0; k < 6; ++k) {
     const double x = 0.3 + 0.3 * k, s = k < 4 ? 0.1 : 0.6, top = -0.02 - 0.15 * k;
     quads.push_back({Vec3(x, 0.2 - s, top - s), Vec3(x, 0.2 + s, top - s), Vec3(x, 0.2 + s, top), Vec3(x, 0.2 - s, top)});
   }
   quads.push_back({Vec3(3, -0.1, -0.9), Vec3(3, 0.1, -0.9), Vec3(3.2, 0.1, -0.8), Vec3(3.2, -0.1, -0.8)});
-  const hydra::Mesh mesh = hydra::Mesh::from_quads(quads);
-  green->prepare(mesh.panels(), env);
+  return hydra::Mesh::from_quads(quads);
+}
+
+bool same(const hydra::PanelInfluence& a, const hydra::PanelInfluence& b) {
+  return a.single_layer == b.single_layer && a.double_layer == b.double_layer && a.gradient == b.gradient;
+}
+
+const double kOmegas[] = {0.0, 0.5, 2.0, 3.1, 8.0, hydra::kInfiniteFrequency};
+
+// A block of every panel at every centroid and its mirror images equals
+// the entries asked one by one, bit for bit, and the entries the core skips
+// keep what it wrote there.
+TEST(deepWaterPlugin, BlocksEqualTheirEntriesAndLeaveSkippedOnes) {
+  hydra::PluginRegistry r;
+  const hydra::Mesh mesh = test_panels();
+  const auto kernel = plugin(r)->bind(mesh.panels(), hydra::Environment{});
+  std::vector<int> panels(mesh.size());
+  std::iota(panels.begin(), panels.end(), 0);
+  std::vector<Vec3> points;
+  for (int g = 0; g < 4; ++g)
+    for (const auto& p : mesh.panels()) points.push_back(hydra::reflect(p.centroid, g));
+  const auto rows = static_cast<Eigen::Index>(points.size()), cols = static_cast<Eigen::Index>(panels.size());
+  const std::size_t entries = points.size() * panels.size();
+  const auto skip = std::make_unique<bool[]>(entries);
+  for (std::size_t k = 0; k < entries; k += 3) skip[k] = true;  // every third entry, column by column
+  const hydra::BlockRequest request{panels, points, {skip.get(), entries}};
+  const std::complex<double> mark(-7.0, 3.0);
+  for (double omega : kOmegas) {
+    Eigen::MatrixXcd m[5];
+    for (auto& v : m) v = Eigen::MatrixXcd::Constant(rows, cols, mark);
+    hydra::WaveBlock block{m[0], m[1], m[2], m[3], m[4]};
+    kernel->wave_block(request, omega, block);
+    for (Eigen::Index c = 0; c < cols; ++c)
+      for (Eigen::Index r = 0; r < rows; ++r) {
+        const hydra::PanelInfluence f{m[0](r, c), m[1](r, c), Eigen::Vector3cd(m[2](r, c), m[3](r, c), m[4](r, c))};
+        if (request.skipped(static_cast<std::size_t>(r), static_cast<std::size_t>(c)))
+          EXPECT_TRUE(same(f, {mark, mark, Eigen::Vector3cd::Constant(mark)}));
+        else
+          EXPECT_TRUE(same(f, kernel->wave_influence(panels[c], points[r], omega)))
+              << "panel " << c << " at point " << r << ", omega " << omega;
+      }
+  }
+  Eigen::MatrixXd single(rows, cols), dipole(rows, cols), none;
+  hydra::RankineBlock rankine{single, dipole, none, none, none};  // the gradient not wanted
+  kernel->rankine_block({panels, points}, rankine);
+  for (Eigen::Index c = 0; c < cols; ++c)
+    for (Eigen::Index r = 0; r < rows; ++r) {
+      const auto f = kernel->rankine_influence(panels[c], points[r]);
+      EXPECT_EQ(single(r, c), f.single_layer.real());
+      EXPECT_EQ(dipole(r, c), f.double_layer.real());
+    }
+}
+
+// The core's pair shortcut (bem/influence_pairs.hpp: one kernel value for
+// both panels of a pair integrated by their centroids) gives exactly (bit
+// for bit) the two entries the kernel's blocks hold, for near and far pairs,
+// small and large panels (the centroid rule holding for one panel of the
+// pair only), the limits, and field points reflected in the symmetry planes.
+TEST(deepWaterPlugin, CorePairShortcutEqualsTwoEntries) {
+  hydra::PluginRegistry r;
+  const hydra::Mesh mesh = test_panels();
+  const auto kernel = plugin(r)->bind(mesh.panels(), hydra::Environment{});
+  const bool reciprocal = kernel->properties().reciprocal;
+  EXPECT_TRUE(reciprocal);
   const auto& panels = mesh.panels();
-  const auto same = [](const hydra::PanelInfluence& a, const hydra::PanelInfluence& b) {
-    return a.single_layer == b.single_layer && a.double_layer == b.double_layer && a.gradient == b.gradient;
-  };
-  int pairs = 0;
+  int shortcuts = 0, others = 0;
   for (int g = 0; g < 4; ++g)  // the centroids reflected in x = 0, y = 0, both (symmetry classes)
-    for (double omega : {0.0, 0.5, 2.0, 3.1, 8.0, hydra::kInfiniteFrequency})
+    for (double omega : kOmegas)
       for (int i = 0; i < static_cast<int>(mesh.size()); ++i)
         for (int j = 0; j < static_cast<int>(mesh.size()); ++j) {
           if (i == j) continue;
           const Vec3 x_i = hydra::reflect(panels[i].centroid, g), x_j = hydra::reflect(panels[j].centroid, g);
           hydra::PanelInfluence j_at_i, i_at_j;
-          green->influence_wave_pair(i, x_i, j, x_j, g, omega, j_at_i, i_at_j);
-          EXPECT_TRUE(same(j_at_i, green->influence_wave(j, x_i, omega)))
+          if (!hydra::centroid_pair(*kernel, reciprocal, {i, x_i, panels[i].normal}, {j, x_j, panels[j].normal}, g,
+                                    omega, j_at_i, i_at_j)) {
+            ++others;
+            continue;
+          }
+          ++shortcuts;
+          EXPECT_TRUE(same(j_at_i, kernel->wave_influence(j, x_i, omega)))
               << "panel " << j << " at " << i << ", omega " << omega << ", reflection " << g;
-          EXPECT_TRUE(same(i_at_j, green->influence_wave(i, x_j, omega)))
+          EXPECT_TRUE(same(i_at_j, kernel->wave_influence(i, x_j, omega)))
               << "panel " << i << " at " << j << ", omega " << omega << ", reflection " << g;
-          ++pairs;
         }
-  EXPECT_EQ(pairs, 4 * 6 * 7 * 6);
+  EXPECT_EQ(shortcuts + others, 4 * 6 * 7 * 6);
+  EXPECT_GT(shortcuts, 100);  // the far small panels at the finite frequencies
+  EXPECT_GT(others, 4 * 2 * 7 * 6);  // at least the limits, which have no centroid rule
 }

@@ -8,10 +8,13 @@
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
+#include <numeric>
 
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/bessel.hpp>
 #include <gtest/gtest.h>
+
+#include "bem/influence_pairs.hpp"
 
 #include "hydra/bem/rankine.hpp"
 #include "hydra/greens/green_function.hpp"
@@ -115,7 +118,7 @@ struct Errors {
   double G = 0, grad = 0, G_scale = 0, grad_scale = 0;
 };
 
-Errors compare(const hydra::GreenFunction& green, double R, double z, double zeta, double h, double K) {
+Errors compare(const hydra::GreenKernel& green, double R, double z, double zeta, double h, double K) {
   const Reference ref = reference(R, z, zeta, h, K);
   const Vec3 xi(0.3, -0.2, zeta), x(0.3 + 0.6 * R, -0.2 + 0.8 * R, z);
   const auto v = green.evaluate(x, xi, std::sqrt(K * kG));
@@ -142,7 +145,7 @@ TEST(finiteDepth, PointValuesMatchIntegralRepresentation) {
   auto green = load("finite_depth");
   const double h = 1.0;
   const bool long_run = std::getenv("HYDRA_LONG_TESTS") != nullptr;
-  green->prepare({}, depth(h));
+  const auto kernel = green->bind({}, depth(h));
   const std::vector<double> Khs = long_run ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 2, 3, 5, 8, 12, 20, 35, 50}
                                            : std::vector<double>{0.01, 0.3, 2, 5, 12, 50};
   const std::vector<double> Rs = long_run ? std::vector<double>{0, 0.02, 0.1, 0.3, 0.6, 0.9, 0.999, 1.001, 1.5, 3, 8,
@@ -155,7 +158,7 @@ TEST(finiteDepth, PointValuesMatchIntegralRepresentation) {
     for (double R : Rs)
       for (auto [z, zeta] : depths) {
         if (R == 0 && z == zeta) continue;
-        const auto e = compare(*green, R, z, zeta, h, Kh / h);
+        const auto e = compare(*kernel, R, z, zeta, h, Kh / h);
         EXPECT_LT(e.G, 1e-6) << "Kh " << Kh << " R " << R << " z " << z << " zeta " << zeta;
         EXPECT_LT(e.grad, 1e-6) << "Kh " << Kh << " R " << R << " z " << z << " zeta " << zeta;
         (R < h ? worst_near : worst_far) = std::max(R < h ? worst_near : worst_far, e.G);
@@ -174,7 +177,7 @@ namespace {
 // a flat quadrilateral: G - rankine from evaluate(), grad_ξ G from the
 // reciprocity G(x, ξ) = G(ξ, x) (evaluate with the points swapped), so that
 // the double layer is checked independently of the plugin's dG/dζ.
-hydra::PanelInfluence fine_wave(const hydra::GreenFunction& green, const hydra::Panel& p, const Vec3& x, double omega,
+hydra::PanelInfluence fine_wave(const hydra::GreenKernel& green, const hydra::Panel& p, const Vec3& x, double omega,
                                 double h) {
   static const double gx[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
                                0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
@@ -242,12 +245,12 @@ TEST(finiteDepth, DeepWaterLimit) {
   double worst_point = 0, worst_panel = 0;
   for (auto [K, h] : std::vector<std::pair<double, double>>{{0.2, 100.0}, {0.5, 100.0}, {0.2, 250.0}}) {
     const double omega = std::sqrt(K * kG);
-    fd->prepare(two_panels().panels(), depth(h));
-    deep->prepare(two_panels().panels(), hydra::Environment{});
+    const auto fd_kernel = fd->bind(two_panels().panels(), depth(h));
+    const auto deep_kernel = deep->bind(two_panels().panels(), hydra::Environment{});
     for (double R : {0.0, 0.1, 0.5, 1.0})
       for (auto [z, zeta] : std::vector<std::pair<double, double>>{{-0.05, -0.1}, {-0.5, -0.2}, {-0.6, -0.3}}) {
         const Vec3 x(R, 0.3 * R, z), xi(0, 0, zeta);
-        const auto a = fd->evaluate(x, xi, omega), b = deep->evaluate(x, xi, omega);
+        const auto a = fd_kernel->evaluate(x, xi, omega), b = deep_kernel->evaluate(x, xi, omega);
         const double e = std::max(std::abs(a.value - b.value) / std::abs(b.value),
                                   (a.gradient - b.gradient).norm() / b.gradient.norm());
         worst_point = std::max(worst_point, e);
@@ -255,9 +258,9 @@ TEST(finiteDepth, DeepWaterLimit) {
       }
     for (int j = 0; j < 2; ++j)
       for (const Vec3& x : {Vec3(0.3, 0.1, -0.2), Vec3(0.8, -0.5, -0.4), Vec3(0.05, 0.0, -0.15)}) {
-        auto a = fd->influence_rankine(j, x), b = deep->influence_rankine(j, x);
-        a += fd->influence_wave(j, x, omega);
-        b += deep->influence_wave(j, x, omega);
+        auto a = fd_kernel->rankine_influence(j, x), b = deep_kernel->rankine_influence(j, x);
+        a += fd_kernel->wave_influence(j, x, omega);
+        b += deep_kernel->wave_influence(j, x, omega);
         const double scale = std::abs(b.single_layer);
         const double e = std::max({std::abs(a.single_layer - b.single_layer) / scale,
                                    (a.gradient - b.gradient).norm() / b.gradient.norm(),
@@ -279,7 +282,7 @@ TEST(finiteDepth, WaveInfluenceMatchesFineQuadrature) {
   auto green = load("finite_depth");
   double worst = 0;
   for (double h : {1.0, 3.0}) {
-    green->prepare(two_panels().panels(), depth(h));
+    const auto kernel = green->bind(two_panels().panels(), depth(h));
     for (double K : {0.5, 5.0}) {
       const double omega = std::sqrt(K * kG), k0 = K / std::tanh(K * h);  // k0 >= K: a bound is enough below
       for (int j = 0; j < 2; ++j)
@@ -289,7 +292,7 @@ TEST(finiteDepth, WaveInfluenceMatchesFineQuadrature) {
             const double D = 0.2 * std::sqrt(2.0), R = diameters * D;
             const Vec3 x = p.centroid + R * dir.normalized();
             if (x.z() > -0.01 || x.z() < -h) continue;
-            const auto pa = green->influence_wave(j, x, omega), pb = fine_wave(*green, p, x, omega, h);
+            const auto pa = kernel->wave_influence(j, x, omega), pb = fine_wave(*kernel, p, x, omega, h);
             const double e = relative_error(pa, pb);
             if (std::getenv("FD_DEBUG"))
               std::printf("S %g %g / %g %g  D %g %g / %g %g  gz %g / %g\n", pa.single_layer.real(), pa.single_layer.imag(),
@@ -321,26 +324,26 @@ TEST(finiteDepth, SeaBedChecksAndBottomMountedPanels) {
   // Touching z = -h exactly (vertical panel from the bed up): finite, and the
   // Rankine part including the bed image equals the direct integral over the
   // panel united with its mirror (a panel twice as tall), by symmetry.
-  green->prepare(panels, depth(1.2));
+  const auto kernel = green->bind(panels, depth(1.2));
   const std::vector<hydra::Panel> tall = {
       hydra::make_panel({Vec3(0, -0.1, -1.4), Vec3(0, 0.1, -1.4), Vec3(0, 0.1, -1.0), Vec3(0, -0.1, -1.0)}, 4)};
   for (const Vec3& x : {panels[1].centroid, Vec3(0.0, 0.0, -1.2), Vec3(0.1, 0.05, -1.15), Vec3(0.3, 0.0, -1.2)}) {
-    const auto f = green->influence_rankine(1, x);
+    const auto f = kernel->rankine_influence(1, x);
     const auto direct = hydra::bem::rankine_exact(tall[0], x);
     const auto surface = hydra::bem::rankine_exact(hydra::bem::mirrored_in_free_surface(panels[1]), x);
     EXPECT_NEAR(f.single_layer.real(), direct.source + surface.source, 1e-12);
     EXPECT_NEAR(f.double_layer.real(), direct.dipole + surface.dipole, 1e-12);
     EXPECT_LT((f.gradient.real() - direct.source_gradient - surface.source_gradient).norm(), 1e-12);
-    const auto w = green->influence_wave(1, x, 3.0);
+    const auto w = kernel->wave_influence(1, x, 3.0);
     EXPECT_TRUE(std::isfinite(std::abs(w.single_layer)) && std::isfinite(w.gradient.norm()));
   }
   // dG/dz = 0 on the sea bed and dG/dz = K G on z = 0 (point values).
   const double h = 1.2, omega = 3.0, K = omega * omega / kG;
   for (const Vec3& xi : {Vec3(0, 0, -0.3), Vec3(0, 0, -1.2)})
     for (double R : {0.3, 0.9, 2.5}) {
-      const auto bed = green->evaluate(Vec3(R, 0, -h), xi, omega);
+      const auto bed = kernel->evaluate(Vec3(R, 0, -h), xi, omega);
       EXPECT_LT(std::abs(bed.gradient.z()), 1e-9 * bed.gradient.norm());
-      const auto top = green->evaluate(Vec3(R, 0, 0), xi, omega);
+      const auto top = kernel->evaluate(Vec3(R, 0, 0), xi, omega);
       EXPECT_LT(std::abs(top.gradient.z() - K * top.value), 1e-8 * std::abs(top.gradient.z()) + 1e-10);
     }
 }
@@ -360,18 +363,18 @@ TEST(finiteDepth, SupportsFiniteDepthOnly) {
 // on z = 0 (and on the bed), both finite.
 TEST(finiteDepth, FrequencyLimits) {
   auto green = load("finite_depth");
-  green->prepare(two_panels().panels(), depth(2.0));
+  const auto kernel = green->bind(two_panels().panels(), depth(2.0));
   for (double R : {0.2, 1.5, 3.0}) {
-    const auto inf = green->evaluate(Vec3(R, 0, 0), Vec3(0, 0, -0.4), hydra::kInfiniteFrequency);
+    const auto inf = kernel->evaluate(Vec3(R, 0, 0), Vec3(0, 0, -0.4), hydra::kInfiniteFrequency);
     EXPECT_LT(std::abs(inf.value), 1e-9);
-    const auto zero = green->evaluate(Vec3(R, 0, 0), Vec3(0, 0, -0.4), 0.0);
+    const auto zero = kernel->evaluate(Vec3(R, 0, 0), Vec3(0, 0, -0.4), 0.0);
     EXPECT_LT(std::abs(zero.gradient.z()), 1e-9);
     EXPECT_TRUE(std::isfinite(zero.value.real()));
-    const auto zero_bed = green->evaluate(Vec3(R, 0, -2.0), Vec3(0, 0, -0.4), 0.0);
+    const auto zero_bed = kernel->evaluate(Vec3(R, 0, -2.0), Vec3(0, 0, -0.4), 0.0);
     EXPECT_LT(std::abs(zero_bed.gradient.z()), 1e-9);
   }
-  const auto w0 = green->influence_wave(0, Vec3(0.3, 0.1, -0.2), 0.0);
-  const auto wi = green->influence_wave(0, Vec3(0.3, 0.1, -0.2), hydra::kInfiniteFrequency);
+  const auto w0 = kernel->wave_influence(0, Vec3(0.3, 0.1, -0.2), 0.0);
+  const auto wi = kernel->wave_influence(0, Vec3(0.3, 0.1, -0.2), hydra::kInfiniteFrequency);
   EXPECT_TRUE(std::isfinite(std::abs(w0.single_layer)) && std::isfinite(std::abs(wi.single_layer)));
   EXPECT_EQ(w0.single_layer.imag(), 0.0);
   // The solver is not given omega = 0 in finite depth: heave added mass diverges there.
@@ -415,13 +418,15 @@ TEST(finiteDepth, CylinderApproachesDeepWater) {
   }
 }
 
-// influence_wave_pair evaluates the kernel once where both panels of a pair
-// take the one-point rule (G(x, xi) = G(xi, x)); it must give the two
-// influence_wave() calls it replaces to round-off (the kernel's terms in
+// The core's pair shortcut (bem/influence_pairs.hpp) takes both entries of
+// a pair integrated by their centroids from one kernel value (G(x, xi) =
+// G(xi, x)): the first is the kernel's own block entry bit for bit; the
+// second equals the block's entry to round-off (the kernel's terms in
 // z - zeta and z + zeta are evaluated in a different order for the swapped
 // points): 1e-13 of each influence's size, pairs near and far, panels small
 // and large, in shallow and deeper water, and at the limit omega = infinity.
-TEST(finiteDepth, PairOfInfluencesEqualsTwoCalls) {
+// Blocks equal their entries asked one by one, bit for bit.
+TEST(finiteDepth, CorePairShortcutAndBlocksEqualTheEntries) {
   auto green = load("finite_depth");
   std::vector<std::array<Vec3, 4>> quads;
   for (int k = 0; k < 6; ++k) {
@@ -437,23 +442,40 @@ TEST(finiteDepth, PairOfInfluencesEqualsTwoCalls) {
     return std::abs(a.single_layer - b.single_layer) + std::abs(a.double_layer - b.double_layer) +
            (a.gradient - b.gradient).norm();
   };
+  std::vector<int> columns(mesh.size());
+  std::iota(columns.begin(), columns.end(), 0);
   double worst = 0;
+  int shortcuts = 0;
   for (double h : {3.0, 10.0}) {
-    green->prepare(panels, depth(h));
+    const auto kernel = green->bind(panels, depth(h));
+    const bool reciprocal = kernel->properties().reciprocal;
     for (int g = 0; g < 4; ++g)  // centroids reflected in x = 0, y = 0, both (symmetry classes)
-      for (double omega : {0.3, 1.0, 2.5, hydra::kInfiniteFrequency})
+      for (double omega : {0.3, 1.0, 2.5, hydra::kInfiniteFrequency}) {
+        std::vector<Vec3> points;
+        for (const auto& p : panels) points.push_back(hydra::reflect(p.centroid, g));
+        Eigen::MatrixXcd m[5];
+        for (auto& v : m) v.resize(static_cast<Eigen::Index>(points.size()), static_cast<Eigen::Index>(columns.size()));
+        hydra::WaveBlock block{m[0], m[1], m[2], m[3], m[4]};
+        kernel->wave_block({columns, points}, omega, block);
         for (int i = 0; i < static_cast<int>(mesh.size()); ++i)
           for (int j = 0; j < static_cast<int>(mesh.size()); ++j) {
-            if (i == j) continue;
-            const Vec3 x_i = hydra::reflect(panels[i].centroid, g), x_j = hydra::reflect(panels[j].centroid, g);
+            const auto a = kernel->wave_influence(j, points[i], omega);
+            EXPECT_TRUE(m[0](i, j) == a.single_layer && m[1](i, j) == a.double_layer &&
+                        Eigen::Vector3cd(m[2](i, j), m[3](i, j), m[4](i, j)) == a.gradient);
             hydra::PanelInfluence j_at_i, i_at_j;
-            green->influence_wave_pair(i, x_i, j, x_j, g, omega, j_at_i, i_at_j);
-            const auto a = green->influence_wave(j, x_i, omega);
-            const auto b = green->influence_wave(i, x_j, omega);
-            const double e = std::max(difference(j_at_i, a) / size(a), difference(i_at_j, b) / size(b));
+            if (i == j || !hydra::centroid_pair(*kernel, reciprocal, {i, points[i], panels[i].normal},
+                                                {j, points[j], panels[j].normal}, g, omega, j_at_i, i_at_j))
+              continue;
+            ++shortcuts;
+            const auto b = kernel->wave_influence(i, points[j], omega);
+            EXPECT_TRUE(j_at_i.single_layer == a.single_layer && j_at_i.double_layer == a.double_layer &&
+                        j_at_i.gradient == a.gradient);
+            const double e = difference(i_at_j, b) / size(b);
             worst = std::max(worst, e);
             EXPECT_LT(e, 1e-13) << "h " << h << " omega " << omega << " panels " << i << ", " << j << " reflection " << g;
           }
+      }
   }
-  std::printf("worst relative difference pair vs two calls: %.2e\n", worst);
+  EXPECT_GT(shortcuts, 100);
+  std::printf("%d pairs by the shortcut; worst relative difference to the block's entry: %.2e\n", shortcuts, worst);
 }
