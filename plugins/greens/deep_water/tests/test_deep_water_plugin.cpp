@@ -268,3 +268,22 @@ TEST(deepWaterPlugin, CorePairShortcutEqualsTwoEntries) {
   EXPECT_GT(shortcuts, 100);         // the far small panels at the finite frequencies
   EXPECT_GT(others, 4 * 2 * 7 * 6);  // at least the limits, which have no centroid rule
 }
+
+// The source at rest refuses what forward speed would ask (the contract's
+// reserved parts): a frequency with a speed, and the waterline integrals,
+// whose default refuses rather than returning zero.
+TEST(deepWaterPlugin, RefusesForwardSpeedAndWaterlineIntegrals) {
+  hydra::PluginRegistry r;
+  const hydra::Mesh mesh = test_panels();
+  const auto kernel = plugin(r)->bind(mesh.panels(), hydra::Environment{});
+  EXPECT_FALSE(kernel->properties().forward_speed);
+  const Vec3 x(0.1, 0.4, -0.3);
+  EXPECT_NO_THROW(kernel->wave_influence(0, x, hydra::WaveFrequency(2.0, 0.0)));
+  EXPECT_THROW(kernel->wave_influence(0, x, hydra::WaveFrequency(2.0, 1.5)), hydra::Error);
+  EXPECT_THROW(kernel->evaluate(x, mesh.panels()[0].centroid, hydra::WaveFrequency(2.0, 1.5)), hydra::Error);
+  const auto segments = mesh.waterline(1e-6);
+  const Vec3 points[] = {x};
+  Eigen::MatrixXcd single(1, static_cast<Eigen::Index>(segments.size())), none;
+  hydra::WaveBlock block{single, none, none, none, none};
+  EXPECT_THROW(kernel->waterline_block({segments, points}, 2.0, block), hydra::Error);
+}
