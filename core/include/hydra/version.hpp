@@ -11,7 +11,7 @@
 namespace hydra {
 
 inline constexpr const char* kVersion = "0.1.0";
-inline constexpr int kAbiVersion = 10;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
+inline constexpr int kAbiVersion = 11;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
                                        // 4: IoPlugin::read_results, RunResults::length_scale,
                                        //    PluginDescriptor::readable_result_formats/reader_params;
                                        // 5: DriftInput::external
@@ -33,5 +33,8 @@ inline constexpr int kAbiVersion = 10;  // 2: GreenFunction::supports_frequency;
                                        //     hydra_plugin_entries replaces hydra_plugin_descriptor/create);
                                        //     PluginDescriptor: role and role data (RoleSpec) instead of the
                                        //     I/O fields
+                                       // 11: stateless GreenFunction (validate, bind) and the immutable
+                                       //     GreenKernel filling core-allocated blocks (BlockRequest,
+                                       //     WaveFrequency, KernelProperties); no prepare(), influence_*()
 
 }  // namespace hydra
