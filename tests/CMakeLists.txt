@@ -24,9 +24,9 @@ add_executable(test_core
   unit/test_linear_solve.cpp
   unit/test_parallel.cpp
   unit/test_checkpoint.cpp)
-target_link_libraries(test_core PRIVATE hydra::core_internal nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_core PRIVATE hydra::core_internal hydra::testing nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_core PRIVATE ${hydra_test_definitions})
-target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # scratch.hpp
+target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_core ${hydra_plugins} hydra_test_plugins)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
@@ -37,14 +37,14 @@ target_link_libraries(test_deep_water_wave_term PRIVATE hydra::core_internal Boo
 gtest_discover_tests(test_deep_water_wave_term DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 add_executable(test_cli cli/test_cli.cpp cli/test_parallel_frequencies.cpp cli/test_resume.cpp)
-target_link_libraries(test_cli PRIVATE hydra::core_internal nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_cli PRIVATE hydra::core_internal hydra::testing nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_cli PRIVATE ${hydra_test_definitions})
 target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_cli hydra ${hydra_plugins} hydra_test_plugins)
 gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
 # docs/errors.md: every bad input exits with code 2 and one line naming its file.
 add_executable(test_bad_input cli/test_bad_input.cpp)
-target_link_libraries(test_bad_input PRIVATE GTest::gtest_main)
+target_link_libraries(test_bad_input PRIVATE hydra::testing GTest::gtest_main)
 target_compile_definitions(test_bad_input PRIVATE ${hydra_test_definitions})
 target_include_directories(test_bad_input PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_bad_input hydra ${hydra_plugins} hydra_test_plugins)

@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-// (Global namespace like scratch.hpp: test files call these unqualified.)
+// (Global namespace: test files call these unqualified.)
 struct Result {
   int exit_code;
   std::string output;  // stdout and stderr together
@@ -19,8 +19,8 @@ struct Result {
 inline std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 // Runs `ENV hydra ARGS` in `cwd` (ENV: "OMP_NUM_THREADS=1 ..." or empty).
-inline Result hydra(const std::string& args, const std::filesystem::path& cwd = std::filesystem::temp_directory_path(),
-                    const std::string& env = "") {
+inline Result run_hydra(const std::string& args, const std::filesystem::path& cwd = std::filesystem::temp_directory_path(),
+                        const std::string& env = "") {
   const std::string command =
       "cd " + quote(cwd.string()) + " && " + env + " " + quote(HYDRA_EXE) + " " + args + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");

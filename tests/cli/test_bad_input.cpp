@@ -17,7 +17,9 @@
 
 #include <gtest/gtest.h>
 #include "cli_support.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
 
 namespace fs = std::filesystem;
 
@@ -316,7 +318,7 @@ TEST(BadInput, EveryCaseExitsWithCode2AndOneLineNamingFileAndPosition) {
     const fs::path dir = root / c.name;
     fs::create_directories(dir);
     for (const auto& [name, text] : c.files) std::ofstream(dir / name, std::ios::binary) << text;
-    const Result r = hydra(c.args, dir, "timeout 60");  // a hang fails the row (exit 124)
+    const Result r = run_hydra(c.args, dir, "timeout 60");  // a hang fails the row (exit 124)
     EXPECT_EQ(r.exit_code, 2) << r.output;
     // Exactly one error line, the last one; warnings may come before it.
     std::vector<std::string> lines;

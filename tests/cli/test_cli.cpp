@@ -20,8 +20,10 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include "cli_support.hpp"
-#include "scratch.hpp"
 #include "xml_check.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
 
 namespace fs = std::filesystem;
 
@@ -40,37 +42,37 @@ void expect_one_line_error(const Result& r) {
 }  // namespace
 
 TEST(Cli, VersionHelpAndUsage) {
-  auto r = hydra("--version");
+  auto r = run_hydra("--version");
   EXPECT_EQ(r.exit_code, 0);
   expect_contains(r, "hydra 0.1.0");
-  r = hydra("--help");
+  r = run_hydra("--help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* sub : {"run", "check", "plugins", "describe", "mesh-info", "compare"}) expect_contains(r, sub);
-  EXPECT_EQ(hydra("").exit_code, 2);
-  EXPECT_EQ(hydra("frobnicate").exit_code, 2);
-  EXPECT_EQ(hydra("run").exit_code, 2);  // missing CONFIG
+  EXPECT_EQ(run_hydra("").exit_code, 2);
+  EXPECT_EQ(run_hydra("frobnicate").exit_code, 2);
+  EXPECT_EQ(run_hydra("run").exit_code, 2);  // missing CONFIG
 }
 
 TEST(Cli, PluginsListsKindNameVersionSummary) {
-  const auto r = hydra("plugins");
+  const auto r = run_hydra("plugins");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* name : {"gdf", "primitives", "csv", "json", "wamit"}) expect_contains(r, name);
   expect_contains(r, "io     gdf");
 }
 
 TEST(Cli, DescribePrintsParametersWithUnitsAndDefaults) {
-  auto r = hydra("describe primitives");
+  auto r = run_hydra("describe primitives");
   EXPECT_EQ(r.exit_code, 0);
   expect_contains(r, "generator:   hemisphere");
   expect_contains(r, "radius (real, m, default 1");
-  r = hydra("describe primitivs");
+  r = run_hydra("describe primitivs");
   expect_one_line_error(r);
   expect_contains(r, "did you mean 'primitives'");
 }
 
 // A config section, as JSON: every key with its place, type, unit, default, range, doc.
 TEST(Cli, DescribeSectionAsJson) {
-  const auto r = hydra("describe environment --format json");
+  const auto r = run_hydra("describe environment --format json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(r.output);
   EXPECT_EQ(j["section"], "environment");
@@ -80,11 +82,11 @@ TEST(Cli, DescribeSectionAsJson) {
   EXPECT_EQ(j["keys"][0]["default"], 1000.0);
   EXPECT_EQ(j["keys"][0]["range"], "(0, 100000]");
   EXPECT_EQ(j["keys"][2]["name"], "depth");
-  EXPECT_EQ(hydra("describe top").output, hydra("describe config").output);
+  EXPECT_EQ(run_hydra("describe top").output, run_hydra("describe config").output);
 }
 
 TEST(Cli, DescribePluginAsMarkdown) {
-  const auto r = hydra("describe deep_water --format markdown");
+  const auto r = run_hydra("describe deep_water --format markdown");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "# Plugin `deep_water`");
   expect_contains(r, "| key | type | unit | default | range/choices | meaning |");
@@ -92,19 +94,19 @@ TEST(Cli, DescribePluginAsMarkdown) {
 }
 
 TEST(Cli, DescribeUnknownNameOrFormatExits2WithASuggestion) {
-  auto r = hydra("describe enviroment");
+  auto r = run_hydra("describe enviroment");
   expect_one_line_error(r);
   expect_contains(r, "'enviroment' is neither a plugin nor a config section; did you mean 'environment'?");
-  r = hydra("describe solver --format mardown");
+  r = run_hydra("describe solver --format mardown");
   expect_one_line_error(r);
   expect_contains(r, "did you mean 'markdown'?");
 }
 
 // report.html of the hemisphere example (plugins/io/html; its plots are
 // tested there): the run's metadata as run_pipeline and the app filled it.
-// (The version as `hydra --version` prints it: this file's hydra() hides the namespace.)
+// (The version as `hydra --version` prints it: this file's run_hydra() hides the namespace.)
 std::string hydra_version() {
-  std::string v = hydra("--version").output;
+  std::string v = run_hydra("--version").output;
   while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
   return v.substr(v.find(' ') + 1);
 }
@@ -151,7 +153,7 @@ TEST(Cli, RunTheHemisphereExampleWritesHydrostatics) {
   fs::remove_all(cwd);
   fs::create_directories(cwd);
   // The override sets what the file has: it shows in the report's metadata, the results unchanged.
-  const auto r = hydra("run " + quote(examples + "/hemisphere.yaml") + " --set 'headings=[0, 90]'", cwd);
+  const auto r = run_hydra("run " + quote(examples + "/hemisphere.yaml") + " --set 'headings=[0, 90]'", cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   // The panels the run logs (the generator's nearest to the 1024 asked for).
   std::smatch panels;
@@ -217,7 +219,7 @@ TEST(Cli, DriftExampleWritesThreeMethodsAndTheirComparison) {
   const fs::path cwd = scratch_directory("hydra_cli_drift");
   fs::remove_all(cwd);
   fs::create_directories(cwd);
-  const auto r = hydra("run " + quote(examples + "/drift_cylinder.yaml"), cwd);
+  const auto r = run_hydra("run " + quote(examples + "/drift_cylinder.yaml"), cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "far_field vs near_field");
   const fs::path out = cwd / "out/drift_cylinder";
@@ -270,7 +272,7 @@ TEST(Cli, DeepAndFiniteDepthGreenFunctionsAgreeInDeepWater) {
   const fs::path cwd = scratch_directory("hydra_cli_greens");
   fs::remove_all(cwd);
   fs::create_directories(cwd);
-  const auto r = hydra("run " + quote(examples + "/deep_vs_finite_depth.yaml"), cwd);
+  const auto r = run_hydra("run " + quote(examples + "/deep_vs_finite_depth.yaml"), cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "largest difference over frequency between Green functions");
   std::ifstream csv(cwd / "out/deep_vs_finite_depth/green_comparison.csv");
@@ -290,14 +292,14 @@ TEST(Cli, CheckValidatesWithoutWriting) {
   const fs::path cwd = scratch_directory("hydra_cli_check");
   fs::remove_all(cwd);
   fs::create_directories(cwd);
-  const auto r = hydra("check " + quote(examples + "/hemisphere.yaml"), cwd);
+  const auto r = run_hydra("check " + quote(examples + "/hemisphere.yaml"), cwd);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "valid");
   EXPECT_FALSE(fs::exists(cwd / "out"));
 }
 
 TEST(Cli, MeshInfoOfAValidMesh) {
-  const auto r = hydra("mesh-info " + quote(data + "/meshes/box.gdf"));
+  const auto r = run_hydra("mesh-info " + quote(data + "/meshes/box.gdf"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "panels (full):     5");
   expect_contains(r, "volume [m^3]:      1 ");
@@ -315,7 +317,7 @@ TEST(Cli, BadMeshesGiveOneLineErrorsWithFileAndLine) {
   };
   for (const auto& [file, fragments] : cases) {
     SCOPED_TRACE(file);
-    const auto r = hydra("mesh-info " + quote(data + "/meshes/" + file));
+    const auto r = run_hydra("mesh-info " + quote(data + "/meshes/" + file));
     expect_one_line_error(r);
     for (const auto& f : fragments) expect_contains(r, f);
   }
@@ -341,24 +343,24 @@ TEST(Cli, BadConfigsGiveOneLineErrorsWithFileLineColumn) {
   for (const auto& [name, text, fragments] : cases) {
     SCOPED_TRACE(name);
     std::ofstream(dir / (name + ".yaml")) << text;
-    const auto r = hydra("run " + quote((dir / (name + ".yaml")).string()), dir);
+    const auto r = run_hydra("run " + quote((dir / (name + ".yaml")).string()), dir);
     expect_one_line_error(r);
     for (const auto& f : fragments) expect_contains(r, f);
   }
 }
 
 TEST(Cli, AbiMismatchedPluginOnThePathIsAnError) {
-  const auto r = hydra("--plugin-path " + quote(std::string(HYDRA_TEST_PLUGIN_DIR) + "/abi_mismatch") + " plugins");
+  const auto r = run_hydra("--plugin-path " + quote(std::string(HYDRA_TEST_PLUGIN_DIR) + "/abi_mismatch") + " plugins");
   expect_one_line_error(r);
   expect_contains(r, "libhydra_plugin_testabi.so");
   expect_contains(r, "ABI");
 }
 
 TEST(Cli, PluginPathFromTheEnvironment) {
-  const auto r = hydra("describe fixture");
+  const auto r = run_hydra("describe fixture");
   EXPECT_EQ(r.exit_code, 2);
   setenv("HYDRA_PLUGIN_PATH", (std::string(HYDRA_TEST_PLUGIN_DIR) + "/fixture").c_str(), 1);
-  const auto s = hydra("describe fixture");
+  const auto s = run_hydra("describe fixture");
   unsetenv("HYDRA_PLUGIN_PATH");
   EXPECT_EQ(s.exit_code, 0) << s.output;
   expect_contains(s, "distance (real, m, default 2, range [0, 100]): a length with a range");
@@ -399,22 +401,22 @@ TEST(Cli, LidAutomaticOrFromAFile) {
   write("auto_sym.yaml", config("true", planes));
   write("file_sym.yaml", config("{file: lid.gdf}", planes));
   write("lopsided_sym.yaml", config("{file: lopsided.gdf}", planes));
-  auto r = hydra("run auto.yaml", cwd);
+  auto r = run_hydra("run auto.yaml", cwd);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "lid of 8 panels");  // the box's four quarters, two triangles each (lid.hpp)
-  r = hydra("run file.yaml", cwd);
+  r = run_hydra("run file.yaml", cwd);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "lid of 2 panels");
-  r = hydra("run off.yaml", cwd);
+  r = run_hydra("run off.yaml", cwd);
   expect_one_line_error(r);
   expect_contains(r, "off.gdf:");
   expect_contains(r, "a lid lies on the free surface z = 0");
   for (const char* run : {"run auto_sym.yaml", "run file_sym.yaml"}) {
-    r = hydra(run, cwd);
+    r = run_hydra(run, cwd);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     expect_contains(r, "symmetry about x = 0 and y = 0: 4 problems");
   }
-  r = hydra("run lopsided_sym.yaml", cwd);
+  r = run_hydra("run lopsided_sym.yaml", cwd);
   expect_one_line_error(r);
   expect_contains(r, "lopsided.gdf");
   expect_contains(r, "the lid is not symmetric about x = 0 and y = 0 like the hull");
@@ -496,14 +498,14 @@ headings: [0, 90]
 drift: [near_field, far_field]
 outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
 )";
-  auto r = hydra("run hemi.yaml", cwd);
+  auto r = run_hydra("run hemi.yaml", cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   for (const char* ext : {".1", ".3", ".3fk", ".3sc", ".4", ".hst", ".8", ".9"})
     EXPECT_TRUE(fs::exists(cwd / "out" / (std::string("hemi") + ext))) << ext;
   EXPECT_FALSE(fs::exists(cwd / "out/hemi.7"));  // no middle_field run
 
   const std::string columns = " --result-first-column omega --reference-first-column omega";
-  r = hydra("compare out out/hemi" + columns + " --max-relative 0", cwd);
+  r = run_hydra("compare out out/hemi" + columns + " --max-relative 0", cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "added_mass");
   expect_contains(r, "drift_far_field");
@@ -512,7 +514,7 @@ outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
                           "rao 5 ", "drift_near_field 1 ", "drift_far_field 2 ", "restoring 3 3"})
     EXPECT_TRUE(self.count(row)) << row;
   for (const auto& [row, value] : self) EXPECT_EQ(value, 0.0) << row;
-  r = hydra("compare out out/hemi" + columns + " --output self.csv --plots plots/self", cwd);
+  r = run_hydra("compare out out/hemi" + columns + " --output self.csv --plots plots/self", cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto self_plots = expect_plots_of_rows(cwd / "plots/self", cwd / "self.csv");
   for (const char* name : {"added_mass_3_3.svg", "damping_1_1.svg", "excitation_1.svg", "rao_5.svg",
@@ -541,7 +543,7 @@ outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
     std::ofstream out(cwd / "ref/hemi.1");
     for (const auto& line : lines) out << line << '\n';
   }
-  r = hydra("compare out ref/hemi.1 out/hemi.3 --output altered.csv" + columns, cwd);
+  r = run_hydra("compare out ref/hemi.1 out/hemi.3 --output altered.csv" + columns, cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto altered = max_relative_by_row(cwd / "altered.csv");
   ASSERT_TRUE(altered.count("added_mass 3 3"));
@@ -551,7 +553,7 @@ outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
       EXPECT_EQ(value, 0.0) << row;
     }
   // Its plot: result and reference at omega = 1 and 2 (not the limits), the difference in the title.
-  r = hydra("compare out ref/hemi.1 out/hemi.3 --output altered.csv --plots plots/altered" + columns, cwd);
+  r = run_hydra("compare out ref/hemi.1 out/hemi.3 --output altered.csv --plots plots/altered" + columns, cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto plots = expect_plots_of_rows(cwd / "plots/altered", cwd / "altered.csv");
   ASSERT_TRUE(plots.count("added_mass_3_3.svg"));
@@ -572,14 +574,14 @@ outputs: {directory: out, formats: [csv, {plugin: wamit, first_column: omega}]}
   const std::string d = series[0]->attribute("d");
   EXPECT_EQ(std::count(d.begin(), d.end(), 'M') + std::count(d.begin(), d.end(), 'L'), 2) << d;
   EXPECT_EQ(series[1]->all("circle").size(), 2u);
-  EXPECT_EQ(hydra("compare out ref/hemi.1" + columns + " --max-relative 0.01", cwd).exit_code, 1);
-  EXPECT_EQ(hydra("compare out ref/hemi.1" + columns + " --max-relative 0.1", cwd).exit_code, 0);
+  EXPECT_EQ(run_hydra("compare out ref/hemi.1" + columns + " --max-relative 0.01", cwd).exit_code, 1);
+  EXPECT_EQ(run_hydra("compare out ref/hemi.1" + columns + " --max-relative 0.1", cwd).exit_code, 0);
 
   // Omegas read as periods: no frequency in common (.3 has no limiting rows).
-  r = hydra("compare out out/hemi.3 --result-first-column omega", cwd);
+  r = run_hydra("compare out out/hemi.3 --result-first-column omega", cwd);
   expect_one_line_error(r);
   expect_contains(r, "no frequency of the reference");
-  r = hydra("compare out ref/nothing", cwd);
+  r = run_hydra("compare out ref/nothing", cwd);
   expect_one_line_error(r);
   expect_contains(r, "nothing: no such file");
 }
@@ -598,13 +600,13 @@ TEST(Cli, WamitWriterParametersAreValidated) {
   for (const auto& [name, text, fragments] : cases) {
     SCOPED_TRACE(name);
     std::ofstream(dir / (name + ".yaml")) << text;
-    const auto r = hydra("check " + quote((dir / (name + ".yaml")).string()), dir);
+    const auto r = run_hydra("check " + quote((dir / (name + ".yaml")).string()), dir);
     expect_one_line_error(r);
     for (const auto& f : fragments) expect_contains(r, f);
   }
   for (const char* formats : {"[csv, wamit]", "wamit", "[{plugin: wamit}, json]"}) {
     std::ofstream(dir / "good.yaml") << body + "outputs: {formats: " + formats + "}\n";
-    const auto r = hydra("check good.yaml", dir);
+    const auto r = run_hydra("check good.yaml", dir);
     EXPECT_EQ(r.exit_code, 0) << formats << ": " << r.output;
   }
 }
@@ -616,33 +618,33 @@ TEST(Cli, MeshConvertRoundTripsThroughEveryFormat) {
   fs::remove_all(cwd);
   fs::create_directories(cwd);
   const std::string box = quote(data + "/meshes/box.gdf");
-  auto r = hydra("mesh-convert " + box + " box.stl", cwd);
+  auto r = run_hydra("mesh-convert " + box + " box.stl", cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "(gdf, 5 panels) -> box.stl (stl)");
-  r = hydra("mesh-convert box.stl again.gdf", cwd);
+  r = run_hydra("mesh-convert box.stl again.gdf", cwd);
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = hydra("mesh-info again.gdf", cwd);
+  r = run_hydra("mesh-info again.gdf", cwd);
   expect_contains(r, "panels (full):     10");
   expect_contains(r, "volume [m^3]:      1 ");
   expect_contains(r, "waterplane area [m^2]:  2\n");
   expect_contains(r, "waterline length [m]:   6\n");
   for (const char* step : {"again.gdf box.dat", "box.dat box.msh", "box.msh box.pnl", "box.pnl BOX.STL --out-format stl_ascii"}) {
-    r = hydra(std::string("mesh-convert ") + step, cwd);
+    r = run_hydra(std::string("mesh-convert ") + step, cwd);
     EXPECT_EQ(r.exit_code, 0) << step << ": " << r.output;
   }
   std::ifstream ascii(cwd / "BOX.STL");
   std::string first;
   std::getline(ascii, first);
   EXPECT_EQ(first, "solid hydra");
-  r = hydra("mesh-info BOX.STL", cwd);
+  r = run_hydra("mesh-info BOX.STL", cwd);
   expect_contains(r, "format:            stl\n");
   expect_contains(r, "volume [m^3]:      1 ");
   // The mesh checks run before writing; errors name the file and line.
-  r = hydra("mesh-convert " + quote(data + "/meshes/bad_above.gdf") + " x.stl", cwd);
+  r = run_hydra("mesh-convert " + quote(data + "/meshes/bad_above.gdf") + " x.stl", cwd);
   expect_one_line_error(r);
   expect_contains(r, "bad_above.gdf:9");
   EXPECT_FALSE(fs::exists(cwd / "x.stl"));
-  r = hydra("mesh-convert box.stl box.obj", cwd);
+  r = run_hydra("mesh-convert box.stl box.obj", cwd);
   expect_one_line_error(r);
   expect_contains(r, "'.obj'; valid:");
 }
@@ -671,7 +673,7 @@ TEST(Cli, ClosedStlHullHasTheHydrostaticsOfTheGeneratedBox) {
   std::ofstream(cwd / "barge.yaml") << config("{generator: barge, length: 2, beam: 1, draft: 0.5}");
   auto hydrostatics = [&](const std::string& yaml) {
     fs::remove_all(cwd / "out");
-    const auto r = hydra("run " + yaml, cwd);
+    const auto r = run_hydra("run " + yaml, cwd);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     std::map<std::string, double> values;
     std::ifstream csv(cwd / "out" / "hydrostatics.csv");

@@ -23,13 +23,15 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
 
 namespace fs = std::filesystem;
 
 namespace {
 
-// A directory of this process and test only (scratch.hpp), emptied first and removed after.
+// A directory of this process and test only (hydra::testing::scratch_directory), emptied first and removed after.
 class Scratch {
  public:
   explicit Scratch(const std::string& name) : dir_(scratch_directory("hydra_parallel_" + name)) {
@@ -162,9 +164,9 @@ TEST(CliParallelFrequencies, ConcurrentSweepWritesTheSerialFilesBitForBit) {
     SCOPED_TRACE(name);
     const Sweep sweep{extra};
     const Scratch serial("serial"), concurrent("concurrent"), one("one");
-    const auto s = hydra("run " + quote(serial.write("sweep.yaml", sweep.config("{threads: 3, frequencies: false}")).string()),
+    const auto s = run_hydra("run " + quote(serial.write("sweep.yaml", sweep.config("{threads: 3, frequencies: false}")).string()),
                          serial.dir());
-    const auto c = hydra("run " + quote(concurrent.write("sweep.yaml", sweep.config("{threads: 3, frequencies: true}")).string()),
+    const auto c = run_hydra("run " + quote(concurrent.write("sweep.yaml", sweep.config("{threads: 3, frequencies: true}")).string()),
                          concurrent.dir());
     ASSERT_EQ(s.exit_code, 0) << s.output;
     ASSERT_EQ(c.exit_code, 0) << c.output;
@@ -173,7 +175,7 @@ TEST(CliParallelFrequencies, ConcurrentSweepWritesTheSerialFilesBitForBit) {
     expect_contains(c, "[5/5] deep_water");
     std::vector<fs::path> others = {concurrent.dir()};
     if (name == "full") {  // and the thread count does not matter either
-      const auto o = hydra("run " + quote(one.write("sweep.yaml", sweep.config("{threads: 1}")).string()), one.dir());
+      const auto o = run_hydra("run " + quote(one.write("sweep.yaml", sweep.config("{threads: 1}")).string()), one.dir());
       ASSERT_EQ(o.exit_code, 0) << o.output;
       others.push_back(one.dir());
     }
@@ -204,9 +206,9 @@ TEST(CliParallelFrequencies, ForcedConcurrencyAboveTheCrossoverAgreesToRoundOff)
   sweep.omegas = "[0.8, 1.6]";
   sweep.drift = "[near_field, far_field]";
   const Scratch serial("serial_large"), concurrent("concurrent_large");
-  const auto s = hydra("run " + quote(serial.write("sweep.yaml", sweep.config("{threads: 2, frequencies: false}")).string()),
+  const auto s = run_hydra("run " + quote(serial.write("sweep.yaml", sweep.config("{threads: 2, frequencies: false}")).string()),
                        serial.dir());
-  const auto c = hydra("run " + quote(concurrent.write("sweep.yaml", sweep.config("{threads: 2, frequencies: true}")).string()),
+  const auto c = run_hydra("run " + quote(concurrent.write("sweep.yaml", sweep.config("{threads: 2, frequencies: true}")).string()),
                        concurrent.dir());
   ASSERT_EQ(s.exit_code, 0) << s.output;
   ASSERT_EQ(c.exit_code, 0) << c.output;
@@ -248,7 +250,7 @@ TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
   for (const auto* dir : {&serial, &concurrent}) {
     const std::string parallel = dir == &serial ? "{threads: 3, frequencies: false}" : "{threads: 3, frequencies: true}";
     SCOPED_TRACE(parallel);
-    const auto r = hydra("run " + quote(dir->write("failing.yaml", sweep + "parallel: " + parallel + "\n").string()),
+    const auto r = run_hydra("run " + quote(dir->write("failing.yaml", sweep + "parallel: " + parallel + "\n").string()),
                          dir->dir());
     EXPECT_EQ(r.exit_code, 3) << r.output;
     std::set<std::string> named;
@@ -256,7 +258,7 @@ TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
     EXPECT_EQ(named, expected) << r.output;
     expect_contains(r, "hydra: error: 3 of 6 frequencies failed (logged above); out holds the other 3");
   }
-  EXPECT_EQ(failures(hydra("run failing.yaml --resume", serial.dir())).size(), 3u);  // only those tried again
+  EXPECT_EQ(failures(run_hydra("run failing.yaml --resume", serial.dir())).size(), 3u);  // only those tried again
   ASSERT_EQ(csv_files(serial.dir()), csv_files(concurrent.dir()));
   for (const auto& f : csv_files(serial.dir())) {
     if (f == "checkpoint") continue;
@@ -277,7 +279,7 @@ TEST(CliParallelFrequencies, AnInputErrorAtAFrequencyStopsTheRunAsInTheSerialSwe
   for (const std::string parallel : {"{threads: 3, frequencies: false}", "{threads: 3, frequencies: true}"}) {
     SCOPED_TRACE(parallel);
     const Scratch dir("failing");
-    const auto r = hydra("run " + quote(dir.write("failing.yaml", config + "parallel: " + parallel + "\n").string()),
+    const auto r = run_hydra("run " + quote(dir.write("failing.yaml", config + "parallel: " + parallel + "\n").string()),
                          dir.dir());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(error_line(r).find(error), std::string::npos) << r.output;
@@ -294,19 +296,19 @@ TEST(CliParallelFrequencies, ThreadsFollowTheConfigElseOmpNumThreads) {
   const Scratch dir("threads");
   const std::string body = hemisphere_run("frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}\n");
   const auto automatic = dir.write("automatic.yaml", body);
-  auto r = hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=1");
+  auto r = run_hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "deep_water: one frequency at a time on 1 thread, OpenBLAS on 1 (256 unknowns per system; "
                     "parallel.frequencies: automatic)");
-  r = hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=3");
+  r = run_hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "deep_water: 3 frequencies at a time, 1 thread each (256 unknowns per system");
-  r = hydra("run " + quote(dir.write("two.yaml", body + "parallel: {threads: 2}\n").string()), dir.dir(),
+  r = run_hydra("run " + quote(dir.write("two.yaml", body + "parallel: {threads: 2}\n").string()), dir.dir(),
             "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "deep_water: 2 frequencies at a time, 1 thread each");
   // Never more workers than frequencies.
-  r = hydra("run " + quote(dir.write("few.yaml", body + "parallel: {threads: 8, frequencies: true}\n").string()),
+  r = run_hydra("run " + quote(dir.write("few.yaml", body + "parallel: {threads: 8, frequencies: true}\n").string()),
             dir.dir());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "deep_water: 4 frequencies at a time, 1 thread each");
@@ -327,13 +329,13 @@ TEST(CliParallelFrequencies, BadValuesGiveOneLineErrorsWithFileLineColumn) {
   };
   for (const auto& [name, text, fragments] : cases) {
     SCOPED_TRACE(name);
-    const auto r = hydra("check " + quote(dir.write(name + ".yaml", text).string()), dir.dir());
+    const auto r = run_hydra("check " + quote(dir.write(name + ".yaml", text).string()), dir.dir());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_EQ(r.output.rfind("hydra: error: ", 0), 0u) << r.output;
     EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
     for (const auto& f : fragments) expect_contains(r, f);
   }
   // Valid values pass the check.
-  const auto r = hydra("check " + quote(dir.write("ok.yaml", body + "parallel: {threads: automatic, frequencies: automatic}\n").string()), dir.dir());
+  const auto r = run_hydra("check " + quote(dir.write("ok.yaml", body + "parallel: {threads: automatic, frequencies: automatic}\n").string()), dir.dir());
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }

@@ -23,7 +23,9 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
 
 namespace fs = std::filesystem;
 
@@ -118,7 +120,7 @@ void expect_identical_files(const fs::path& expected, const fs::path& actual) {
 const fs::path& uninterrupted() {
   static const fs::path dir = [] {
     const fs::path d = fresh("uninterrupted");
-    const Result r = hydra("run " + quote(write(d, config("delay: 0.05")).string()), d);
+    const Result r = run_hydra("run " + quote(write(d, config("delay: 0.05")).string()), d);
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return d;
   }();
@@ -154,7 +156,7 @@ TEST(Resume, KilledRunResumesToTheUninterruptedFiles) {
     ASSERT_TRUE(WIFSIGNALED(status));
     const std::size_t kept = records(dir / "out");
     ASSERT_LT(kept, 7u) << "the run finished before it was killed: nothing tested";
-    const Result r = hydra("run run.yaml --resume", dir);
+    const Result r = run_hydra("run run.yaml --resume", dir);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     expect_contains(r, "resuming from out/checkpoint: " + std::to_string(kept) + " finished frequencies read");
     EXPECT_EQ(progress_lines(r.output), 7 - kept) << r.output;
@@ -192,7 +194,7 @@ TEST(Resume, InterruptedRunWritesTheFinishedFrequenciesAndExits128PlusTheSignal)
     std::getline(in, line);
     for (; std::getline(in, line);) omegas.insert(line.substr(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1));
     EXPECT_EQ(omegas.size(), kept) << read(dir / "out" / "damping.csv").substr(0, 300);
-    const Result r = hydra("run run.yaml --resume", dir);
+    const Result r = run_hydra("run run.yaml --resume", dir);
     ASSERT_EQ(r.exit_code, 0) << r.output;
     EXPECT_EQ(progress_lines(r.output), 7 - kept);
     expect_identical_files(uninterrupted() / "out", dir / "out");
@@ -209,7 +211,7 @@ TEST(Resume, FailedFrequencyIsNamedAndTheOthersWritten) {
     SCOPED_TRACE(failure);
     const fs::path dir = fresh("failed");
     write(dir, config("fail_omegas: [1.5], failure: " + failure));
-    const Result r = hydra("run run.yaml", dir);
+    const Result r = run_hydra("run run.yaml", dir);
     EXPECT_EQ(r.exit_code, 3) << r.output;
     expect_contains(r, "hydra: error: [4/7] deep_water at omega = 1.5 rad/s (frequency 4 of 7): " + why);
     EXPECT_EQ(last_line(r.output), "hydra: error: 1 of 7 frequencies failed (logged above); out holds the other 6; fix "
@@ -218,7 +220,7 @@ TEST(Resume, FailedFrequencyIsNamedAndTheOthersWritten) {
     const std::string damping = read(dir / "out" / "damping.csv");
     EXPECT_EQ(damping.find(",1.5,"), std::string::npos);
     EXPECT_NE(damping.find(",2.5,"), std::string::npos);
-    const Result again = hydra("run run.yaml --resume", dir);
+    const Result again = run_hydra("run run.yaml --resume", dir);
     EXPECT_EQ(again.exit_code, 3);
     EXPECT_EQ(progress_lines(again.output), 1u) << again.output;
   }
@@ -249,18 +251,18 @@ TEST(Resume, CrashInOneFrequencyKeepsTheFinishedOnes) {
 TEST(Resume, RefusesOtherInputsAndSolvesAddedFrequencies) {
   const fs::path dir = fresh("refuse");
   write(dir, config("fail_omegas: [1.5], failure: error"));
-  ASSERT_EQ(hydra("run run.yaml", dir).exit_code, 3);
-  const Result again = hydra("run run.yaml", dir);
+  ASSERT_EQ(run_hydra("run run.yaml", dir).exit_code, 3);
+  const Result again = run_hydra("run run.yaml", dir);
   EXPECT_EQ(again.exit_code, 2);
   EXPECT_EQ(last_line(again.output),
             "hydra: error: out/checkpoint/run.json: an unfinished run left 6 finished frequencies here; continue it "
             "with `hydra run CONFIG --resume`, or delete out/checkpoint to start over");
-  const Result other = hydra("run run.yaml --resume --set headings=[0,45]", dir);
+  const Result other = run_hydra("run run.yaml --resume --set headings=[0,45]", dir);
   EXPECT_EQ(other.exit_code, 2);
   expect_contains(other, "out/checkpoint/run.json: the checkpoint was written for other inputs: 'headings_deg' "
                          "differs from the config's");
   // The same inputs with 1.5 rad/s left out and 3 rad/s added: only 3 is solved.
-  const Result added = hydra("run run.yaml --resume --set frequencies.omega=[0,0.5,1.0,2.0,2.5,3.0,infinite]", dir);
+  const Result added = run_hydra("run run.yaml --resume --set frequencies.omega=[0,0.5,1.0,2.0,2.5,3.0,infinite]", dir);
   EXPECT_EQ(added.exit_code, 0) << added.output;
   EXPECT_EQ(progress_lines(added.output), 1u) << added.output;
   expect_contains(added, "omega = 3 rad/s");

@@ -11,8 +11,11 @@
 #include "../unit/test_support.hpp"
 #include "bem/solver.hpp"
 #include "hydra/greens/green_function.hpp"
+#include "hydra/testing/meshes.hpp"
 
 namespace hydra::test {
+
+using hydra::testing::generate_mesh;
 
 inline std::shared_ptr<GreenFunction> deep_water() {
   auto& r = shipped_plugins();

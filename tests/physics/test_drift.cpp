@@ -91,7 +91,7 @@ void print(const char* title, const std::vector<Drift>& sweep, const std::vector
 }  // namespace
 
 TEST(Drift, FixedCylinderThreeMethodsAgree) {
-  const Case c{generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 3000LL}}), true, MassProperties{}};
+  const Case c{generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 3000LL}}), true, MassProperties{}};
   const auto omegas = omegas_for_ka({0.2, 0.6, 1.2, 2.0}, 1.0);
   const auto sweep = solve_drift(c, omegas, 0.0);
   print("fixed cylinder a = T = 1", sweep, omegas, 0);
@@ -100,7 +100,7 @@ TEST(Drift, FixedCylinderThreeMethodsAgree) {
 }
 
 TEST(Drift, FixedHemisphereThreeMethodsAgree) {
-  const Case c{generate("hemisphere", {{"radius", 1.0}, {"panels", 1500LL}}), true, MassProperties{}};
+  const Case c{generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 1500LL}}), true, MassProperties{}};
   const auto omegas = omegas_for_ka({0.2, 0.6, 1.2, 2.0}, 1.0);
   const auto sweep = solve_drift(c, omegas, 0.0);
   print("fixed hemisphere", sweep, omegas, 0);
@@ -116,7 +116,7 @@ TEST(Drift, FloatingHemisphereMethodsAgree) {
   m.mass = 2094.395;
   m.cog = Vec3(0, 0, -0.375);
   m.inertia = m.mass * Vec3(0.5093 * 0.5093, 0.5093 * 0.5093, 0.6325 * 0.6325).asDiagonal();
-  const Case c{generate("hemisphere", {{"radius", 1.0}, {"panels", 1500LL}}), false, m};
+  const Case c{generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 1500LL}}), false, m};
   const auto omegas = omegas_for_ka({0.3, 0.7, 1.0, 1.5, 2.0}, 1.0);
   const auto sweep = solve_drift(c, omegas, 0.0);
   print("floating hemisphere", sweep, omegas, 0);
@@ -133,7 +133,7 @@ TEST(Drift, FloatingHemisphereMethodsAgree) {
 // sharp-edge trouble of the Wigley hull below is absent. ~40 s.
 TEST(Drift, SmoothSlenderHullObliqueSeas) {
   const double L = 2.5, B = 0.25, T = 0.15625, rho = 1000.0;
-  const Mesh mesh = generate("ellipsoid", {{"length", L}, {"beam", B}, {"draft", T}, {"panels", 2900LL}});
+  const Mesh mesh = generate_mesh("ellipsoid", {{"length", L}, {"beam", B}, {"draft", T}, {"panels", 2900LL}});
   const Hydrostatics h0 = compute_hydrostatics(mesh, MassProperties{}, rho, 9.81, Vec3::Zero());
   MassProperties m;
   m.mass = rho * h0.volume;
@@ -160,7 +160,7 @@ TEST(Drift, SmoothSlenderHullObliqueSeas) {
 // and a fixed barge's Fx, Fy show the same split between edge and no edge.
 TEST(Drift, WigleyHullHeadAndObliqueSeas) {
   const double L = 2.5, B = 0.25, T = 0.15625, rho = 1000.0;
-  const Mesh mesh = generate("wigley", {{"length", L}, {"beam", B}, {"draft", T}, {"panels", 1500LL}});
+  const Mesh mesh = generate_mesh("wigley", {{"length", L}, {"beam", B}, {"draft", T}, {"panels", 1500LL}});
   const Hydrostatics h0 = compute_hydrostatics(mesh, MassProperties{}, rho, 9.81, Vec3::Zero());
   MassProperties m;
   m.mass = rho * h0.volume;

@@ -79,7 +79,7 @@ double maccamy_fuchs_drift(double k, double a, double h) {
 // near-zero values at ka = 0.1) of each one's largest. ~15 s of CPU.
 TEST(FiniteDepth, BottomMountedCylinderMatchesMacCamyFuchs) {
   const double a = 1.0, h = 1.0;
-  Mesh mesh = generate("cylinder", {{"radius", a}, {"draft", h}, {"bottom", false}, {"panels", 1500LL}});
+  Mesh mesh = generate_mesh("cylinder", {{"radius", a}, {"draft", h}, {"bottom", false}, {"panels", 1500LL}});
   mesh.set_symmetry({true, true});
   SolverOptions options;
   options.velocities = true;
@@ -115,7 +115,7 @@ TEST(FiniteDepth, BottomMountedCylinderMatchesMacCamyFuchs) {
 // Solved by the planes x = 0 and y = 0 (the full-mesh solve's A, B, X to
 // 1.1e-14 of their largest, measured, in each depth).
 TEST(FiniteDepth, TruncatedCylinderTendsToDeepWater) {
-  Mesh mesh = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 800LL}});
+  Mesh mesh = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 800LL}});
   mesh.set_symmetry({true, true});
   const FirstOrderSolver deep({body("cyl", mesh)}, water(), deep_water());
   for (double omega : {1.5, 2.5}) {

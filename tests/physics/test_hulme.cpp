@@ -21,7 +21,7 @@ Deviation hulme_deviation(long long panels, const std::vector<double>& kas) {
   const double a = 1.0, rho = 1000.0, g = 9.81, m = rho * 2.0 / 3.0 * std::numbers::pi * a * a * a;
   // Solved by the planes x = 0 and y = 0: A and B as the full-mesh solve's
   // to 7e-11 of their largest on 4096 panels (measured).
-  Mesh mesh = generate("hemisphere", {{"radius", a}, {"panels", panels}});
+  Mesh mesh = generate_mesh("hemisphere", {{"radius", a}, {"panels", panels}});
   mesh.set_symmetry({true, true});
   const FirstOrderSolver solver({body("hemi", mesh)}, water(), deep_water());
   auto lookup = [&](const std::string& mode, double ka) -> const HulmeRow* {

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "first_order_support.hpp"
+#include "hydra/error.hpp"
 #include "bem/motions.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 
@@ -15,7 +16,7 @@ namespace {
 // A body without symmetry about its reference point: a cylinder off the
 // origin, reference point elsewhere, so every coupling is nonzero.
 FirstOrderSolver asymmetric_solver() {
-  Mesh m = generate("cylinder", {{"radius", 1.0}, {"draft", 0.8}, {"panels", 800LL}}).translated(Vec3(0.4, -0.3, 0));
+  Mesh m = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 0.8}, {"panels", 800LL}}).translated(Vec3(0.4, -0.3, 0));
   return FirstOrderSolver({body("cyl", m, Vec3(-0.2, 0.1, -0.3))}, water(), deep_water());
 }
 
@@ -84,7 +85,7 @@ TEST(Identities, DampingEqualsRadiatedEnergyFlux) {
 // zero to round-off relative to the diagonal (1e-6 allows for quadrature
 // point sets that are not exactly mirror-symmetric).
 TEST(Identities, SymmetryForbiddenCouplingsVanish) {
-  const FirstOrderSolver solver({body("hemi", generate("hemisphere", {{"panels", 512LL}}), Vec3(0, 0, -0.3))}, water(),
+  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 512LL}}), Vec3(0, 0, -0.3))}, water(),
                                 deep_water());
   const auto sol = solver.solve(2.0, {});
   const Eigen::MatrixXd A = sol.added_mass(), B = sol.damping();
@@ -104,7 +105,7 @@ TEST(Identities, SymmetryForbiddenCouplingsVanish) {
 // (2 pi d) (1 + O(a/d)^2): within 1%.
 TEST(Identities, DistantBodiesReproduceTheSingleBody) {
   const double d = 40.0, rho = 1000.0;
-  const Mesh m = generate("hemisphere", {{"panels", 400LL}});
+  const Mesh m = generate_mesh("hemisphere", {{"panels", 400LL}});
   const FirstOrderSolver single({body("a", m)}, water(), deep_water());
   const FirstOrderSolver pair({body("a", m), body("b", m.translated(Vec3(d, 0, 0)), Vec3(d, 0, 0))}, water(),
                               deep_water());
@@ -127,7 +128,7 @@ TEST(Identities, DistantBodiesReproduceTheSingleBody) {
 // (ka = 0.001) the dynamic terms are O(ka): within 1%.
 TEST(Identities, HeaveRaoTendsToOneInLongWaves) {
   const double a = 1.0, rho = 1000.0, V = 2.0 / 3.0 * std::numbers::pi;
-  const Mesh m = generate("hemisphere", {{"radius", a}, {"panels", 512LL}});
+  const Mesh m = generate_mesh("hemisphere", {{"radius", a}, {"panels", 512LL}});
   MassProperties mp;
   mp.mass = rho * V;
   mp.cog = Vec3(0, 0, -0.2);
@@ -145,7 +146,7 @@ TEST(Identities, HeaveRaoTendsToOneInLongWaves) {
 // independent of the heading. This ties the diffraction solution (X3 from
 // phi_I + phi_D) to the radiation solution (B33): 1% as for Haskind.
 TEST(Identities, HeaveExcitationFromDampingForAnAxisymmetricBody) {
-  const FirstOrderSolver solver({body("hemi", generate("hemisphere", {{"panels", 800LL}}))}, water(), deep_water());
+  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 800LL}}))}, water(), deep_water());
   const double rho = 1000.0, g = 9.81;
   for (double omega : {1.0, 2.5, 4.0}) {
     const auto sol = solver.solve(omega, {0.0, 1.0});
@@ -160,7 +161,7 @@ TEST(Identities, HeaveExcitationFromDampingForAnAxisymmetricBody) {
 // Long waves: the heave exciting force tends to the hydrostatic rho g A_wp
 // (the body rides the wave, Newman 1977 6.20); at ka = 0.001 within 0.5%.
 TEST(Identities, HeaveExcitationTendsToHydrostaticInLongWaves) {
-  const Mesh m = generate("hemisphere", {{"panels", 512LL}});
+  const Mesh m = generate_mesh("hemisphere", {{"panels", 512LL}});
   double waterplane = 0;
   for (const auto& p : m.panels()) waterplane -= p.normal.z() * p.area;
   const FirstOrderSolver solver({body("hemi", m)}, water(), deep_water());
@@ -172,7 +173,7 @@ TEST(Identities, HeaveExcitationTendsToHydrostaticInLongWaves) {
 // Misuse of the post-processing API is an error naming the shapes, not a crash:
 // a fixed body still has its 6 (zero) RAO rows.
 TEST(FirstOrderApi, TotalWeightsCheckTheRaoShape) {
-  const FirstOrderSolver solver({body("hemi", generate("hemisphere", {{"panels", 100LL}}))}, water(), deep_water());
+  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 100LL}}))}, water(), deep_water());
   const auto sol = solver.solve(2.0, {0.0, 0.5});
   EXPECT_NO_THROW(sol.total_weights(Eigen::MatrixXcd::Zero(6, 2), 1));
   for (const auto& bad : {Eigen::MatrixXcd(Eigen::MatrixXcd::Zero(0, 2)), Eigen::MatrixXcd(Eigen::MatrixXcd::Zero(6, 1))}) {

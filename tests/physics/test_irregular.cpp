@@ -13,9 +13,11 @@
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "run/pipeline.hpp"
+#include "hydra/testing/errors.hpp"
 
 using namespace hydra;
 using namespace hydra::test;
+using hydra::testing::expect_input_error;
 namespace fs = std::filesystem;
 
 namespace {
@@ -29,7 +31,7 @@ struct Heave {
 };
 
 Mesh cylinder(long long panels) {
-  return generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
+  return generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
 }
 
 std::vector<Heave> heave(long long panels, bool lid, const std::vector<double>& omegas) {
@@ -73,7 +75,7 @@ TEST(Irregular, LidCoversTheWaterplane) {
 // A submerged body has no waterline, two hulls in one mesh have two loops:
 // no automatic lid (an InputError asking for a lid mesh).
 TEST(Irregular, NoAutomaticLidWithoutOneWaterline) {
-  const Mesh sphere = generate("sphere", {{"radius", 1.0}, {"centre_z", -3.0}, {"panels", 200}});
+  const Mesh sphere = generate_mesh("sphere", {{"radius", 1.0}, {"centre_z", -3.0}, {"panels", 200}});
   EXPECT_THROW(make_lid(sphere, "sphere"), InputError);
   std::vector<std::array<Vec3, 4>> quads;
   for (const Mesh& m : {cylinder(200), cylinder(200).translated(Vec3(5.0, 0.0, 0.0))})

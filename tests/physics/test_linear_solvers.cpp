@@ -123,14 +123,14 @@ void expect_all_methods_agree(const Case& c) {
 }
 
 Mesh hemisphere(long long panels, double x = 0.0) {
-  return generate("hemisphere", {{"radius", 1.0}, {"panels", panels}, {"centre_x", x}});
+  return generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", panels}, {"centre_x", x}});
 }
 
 Mesh barge(long long panels, double x = 0.0) {
-  return generate("barge", {{"length", 3.0}, {"beam", 1.2}, {"draft", 0.6}, {"panels", panels}, {"centre_x", x}});
+  return generate_mesh("barge", {{"length", 3.0}, {"beam", 1.2}, {"draft", 0.6}, {"panels", panels}, {"centre_x", x}});
 }
 
-Mesh cylinder(long long panels) { return generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}}); }
+Mesh cylinder(long long panels) { return generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}}); }
 
 // omega^2 a / g = ka for a body of size a = 1.
 double omega_of(double ka) { return std::sqrt(9.81 * ka); }

@@ -11,10 +11,15 @@
 
 #include "first_order_support.hpp"
 #include "bem/lid.hpp"
-#include "scratch.hpp"
 #include "bem/motions.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "run/pipeline.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/meshes.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
+using hydra::testing::expect_input_error;
 
 using namespace hydra;
 using namespace hydra::test;
@@ -101,7 +106,7 @@ const std::vector<double> kOmegas = {0.0, 1.7, std::sqrt(9.81), 4.5, kInfiniteFr
 }  // namespace
 
 TEST(Symmetry, HemisphereAboutBothPlanes) {
-  const Mesh m = generate("hemisphere", {{"radius", 1.0}, {"panels", 1024LL}});
+  const Mesh m = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 1024LL}});
   const auto d = compare_with_full({body("hemi", with_symmetry(m, true, true))}, {true, true}, kOmegas);
   EXPECT_LT(d.worst(), kAgreement);
 }
@@ -115,7 +120,7 @@ TEST(Symmetry, HemisphereAboutBothPlanes) {
 // mid-draft) keeps the box and its symmetry but moves the pairs off the
 // switches. The quarter x > 0, y > 0 is reflected as a GDF quarter would be.
 Mesh graded_barge(double length, double beam, double draft, long long panels, double centre_x = 0.0) {
-  const Mesh m = generate("barge", {{"length", length}, {"beam", beam}, {"draft", draft}, {"panels", panels}});
+  const Mesh m = generate_mesh("barge", {{"length", length}, {"beam", beam}, {"draft", draft}, {"panels", panels}});
   auto grade = [](double u, double half) { return u + 0.08 * half * std::sin(std::numbers::pi * u / half); };
   std::vector<std::array<Vec3, 4>> quarter;
   for (const auto& p : m.panels()) {
@@ -144,7 +149,7 @@ TEST(Symmetry, BargeAboutBothPlanesAndAboutOne) {
 // planes mixes the classes in every radiation mode (roll about y = 0.3 is not
 // antisymmetric), which the projection of each right-hand side handles.
 TEST(Symmetry, HemisphereOffCentreAboutYOnlyWithReferenceOffThePlanes) {
-  const Mesh m = generate("hemisphere", {{"radius", 1.0}, {"panels", 900LL}, {"centre_x", 1.5}});
+  const Mesh m = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 900LL}, {"centre_x", 1.5}});
   const auto d = compare_with_full({body("hemi", with_symmetry(m, false, true), Vec3(1.5, 0.3, -0.2))},
                                    {false, true}, kOmegas);
   EXPECT_LT(d.worst(), kAgreement);
@@ -152,11 +157,11 @@ TEST(Symmetry, HemisphereOffCentreAboutYOnlyWithReferenceOffThePlanes) {
 
 // Source formulation: sources, surface velocities and field points.
 TEST(Symmetry, VelocitiesOfTheSourceFormulation) {
-  const Mesh m = generate("hemisphere", {{"radius", 1.0}, {"panels", 600LL}});
+  const Mesh m = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 600LL}});
   const auto both = compare_with_full({body("hemi", with_symmetry(m, true, true))}, {true, true}, {2.0}, true);
   EXPECT_LT(both.worst(), kAgreement);
   EXPECT_GT(both.velocity, 0.0);  // compared, not skipped
-  const Mesh w = generate("wigley", {{"panels", 600LL}, {"centre_x", 0.8}});
+  const Mesh w = generate_mesh("wigley", {{"panels", 600LL}, {"centre_x", 0.8}});
   const auto y = compare_with_full({body("wigley", with_symmetry(w, false, true), Vec3(0.8, 0, 0))}, {false, true},
                                    {3.0}, true);
   EXPECT_LT(y.worst(), kAgreement);
@@ -165,7 +170,7 @@ TEST(Symmetry, VelocitiesOfTheSourceFormulation) {
 // Two bodies: the planes they share (y = 0) are used, x = 0 of the centred
 // hemisphere is not (the barge off x = 0 lacks it).
 TEST(Symmetry, TwoBodiesShareOnlyTheirCommonPlane) {
-  const Mesh hemi = generate("hemisphere", {{"radius", 1.0}, {"panels", 500LL}});
+  const Mesh hemi = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 500LL}});
   const Mesh barge = graded_barge(3.1, 1.3, 0.55, 1000, 3.0);
   const std::vector<SolverBody> bodies = {body("hemi", with_symmetry(hemi, true, true)),
                                           body("barge", with_symmetry(barge, false, true), Vec3(3, 0, 0))};
@@ -176,7 +181,7 @@ TEST(Symmetry, TwoBodiesShareOnlyTheirCommonPlane) {
 // Without symmetry requested the full path runs unchanged: a mesh whose
 // symmetry is not declared gives bit-identical results whatever the option.
 TEST(Symmetry, UndeclaredSymmetryLeavesTheFullProblem) {
-  const Mesh m = generate("hemisphere", {{"radius", 1.0}, {"panels", 300LL}});
+  const Mesh m = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 300LL}});
   SolverOptions off;
   off.symmetry = false;
   const FirstOrderSolver a({body("hemi", m)}, water(), deep_water()), b({body("hemi", m)}, water(), deep_water(), off);
@@ -186,7 +191,7 @@ TEST(Symmetry, UndeclaredSymmetryLeavesTheFullProblem) {
 
 // A solver asked for a symmetry the mesh lacks refuses it, naming the body.
 TEST(Symmetry, AsymmetricMeshIsRefused) {
-  const Mesh m = generate("hemisphere", {{"radius", 1.0}, {"panels", 300LL}, {"centre_x", 0.5}});
+  const Mesh m = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 300LL}, {"centre_x", 0.5}});
   expect_input_error([&] { FirstOrderSolver({body("shifted", with_symmetry(m, true, false))}, water(), deep_water()); },
                      {"body 'shifted'", "not symmetric", "x = 0"});
 }
@@ -217,7 +222,7 @@ fs::path write_half_gdf(const Mesh& full, const std::string& name) {
 // A GDF half mesh (ISY = 1), reflected on reading, is solved by symmetry;
 // the same reflected mesh solved in full agrees to 1e-8.
 TEST(Symmetry, GdfHalfMeshWithIsyIsSolvedBySymmetry) {
-  const fs::path file = write_half_gdf(generate("hemisphere", {{"radius", 1.0}, {"panels", 800LL}}), "isy");
+  const fs::path file = write_half_gdf(generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 800LL}}), "isy");
   BodyConfig config;
   config.name = "hemi";
   config.mesh.file = file;
@@ -256,7 +261,7 @@ namespace {
 // about z (half a sector puts the planes across waterline edges, the panels
 // there being their own images), with its automatic lid.
 SolverBody cylinder_with_lid(long long panels, double turn, const Symmetry& planes) {
-  const Mesh m = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
+  const Mesh m = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
   const double c = std::cos(turn), s = std::sin(turn);
   std::vector<std::array<Vec3, 4>> quads;
   for (const auto& p : m.panels()) {
@@ -295,7 +300,7 @@ SolverBody prism_with_lid(int sides, int layers, const Symmetry& planes) {
 
 // Half the angle between the generated cylinder's waterline vertices.
 double half_sector(long long panels) {
-  const Mesh m = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
+  const Mesh m = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
   return std::numbers::pi / static_cast<double>(m.waterline(1e-9).size());
 }
 

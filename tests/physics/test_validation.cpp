@@ -16,7 +16,9 @@
 #include <gtest/gtest.h>
 
 #include "cli_support.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
 
 namespace fs = std::filesystem;
 
@@ -72,11 +74,11 @@ std::vector<Row> validate(const std::string& name, const std::vector<std::string
   std::string args = "-q run " + quote((kRoot / "configs" / "validation" / (name + ".yaml")).string());
   for (const auto& s : sets) args += " --set " + quote(s);
   args += " --set " + quote("outputs.directory=" + out.string()) + " --set 'outputs.formats=[wamit]'";
-  const Result run = hydra(args, kRoot);
+  const Result run = run_hydra(args, kRoot);
   EXPECT_EQ(run.exit_code, 0) << run.output;
   std::string refs;
   for (const auto& r : references) refs += " " + quote((kRefdata / r).string());
-  const Result compare = hydra("-q compare " + quote(out.string()) + refs + " " + options + " --output " +
+  const Result compare = run_hydra("-q compare " + quote(out.string()) + refs + " " + options + " --output " +
                                    quote((out / "comparison.csv").string()), kRoot);
   EXPECT_EQ(compare.exit_code, 0) << compare.output;
   return read_comparison(out / "comparison.csv");

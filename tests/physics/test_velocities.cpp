@@ -23,7 +23,7 @@ Eigen::Vector3d dipole_velocity(const Vec3& x) {
 }
 
 FirstOrderSolver sphere_solver(long long panels) {
-  const Mesh m = generate("sphere", {{"radius", 1.0}, {"centre_z", centre.z()}, {"panels", panels}});
+  const Mesh m = generate_mesh("sphere", {{"radius", 1.0}, {"centre_z", centre.z()}, {"panels", panels}});
   SolverOptions options;
   options.velocities = true;
   return FirstOrderSolver({body("sphere", m, centre)}, water(), deep_water(), options);
@@ -101,7 +101,7 @@ TEST(Velocities, FieldPointsAndAddedMassOfATranslatingSphere) {
 // potential field at the same points (consistency of phi and grad phi), and
 // that the velocity at the panels satisfies the body condition dphi/dn = q.
 TEST(Velocities, GradientIsTheDerivativeOfThePotential) {
-  const Mesh m = generate("hemisphere", {{"panels", 600LL}});
+  const Mesh m = generate_mesh("hemisphere", {{"panels", 600LL}});
   SolverOptions options;
   options.velocities = true;
   const FirstOrderSolver solver({body("hemi", m)}, water(), deep_water(), options);
@@ -143,7 +143,7 @@ TEST(Velocities, GradientIsTheDerivativeOfThePotential) {
 // points are evaluated anew; new sources (set_sources) drop what was kept, so
 // doubled sources give doubled flows, not the kept ones.
 TEST(Velocities, FieldFlowIsKeptPerPointsAndDroppedWithNewSources) {
-  const Mesh m = generate("sphere", {{"radius", 1.0}, {"centre_z", centre.z()}, {"panels", 300LL}});
+  const Mesh m = generate_mesh("sphere", {{"radius", 1.0}, {"centre_z", centre.z()}, {"panels", 300LL}});
   SolverOptions options;
   options.velocities = true;
   const auto green = deep_water();

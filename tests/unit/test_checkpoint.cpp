@@ -14,7 +14,9 @@
 #include <gtest/gtest.h>
 
 #include "hydra/error.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
 
 namespace fs = std::filesystem;
 using namespace hydra;

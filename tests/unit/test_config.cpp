@@ -13,9 +13,12 @@
 #include "hydra/greens/green_function.hpp"
 #include "plugin/registry.hpp"
 #include "test_support.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/scratch.hpp"
 
-using hydra::test::expect_input_error;
+using hydra::testing::scratch_directory;
+
+using hydra::testing::expect_input_error;
 namespace fs = std::filesystem;
 
 namespace {

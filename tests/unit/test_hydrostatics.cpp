@@ -7,9 +7,9 @@
 
 #include <gtest/gtest.h>
 
-#include "box_mesh.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "test_support.hpp"
+#include "hydra/testing/meshes.hpp"
 
 using hydra::Hydrostatics;
 using hydra::MassProperties;
@@ -36,7 +36,7 @@ double rel(double value, double exact) { return std::abs(value - exact) / std::a
 TEST(Hydrostatics, BoxIsExact) {
   const double L = 2.0, B = 1.0, T = 0.5, V = L * B * T;
   const Vec3 cog(0, 0, -0.1);
-  const Hydrostatics h = hydra::compute_hydrostatics(hydra::test::box_mesh(L, B, T, 3), floating(V, cog), rho, g, cog);
+  const Hydrostatics h = hydra::compute_hydrostatics(hydra::testing::box_mesh(L, B, T, 3), floating(V, cog), rho, g, cog);
   EXPECT_NEAR(h.volume, V, 1e-12);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(h.volume_estimates[i], V, 1e-12);
   EXPECT_LT(h.volume_spread(), 1e-12);
@@ -53,7 +53,7 @@ TEST(Hydrostatics, BoxIsExact) {
 // CoG/CoB lever terms of WAMIT's restoring matrix (manual Sec. 3.1).
 TEST(Hydrostatics, OffCentreBoxAboutTheOrigin) {
   const double L = 2.0, B = 1.0, T = 0.5, V = L * B * T, xc = 1.0, yc = -0.5;
-  const auto mesh = hydra::test::box_mesh(L, B, T, 2).translated(Vec3(xc, yc, 0));
+  const auto mesh = hydra::testing::box_mesh(L, B, T, 2).translated(Vec3(xc, yc, 0));
   const Vec3 cog(xc + 0.1, yc, -0.1);  // CoG 0.1 m forward of the CoB: not in equilibrium
   const Hydrostatics h = hydra::compute_hydrostatics(mesh, floating(V, cog), rho, g, Vec3::Zero());
   const double A = L * B;
@@ -99,7 +99,7 @@ struct Errors {
 Errors hemisphere_errors(long long panels) {
   const double a = 1.0, V = 2.0 / 3.0 * pi * a * a * a;
   const Vec3 cog(0, 0, -0.2);
-  const auto mesh = hydra::test::generate("hemisphere", {{"radius", a}, {"panels", panels}});
+  const auto mesh = hydra::testing::generate_mesh("hemisphere", {{"radius", a}, {"panels", panels}});
   const Hydrostatics h = hydra::compute_hydrostatics(mesh, floating(V, cog), rho, g, cog);
   // C44 = rho g (pi a^4 / 4 + V (z_B - z_G)), z_B = -3a/8.
   const double c44 = rg * (pi * std::pow(a, 4) / 4 + V * (-3.0 * a / 8 - cog.z()));
@@ -125,7 +125,7 @@ TEST(Hydrostatics, HemisphereConvergesToClosedForms) {
     EXPECT_GT(m / f, 3.0);
     EXPECT_LT(m, 5e-3);
   }
-  const auto mesh = hydra::test::generate("hemisphere", {{"radius", 1.0}, {"panels", 1024LL}});
+  const auto mesh = hydra::testing::generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 1024LL}});
   const Hydrostatics h = hydra::compute_hydrostatics(mesh, floating(1.0, Vec3::Zero()), rho, g, Vec3::Zero());
   EXPECT_NEAR(h.restoring(3, 3), h.restoring(4, 4), 1e-3 * std::abs(h.restoring(3, 3)));  // axisymmetry
   EXPECT_LT(h.volume_spread(), 1e-10);  // three divergence estimates of one closed polyhedron
@@ -135,7 +135,7 @@ TEST(Hydrostatics, HemisphereConvergesToClosedForms) {
 TEST(Hydrostatics, CylinderConvergesToClosedForms) {
   double previous = 1.0;
   for (long long panels : {256LL, 1024LL, 4096LL}) {
-    const auto mesh = hydra::test::generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
+    const auto mesh = hydra::testing::generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
     const Hydrostatics h = hydra::compute_hydrostatics(mesh, floating(pi, Vec3::Zero()), rho, g, Vec3::Zero());
     const double err = std::max({rel(h.volume, pi), rel(h.cob.z(), -0.5), rel(h.waterplane_area, pi)});
     EXPECT_LT(err, previous / 3.0) << panels;

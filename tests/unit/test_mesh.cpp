@@ -5,14 +5,15 @@
 
 #include <gtest/gtest.h>
 
-#include "box_mesh.hpp"
 #include "mesh/checks.hpp"
 #include "test_support.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/meshes.hpp"
 
 using hydra::Mesh;
 using hydra::Vec3;
-using hydra::test::box_mesh;
-using hydra::test::expect_input_error;
+using hydra::testing::box_mesh;
+using hydra::testing::expect_input_error;
 
 TEST(Panel, UnitSquareHasUnitAreaAndRightHandNormal) {
   const auto p = hydra::make_panel({Vec3(0, 0, -1), Vec3(1, 0, -1), Vec3(1, 1, -1), Vec3(0, 1, -1)}, 4);

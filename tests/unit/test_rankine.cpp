@@ -34,8 +34,8 @@
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <gtest/gtest.h>
 
-#include "box_mesh.hpp"
 #include "hydra/bem/rankine.hpp"
+#include "hydra/testing/meshes.hpp"
 
 using hydra::Mesh;
 using hydra::Panel;
@@ -569,10 +569,10 @@ TEST(RankineFar, ContinuousAtTheSwitchDistance) {
 
 namespace {
 
-// The box of box_mesh.hpp closed by its lid z = 0 (normal +z), vertices
+// The box of hydra::testing::box_mesh closed by its lid z = 0 (normal +z), vertices
 // computed by the same expressions so that the edges match exactly.
 std::vector<Panel> closed_box(double L, double B, double T, int n) {
-  std::vector<Panel> panels = hydra::test::box_mesh(L, B, T, n).panels();
+  std::vector<Panel> panels = hydra::testing::box_mesh(L, B, T, n).panels();
   const Vec3 lo(-L / 2, -B / 2, -T), hi(L / 2, B / 2, 0.0);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {

@@ -9,10 +9,13 @@
 #include "hydra/io/mesh_io.hpp"
 #include "hydra/io/result_io.hpp"
 #include "test_support.hpp"
-#include "scratch.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
 
 using hydra::PluginRegistry;
-using hydra::test::expect_input_error;
+using hydra::testing::expect_input_error;
 
 namespace {
 const std::string test_plugins = HYDRA_TEST_PLUGIN_DIR;

@@ -12,10 +12,13 @@
 #include "config/describe.hpp"
 #include "config/schema.hpp"
 #include "plugin/registry.hpp"
-#include "scratch.hpp"
 #include "test_support.hpp"
+#include "hydra/testing/errors.hpp"
+#include "hydra/testing/scratch.hpp"
 
-using hydra::test::expect_input_error;
+using hydra::testing::scratch_directory;
+
+using hydra::testing::expect_input_error;
 namespace fs = std::filesystem;
 
 namespace {

@@ -12,8 +12,10 @@
 
 #include "hydra/error.hpp"
 #include "hydra/plot/svg_plot.hpp"
-#include "scratch.hpp"
 #include "xml_check.hpp"
+#include "hydra/testing/scratch.hpp"
+
+using hydra::testing::scratch_directory;
 
 using namespace hydra::plot;
 
