@@ -18,3 +18,8 @@ add_executable(bench_parallel_frequencies bench_parallel_frequencies.cpp)
 target_link_libraries(bench_parallel_frequencies PRIVATE hydra::core_internal spdlog::spdlog OpenMP::OpenMP_CXX)
 target_compile_definitions(bench_parallel_frequencies PRIVATE HYDRA_PLUGIN_DIR="${HYDRA_BIN_DIR}")
 add_dependencies(bench_parallel_frequencies ${hydra_plugins})
+# Per-frequency assembly time of finite_depth against deep_water.
+add_executable(bench_finite_depth bench_finite_depth.cpp)
+target_link_libraries(bench_finite_depth PRIVATE hydra::core_internal)
+target_compile_definitions(bench_finite_depth PRIVATE HYDRA_PLUGIN_DIR="${HYDRA_BIN_DIR}")
+add_dependencies(bench_finite_depth hydra_plugin_finite_depth hydra_plugin_deep_water)

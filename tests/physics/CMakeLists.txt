@@ -21,7 +21,7 @@ endfunction()
 
 hydra_physics_test(test_first_order 900 10 test_hulme.cpp test_identities.cpp test_velocities.cpp)
 hydra_physics_test(test_drift 1200 15 test_drift.cpp)
-hydra_physics_test(test_finite_depth_physics 900 20 test_finite_depth.cpp)
+hydra_physics_test(test_finite_depth_solver 900 20 test_finite_depth_solver.cpp)
 hydra_physics_test(test_symmetry 300 5 test_symmetry.cpp)
 hydra_physics_test(test_irregular 300 10 test_irregular.cpp)
 hydra_physics_test(test_linear_solvers 600 5 test_linear_solvers.cpp)

@@ -109,7 +109,7 @@ Mesh awkward_half_mesh() {
 // ---------------------------------------------------------------------------
 // Plugin identity.
 
-TEST(gdfPlugin, DescriptorDeclaresTheGdfFormat) {
+TEST(GdfPlugin, DescriptorDeclaresTheGdfFormat) {
   const auto& d = loaded().registry.mesh_format("gdf").descriptor;
   EXPECT_EQ(d.name, "gdf");
   EXPECT_EQ(d.kind, hydra::PluginKind::io);
@@ -125,14 +125,14 @@ TEST(gdfPlugin, DescriptorDeclaresTheGdfFormat) {
   EXPECT_EQ(loaded().registry.mesh_format_for_extension(".GDF").descriptor.name, "gdf");
 }
 
-TEST(gdfPlugin, RefusesOtherFormatNames) {
+TEST(GdfPlugin, RefusesOtherFormatNames) {
   EXPECT_THROW(loaded().registry.mesh_format("stl"), hydra::Error);  // one format per entry: a lookup
 }
 
 // ---------------------------------------------------------------------------
 // Writing and reading back.
 
-TEST(gdfRoundTrip, VerticesTrianglesAndSymmetrySurvive) {
+TEST(GdfRoundTrip, VerticesTrianglesAndSymmetrySurvive) {
   Mesh mesh = awkward_half_mesh();
   mesh.set_length_scale(246.0);  // written as ULEN
   const fs::path file = output_path("roundtrip.gdf");
@@ -151,7 +151,7 @@ TEST(gdfRoundTrip, VerticesTrianglesAndSymmetrySurvive) {
     EXPECT_EQ(back.panels()[i].source_line, 5 + 4 * static_cast<int>(i));  // one vertex per line
 }
 
-TEST(gdfRoundTrip, WritesWamitHeaderLines) {
+TEST(GdfRoundTrip, WritesWamitHeaderLines) {
   const Mesh mesh = awkward_half_mesh();
   const fs::path file = output_path("header.gdf");
   gdf().write(mesh, file);
@@ -165,7 +165,7 @@ TEST(gdfRoundTrip, WritesWamitHeaderLines) {
   EXPECT_EQ(lines[4 + 4 * 1 + 3], lines[4 + 4 * 1 + 2]);
 }
 
-TEST(gdfRoundTrip, RealTankerSurvivesWriteAndRead) {
+TEST(GdfRoundTrip, RealTankerSurvivesWriteAndRead) {
   const fs::path src = kRefData / "mss_tanker" / "tanker.gdf";
   if (!fs::exists(src)) FAIL() << "reference file not found: " << src;
   const Mesh mesh = read(src);
@@ -176,7 +176,7 @@ TEST(gdfRoundTrip, RealTankerSurvivesWriteAndRead) {
   EXPECT_TRUE(back.stored_symmetry().y_plane);
 }
 
-TEST(gdfWrite, ErrorsNameTheFile) {
+TEST(GdfWrite, ErrorsNameTheFile) {
   const fs::path nowhere = output_path("no_such_dir") / "x.gdf";
   try {
     gdf().write(awkward_half_mesh(), nowhere);
@@ -191,7 +191,7 @@ TEST(gdfWrite, ErrorsNameTheFile) {
 // ---------------------------------------------------------------------------
 // Free-format panel data.
 
-TEST(gdfRead, LineBreaksDoNotMatter) {
+TEST(GdfRead, LineBreaksDoNotMatter) {
   const Mesh reference = read(kData / "box_half_4x3.gdf");
   ASSERT_EQ(reference.size(), 6u);
   for (const char* name : {"box_half_3x4.gdf", "box_half_1x12.gdf", "box_half_mixed.gdf",
@@ -204,7 +204,7 @@ TEST(gdfRead, LineBreaksDoNotMatter) {
   }
 }
 
-TEST(gdfRead, PanelsRememberTheirFirstLine) {
+TEST(GdfRead, PanelsRememberTheirFirstLine) {
   const Mesh m4x3 = read(kData / "box_half_4x3.gdf");
   const Mesh m1x12 = read(kData / "box_half_1x12.gdf");
   const Mesh wamit = read(kData / "box_half_wamit_style.gdf");  // a blank line after panel 3
@@ -215,7 +215,7 @@ TEST(gdfRead, PanelsRememberTheirFirstLine) {
   }
 }
 
-TEST(gdfRead, TrianglesAreRecognised) {
+TEST(GdfRead, TrianglesAreRecognised) {
   const Mesh m = read(kData / "box_half_4x3.gdf");
   EXPECT_EQ(m.panels()[0].vertex_count, 4);
   EXPECT_EQ(m.panels()[1].vertex_count, 3);
@@ -223,7 +223,7 @@ TEST(gdfRead, TrianglesAreRecognised) {
   EXPECT_NEAR(m.panels()[1].area, 0.5, 1e-15);
 }
 
-TEST(gdfRead, UlenDoesNotScaleCoordinates) {
+TEST(GdfRead, UlenDoesNotScaleCoordinates) {
   // WAMIT manual 6.1: ULEN is the length scale of the nondimensional outputs;
   // the coordinates are dimensional already.
   const Mesh ulen1 = read(kData / "box_half_4x3.gdf");
@@ -237,7 +237,7 @@ TEST(gdfRead, UlenDoesNotScaleCoordinates) {
 // ---------------------------------------------------------------------------
 // Symmetry (ISX / ISY): stored as given, reflected by core.
 
-TEST(gdfSymmetry, HalfMeshReflectsIntoTheFullBox) {
+TEST(GdfSymmetry, HalfMeshReflectsIntoTheFullBox) {
   const Mesh half = read(kData / "box_half_4x3.gdf");
   EXPECT_FALSE(half.stored_symmetry().x_plane);
   EXPECT_TRUE(half.stored_symmetry().y_plane);
@@ -258,7 +258,7 @@ TEST(gdfSymmetry, HalfMeshReflectsIntoTheFullBox) {
   }
 }
 
-TEST(gdfSymmetry, QuarterMeshHasBothPlanes) {
+TEST(GdfSymmetry, QuarterMeshHasBothPlanes) {
   const Mesh quarter = read(kData / "box_quarter.gdf");
   EXPECT_TRUE(quarter.stored_symmetry().x_plane);
   EXPECT_TRUE(quarter.stored_symmetry().y_plane);
@@ -279,9 +279,9 @@ struct BadCase {
 // Test names in ctest show the file, not the bytes of the struct.
 void PrintTo(const BadCase& c, std::ostream* os) { *os << c.file; }
 
-class gdfBadInput : public ::testing::TestWithParam<BadCase> {};
+class GdfBadInput : public ::testing::TestWithParam<BadCase> {};
 
-TEST_P(gdfBadInput, ThrowsInputErrorWithFileLineAndReason) {
+TEST_P(GdfBadInput, ThrowsInputErrorWithFileLineAndReason) {
   const BadCase& c = GetParam();
   try {
     read(kData / c.file);
@@ -297,7 +297,7 @@ TEST_P(gdfBadInput, ThrowsInputErrorWithFileLineAndReason) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Cases, gdfBadInput,
+    Cases, GdfBadInput,
     ::testing::Values(
         BadCase{"bad_empty.gdf", 1, "file is empty"},
         BadCase{"bad_header_only.gdf", 2, "file ends after line 2, before line 3 (ISX ISY)"},
@@ -334,7 +334,7 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-TEST(gdfErrors, TokenErrorsGiveTheColumn) {
+TEST(GdfErrors, TokenErrorsGiveTheColumn) {
   try {
     read(kData / "bad_token.gdf");
     FAIL();
@@ -344,7 +344,7 @@ TEST(gdfErrors, TokenErrorsGiveTheColumn) {
   }
 }
 
-TEST(gdfErrors, MissingFile) {
+TEST(GdfErrors, MissingFile) {
   try {
     read(kData / "no_such_mesh.gdf");
     FAIL();
@@ -355,7 +355,7 @@ TEST(gdfErrors, MissingFile) {
   }
 }
 
-TEST(gdfErrors, DirectoryInsteadOfFile) {
+TEST(GdfErrors, DirectoryInsteadOfFile) {
   try {
     read(kData);
     FAIL();
@@ -376,7 +376,7 @@ struct RealGdf {
 
 void PrintTo(const RealGdf& c, std::ostream* os) { *os << c.path; }
 
-class gdfRealFile : public ::testing::TestWithParam<RealGdf> {};
+class GdfRealFile : public ::testing::TestWithParam<RealGdf> {};
 
 // NPAN as written on line 4, read independently of the plugin.
 long long npan_on_line_4(const fs::path& file) {
@@ -388,7 +388,7 @@ long long npan_on_line_4(const fs::path& file) {
   return n;
 }
 
-TEST_P(gdfRealFile, PanelCountAndSymmetryMatchTheFile) {
+TEST_P(GdfRealFile, PanelCountAndSymmetryMatchTheFile) {
   const RealGdf& c = GetParam();
   const fs::path file = kRefData / c.path;
   if (!fs::exists(file)) FAIL() << "reference file not found: " << file;
@@ -407,7 +407,7 @@ TEST_P(gdfRealFile, PanelCountAndSymmetryMatchTheFile) {
 }
 
 INSTANTIATE_TEST_SUITE_P(
-    Refdata, gdfRealFile,
+    Refdata, GdfRealFile,
     ::testing::Values(
         RealGdf{"mss_tanker/tanker.gdf", 2375, false, true, 92310.0},
         RealGdf{"mss_fpso/fpso_low.gdf", 1775, false, true, 97961.0},

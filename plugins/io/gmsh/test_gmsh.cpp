@@ -72,13 +72,13 @@ void expect_error(const std::string& name, const std::string& content, int line,
 
 }  // namespace
 
-TEST(gmsh, ReadsVersion22TrianglesAndQuadrangles) {
+TEST(Gmsh, ReadsVersion22TrianglesAndQuadrangles) {
   const Mesh m = read(write_text("box22.msh", box22()));
   expect_box(m);
   EXPECT_EQ(m.panels()[0].source_line, 21);
 }
 
-TEST(gmsh, ReadsVersion41AsVersion22) {
+TEST(Gmsh, ReadsVersion41AsVersion22) {
   const Mesh a = read(write_text("box22.msh", box22()));
   const Mesh b = read(write_text("box41.msh", box41()));
   expect_box(b);
@@ -87,7 +87,7 @@ TEST(gmsh, ReadsVersion41AsVersion22) {
     for (int k = 0; k < 4; ++k) EXPECT_EQ(a.panels()[i].vertices[k], b.panels()[i].vertices[k]) << i;
 }
 
-TEST(gmsh, WrittenMeshReadsBack) {
+TEST(Gmsh, WrittenMeshReadsBack) {
   const Mesh m = read(write_text("box22.msh", box22())).translated(hydra::Vec3(0.1, 1.0 / 3.0, -0.25));
   const fs::path out = scratch_directory("gmsh") / "again.msh";
   reader().write(m, out, "gmsh");
@@ -97,7 +97,7 @@ TEST(gmsh, WrittenMeshReadsBack) {
     for (int k = 0; k < 4; ++k) EXPECT_EQ(again.panels()[i].vertices[k], m.panels()[i].vertices[k]) << i;
 }
 
-TEST(gmsh, MalformedFilesNameTheLine) {
+TEST(Gmsh, MalformedFilesNameTheLine) {
   expect_error("binary.msh", box22("4.1 1 8"), 2, "binary .msh");
   expect_error("version.msh", box22("3.0 0 8"), 2, "MSH version 3.0");
   expect_error("node.msh", box22("2.2 0 8", "1 2 2 0 1 1 4 9"), 21, "node 9 is not in $Nodes");

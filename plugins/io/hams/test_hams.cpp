@@ -65,7 +65,7 @@ void expect_error(const fs::path& file, int line, const std::string& fragment) {
 // 28.868 m from the centre; displaced volume 13 917 m^3. The columns'
 // waterline nodes lie on those circles (the stored half is y <= 0); the faceted mesh (polygonal columns and pontoons)
 // displaces 1.7% less than the smooth design, hence the 2% bound.
-TEST(hams, ReadsTheOc4HullAsAHalfMesh) {
+TEST(Hams, ReadsTheOc4HullAsAHalfMesh) {
   const Mesh half = read(kOc4 / "HullMesh.pnl");
   EXPECT_EQ(half.size(), 1479u);
   EXPECT_FALSE(half.stored_symmetry().x_plane);
@@ -92,14 +92,14 @@ TEST(hams, ReadsTheOc4HullAsAHalfMesh) {
   EXPECT_LT(h.volume_spread(), 1e-3);  // closed, consistently oriented, normals into the fluid
 }
 
-TEST(hams, ReadsTheOc4WaterplaneLid) {
+TEST(Hams, ReadsTheOc4WaterplaneLid) {
   const Mesh lid = read(kOc4 / "WaterplaneMesh.pnl");
   EXPECT_EQ(lid.size(), 138u);
   for (const auto& p : lid.panels())
     for (int k = 0; k < p.vertex_count; ++k) EXPECT_EQ(p.vertices[k].z(), 0.0);
 }
 
-TEST(hams, WrittenMeshReadsBackBitForBit) {
+TEST(Hams, WrittenMeshReadsBackBitForBit) {
   const Mesh half = read(kOc4 / "HullMesh.pnl");
   const fs::path out = scratch_directory("hams") / "roundtrip.pnl";
   reader().write(half, out, "hams_pnl");
@@ -113,7 +113,7 @@ TEST(hams, WrittenMeshReadsBackBitForBit) {
   }
 }
 
-TEST(hams, SmallMeshTrianglesRepeatTheirLastVertex) {
+TEST(Hams, SmallMeshTrianglesRepeatTheirLastVertex) {
   const Mesh m = read(write_text("small.pnl", small_pnl()));
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(m.panels()[1].vertex_count, 3);
@@ -121,7 +121,7 @@ TEST(hams, SmallMeshTrianglesRepeatTheirLastVertex) {
   EXPECT_NEAR(m.panels()[0].normal.z(), -1.0, 1e-15);
 }
 
-TEST(hams, MalformedFilesNameTheLine) {
+TEST(Hams, MalformedFilesNameTheLine) {
   expect_error(write_text("undefined.pnl", small_pnl("2 5 0 0", "1 4 1 2 3 9\n2 3 1 5 2\n")), 15, "node 9 is not defined");
   expect_error(write_text("vertices.pnl", small_pnl("2 5 0 0", "1 5 1 2 3 4\n2 3 1 5 2\n")), 15, "3 or 4 vertices");
   expect_error(write_text("fewer.pnl", small_pnl("3 5 0 0")), 17, "2 panels found, NPANEL on line 4 declares 3");

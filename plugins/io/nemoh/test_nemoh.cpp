@@ -49,7 +49,7 @@ void expect_error(const std::string& name, const std::string& content, int line,
 
 }  // namespace
 
-TEST(nemoh, ReadsABoxWithItsHydrostatics) {
+TEST(Nemoh, ReadsABoxWithItsHydrostatics) {
   const Mesh m = read(write_text("box.dat", box()));
   ASSERT_EQ(m.size(), 5u);
   EXPECT_FALSE(m.stored_symmetry().y_plane);
@@ -65,7 +65,7 @@ TEST(nemoh, ReadsABoxWithItsHydrostatics) {
   EXPECT_NEAR(length, 8.0, 1e-12);
 }
 
-TEST(nemoh, HalfMeshWithIsymIsReflectedAboutYZero) {
+TEST(Nemoh, HalfMeshWithIsymIsReflectedAboutYZero) {
   // The half y >= 0: bottom and three sides cut at y = 0, no face on y = 0.
   const std::string half =
       "2 1\n1 -1 0 -1\n2 1 0 -1\n3 1 1 -1\n4 -1 1 -1\n5 -1 0 0\n6 1 0 0\n7 1 1 0\n8 -1 1 0\n0 0. 0. 0.\n"
@@ -77,14 +77,14 @@ TEST(nemoh, HalfMeshWithIsymIsReflectedAboutYZero) {
   EXPECT_NEAR(hydra::compute_hydrostatics(full, {}, 1025.0, 9.81, hydra::Vec3::Zero()).volume, 4.0, 1e-12);
 }
 
-TEST(nemoh, TriangleRepeatsANode) {
+TEST(Nemoh, TriangleRepeatsANode) {
   const Mesh m = read(write_text("tri.dat", box("2 0", "1 4 3 3\n1 3 2 2\n1 2 6 5\n2 3 7 6\n3 4 8 7\n4 1 5 8\n")));
   ASSERT_EQ(m.size(), 6u);
   EXPECT_EQ(m.panels()[0].vertex_count, 3);
   EXPECT_NEAR(m.panels()[0].area + m.panels()[1].area, 4.0, 1e-12);
 }
 
-TEST(nemoh, WrittenMeshReadsBackBitForBit) {
+TEST(Nemoh, WrittenMeshReadsBackBitForBit) {
   Mesh m = read(write_text("box.dat", box("2 1")));
   m = m.translated(hydra::Vec3(0.1, 1.0 / 3.0, -1e-3));
   const fs::path out = scratch_directory("nemoh") / "again.dat";
@@ -101,7 +101,7 @@ TEST(nemoh, WrittenMeshReadsBackBitForBit) {
   EXPECT_EQ(lines, 16);
 }
 
-TEST(nemoh, MalformedFilesNameTheLine) {
+TEST(Nemoh, MalformedFilesNameTheLine) {
   expect_error("isym.dat", box("2 3"), 1, "ISYM is 3");
   expect_error("first.dat", box("1 0"), 1, "'2 ISYM'");
   expect_error("node.dat", box("2 0", "1 4 3 9\n"), 11, "node 9 is not in the node list");

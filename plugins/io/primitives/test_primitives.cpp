@@ -135,9 +135,9 @@ void expect_valid(const Mesh& mesh, long long requested) {
 
 // --------------------------------------------------------------- common checks
 
-class primitivesEveryGenerator : public ::testing::TestWithParam<std::string> {};
+class PrimitivesEveryGenerator : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(primitivesEveryGenerator, DefaultMeshIsValid) {
+TEST_P(PrimitivesEveryGenerator, DefaultMeshIsValid) {
   const Mesh mesh = generate(GetParam());
   expect_valid(mesh, 1024);
   EXPECT_EQ(mesh.source(), "generator " + GetParam());
@@ -146,7 +146,7 @@ TEST_P(primitivesEveryGenerator, DefaultMeshIsValid) {
   EXPECT_LT(worst_shape(mesh), GetParam() == "ellipsoid" ? 10.0 : 5.0);
 }
 
-TEST_P(primitivesEveryGenerator, PanelCountFollowsRequest) {
+TEST_P(PrimitivesEveryGenerator, PanelCountFollowsRequest) {
   for (long long n : {40LL, 100LL, 300LL, 2000LL, 5000LL}) {
     SCOPED_TRACE(n);
     expect_valid(generate(GetParam(), {{"panels", n}}), n);
@@ -154,7 +154,7 @@ TEST_P(primitivesEveryGenerator, PanelCountFollowsRequest) {
 }
 
 // Slender or flat bodies still get about the requested count.
-TEST(primitivesCount, PanelCountForExtremeProportions) {
+TEST(PrimitivesCount, PanelCountForExtremeProportions) {
   const std::vector<std::pair<std::string, Values>> bodies = {
       {"cylinder", {{"radius", 0.1}, {"draft", 10.0}}},
       {"cylinder", {{"radius", 10.0}, {"draft", 0.1}}},
@@ -173,7 +173,7 @@ TEST(primitivesCount, PanelCountForExtremeProportions) {
     }
 }
 
-TEST_P(primitivesEveryGenerator, RejectsNonPositiveSize) {
+TEST_P(PrimitivesEveryGenerator, RejectsNonPositiveSize) {
   const std::string size = GetParam() == "barge" || GetParam() == "wigley" || GetParam() == "ellipsoid" ? "length" : "radius";
   for (double bad : {0.0, -1.0, std::nan("")}) {
     try {
@@ -185,11 +185,11 @@ TEST_P(primitivesEveryGenerator, RejectsNonPositiveSize) {
   }
 }
 
-TEST_P(primitivesEveryGenerator, RejectsTooFewPanels) {
+TEST_P(PrimitivesEveryGenerator, RejectsTooFewPanels) {
   EXPECT_THROW(generate(GetParam(), {{"panels", 3LL}}), hydra::InputError);
 }
 
-TEST_P(primitivesEveryGenerator, DescriptorDocumentsEveryParameter) {
+TEST_P(PrimitivesEveryGenerator, DescriptorDocumentsEveryParameter) {
   const auto& spec = spec_of(registry().generator(GetParam()), GetParam());
   EXPECT_FALSE(spec.summary.empty());
   for (const auto& p : spec.params) {
@@ -198,17 +198,17 @@ TEST_P(primitivesEveryGenerator, DescriptorDocumentsEveryParameter) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, primitivesEveryGenerator,
+INSTANTIATE_TEST_SUITE_P(All, PrimitivesEveryGenerator,
                          ::testing::Values("hemisphere", "sphere", "cylinder", "barge", "wigley", "ellipsoid"));
 
-TEST(primitivesPlugin, Descriptor) {
+TEST(PrimitivesPlugin, Descriptor) {
   const auto& d = registry().get("primitives", hydra::PluginKind::io).descriptor;
   EXPECT_EQ(d.version, "1.0.0");
   EXPECT_TRUE(d.params.empty());
   EXPECT_EQ(registry().entries("primitives", hydra::PluginRole::mesh_generator).size(), 6u);
 }
 
-TEST(primitivesPlugin, UnknownGeneratorIsAnInputError) {
+TEST(PrimitivesPlugin, UnknownGeneratorIsAnInputError) {
   try {
     registry().generator("spher");
     ADD_FAILURE() << "unknown generator accepted";
@@ -252,36 +252,36 @@ void expect_second_order(const std::vector<double>& errors) {
 
 const std::vector<long long> kDoublings = {256, 512, 1024, 2048, 4096, 8192};
 
-TEST(primitivesVolume, HemisphereConverges) {
+TEST(PrimitivesVolume, HemisphereConverges) {
   const auto errors = volume_errors("hemisphere", {{"radius", 2.0}}, 2.0 / 3.0 * kPi * 8.0, kDoublings);
   expect_second_order(errors);
   EXPECT_LT(errors[2], 1e-2);  // 1024 panels
 }
 
-TEST(primitivesVolume, SubmergedSphereConverges) {
+TEST(PrimitivesVolume, SubmergedSphereConverges) {
   const auto errors = volume_errors("sphere", {{"centre_z", -3.0}}, 4.0 / 3.0 * kPi, kDoublings);
   expect_second_order(errors);
 }
 
-TEST(primitivesVolume, CylinderConverges) {
+TEST(PrimitivesVolume, CylinderConverges) {
   const Values v = {{"radius", 1.5}, {"draft", 0.75}};
   const auto errors = volume_errors("cylinder", v, kPi * 1.5 * 1.5 * 0.75, kDoublings);
   expect_second_order(errors);
 }
 
-TEST(primitivesVolume, WigleyConverges) {
+TEST(PrimitivesVolume, WigleyConverges) {
   const double L = 2.5, B = 0.25, T = 0.15625;
   const auto errors = volume_errors("wigley", {}, 4.0 / 9.0 * L * B * T, kDoublings);
   expect_second_order(errors);
 }
 
-TEST(primitivesVolume, EllipsoidConverges) {
+TEST(PrimitivesVolume, EllipsoidConverges) {
   const double L = 2.5, B = 0.25, T = 0.15625;  // half-ellipsoid: (2/3) pi (L/2) (B/2) T
   const auto errors = volume_errors("ellipsoid", {}, 2.0 / 3.0 * kPi * (L / 2) * (B / 2) * T, kDoublings);
   expect_second_order(errors);
 }
 
-TEST(primitivesVolume, BargeIsExact) {
+TEST(PrimitivesVolume, BargeIsExact) {
   const Values v = {{"length", 3.0}, {"beam", 1.25}, {"draft", 0.4}, {"centre_x", 0.5}};
   const auto errors = volume_errors("barge", v, 3.0 * 1.25 * 0.4, {100, 1024, 4000});
   for (double e : errors) EXPECT_LT(e, 1e-12);
@@ -289,7 +289,7 @@ TEST(primitivesVolume, BargeIsExact) {
 
 // ------------------------------------------------------------ bodies
 
-TEST(primitivesGeometry, Hemisphere) {
+TEST(PrimitivesGeometry, Hemisphere) {
   const double a = 2.0;
   const Vec3 centre(0.5, -1.0, 0.0);
   const Mesh mesh = generate("hemisphere", {{"radius", a}, {"centre_x", 0.5}, {"centre_y", -1.0}});
@@ -305,14 +305,14 @@ TEST(primitivesGeometry, Hemisphere) {
     EXPECT_GT(s.normal.dot(0.5 * (s.start + s.end) - centre), 0.0);
 }
 
-TEST(primitivesGeometry, SphereAtZeroIsTheHemisphere) {
+TEST(PrimitivesGeometry, SphereAtZeroIsTheHemisphere) {
   const Mesh s = generate("sphere", {{"centre_z", 0.0}});
   const Mesh h = generate("hemisphere");
   ASSERT_EQ(s.size(), h.size());
   EXPECT_NEAR(volumes(s).x(), volumes(h).x(), 1e-14);
 }
 
-TEST(primitivesGeometry, SubmergedSphereHasNoWaterline) {
+TEST(PrimitivesGeometry, SubmergedSphereHasNoWaterline) {
   const Vec3 centre(0.0, 0.0, -1.5);
   const Mesh mesh = generate("sphere", {{"centre_z", -1.5}});
   EXPECT_TRUE(mesh.waterline(1e-9).empty());
@@ -320,7 +320,7 @@ TEST(primitivesGeometry, SubmergedSphereHasNoWaterline) {
   for (const auto& p : mesh.panels()) EXPECT_GT(p.normal.dot(p.centroid - centre), 0.0);
 }
 
-TEST(primitivesGeometry, PiercingSphereIsCutAtTheFreeSurface) {
+TEST(PrimitivesGeometry, PiercingSphereIsCutAtTheFreeSurface) {
   const double a = 1.0, cz = 0.5;
   const Mesh mesh = generate("sphere", {{"centre_z", cz}});
   expect_valid(mesh, 1024);
@@ -331,7 +331,7 @@ TEST(primitivesGeometry, PiercingSphereIsCutAtTheFreeSurface) {
   EXPECT_NEAR(waterline_length(mesh), perimeter, 2e-3 * perimeter);
 }
 
-TEST(primitivesErrors, SphereAboveWaterIsRejected) {
+TEST(PrimitivesErrors, SphereAboveWaterIsRejected) {
   for (double cz : {1.0, 1.0 - 1e-9, 2.5}) {
     try {
       generate("sphere", {{"centre_z", cz}});
@@ -342,7 +342,7 @@ TEST(primitivesErrors, SphereAboveWaterIsRejected) {
   }
 }
 
-TEST(primitivesGeometry, Cylinder) {
+TEST(PrimitivesGeometry, Cylinder) {
   const double a = 1.5, T = 0.75;
   const Mesh mesh = generate("cylinder", {{"radius", a}, {"draft", T}, {"centre_y", 2.0}});
   int side = 0, bottom = 0;
@@ -369,7 +369,7 @@ TEST(primitivesGeometry, Cylinder) {
 
 // Standing on the sea bed: the side only, down to z = -draft, the bottom edge
 // a free edge; about the requested count.
-TEST(primitivesGeometry, BottomMountedCylinderHasNoBottom) {
+TEST(PrimitivesGeometry, BottomMountedCylinderHasNoBottom) {
   const Mesh mesh = generate("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"bottom", false}, {"panels", 600LL}});
   double deepest = 0.0;
   for (const auto& p : mesh.panels()) {
@@ -381,7 +381,7 @@ TEST(primitivesGeometry, BottomMountedCylinderHasNoBottom) {
   EXPECT_NEAR(waterline_length(mesh), 2.0 * kPi, 1e-3 * 2.0 * kPi);
 }
 
-TEST(primitivesGeometry, Barge) {
+TEST(PrimitivesGeometry, Barge) {
   const double L = 3.0, B = 1.25, T = 0.4;
   const Mesh mesh = generate("barge", {{"length", L}, {"beam", B}, {"draft", T}, {"centre_x", 0.5}});
   const Vec3 inside(0.5, 0.0, -0.5 * T);
@@ -393,7 +393,7 @@ TEST(primitivesGeometry, Barge) {
   EXPECT_LT(worst_shape(mesh), 2.0);
 }
 
-TEST(primitivesGeometry, Wigley) {
+TEST(PrimitivesGeometry, Wigley) {
   const double L = 2.5, B = 0.25, T = 0.15625;
   const Mesh mesh = generate("wigley");
   double length = 0.0, beam = 0.0, draft = 0.0;
@@ -421,7 +421,7 @@ TEST(primitivesGeometry, Wigley) {
 
 }  // namespace
 
-TEST(primitivesGeometry, Ellipsoid) {
+TEST(PrimitivesGeometry, Ellipsoid) {
   const double L = 4.0, B = 1.0, T = 0.5, a = L / 2, b = B / 2;
   const Mesh mesh = generate("ellipsoid", {{"length", L}, {"beam", B}, {"draft", T}, {"panels", 2000LL}});
   for (const auto& p : mesh.panels())

@@ -168,7 +168,7 @@ struct LogCapture {
 
 // A closed cube half out of the water is clipped to the open box below z = 0:
 // exact volume, waterplane, waterline and restoring of the 2 x 2 x 1 box.
-TEST(stl, ClosedCubeIsClippedAtTheWaterline) {
+TEST(Stl, ClosedCubeIsClippedAtTheWaterline) {
   LogCapture log;
   const Mesh m = read(write_ascii("cube.stl", box(-1.0, 1.0)));
   EXPECT_TRUE(log.contains("closed surface of 12 triangles clipped at z = 0: 2 kept, 8 cut at the waterline, 2 above"));
@@ -186,7 +186,7 @@ TEST(stl, ClosedCubeIsClippedAtTheWaterline) {
   EXPECT_EQ(m.panels()[0].source_line, 2);  // "facet" line of the first triangle
 }
 
-TEST(stl, BinaryAndAsciiGiveTheSameMesh) {
+TEST(Stl, BinaryAndAsciiGiveTheSameMesh) {
   const auto tris = sphere(3, 0.2);
   const Mesh ascii = read(write_ascii("sphere.stl", tris));
   const Mesh binary = read(write_binary("sphere_binary.stl", tris));
@@ -198,7 +198,7 @@ TEST(stl, BinaryAndAsciiGiveTheSameMesh) {
 
 // Sphere of radius 1 centred at z = 0.2: the cap below z = 0 has height
 // h = 0.8, volume pi h^2 (3 - h) / 3, waterline radius sqrt(1 - 0.04).
-TEST(stl, SphereClippedMatchesTheCapToTheFacetingTolerance) {
+TEST(Stl, SphereClippedMatchesTheCapToTheFacetingTolerance) {
   const Mesh m = read(write_binary("sphere4.stl", sphere(4, 0.2)));
   EXPECT_TRUE(hydra::check_mesh(m).empty());
   const double pi = std::numbers::pi, h = 0.8, r = std::sqrt(1.0 - 0.04);
@@ -223,7 +223,7 @@ TEST(stl, SphereClippedMatchesTheCapToTheFacetingTolerance) {
 
 // The icosphere is symmetric about its equator: the parts below z = 0 with
 // the centre at +0.2 and at -0.2 add up to the whole polyhedron, to round-off.
-TEST(stl, ClippingConservesTheFacetedVolume) {
+TEST(Stl, ClippingConservesTheFacetedVolume) {
   const double below = hydrostatics(read(write_binary("up.stl", sphere(3, 0.2)))).volume;
   const double above = hydrostatics(read(write_binary("down.stl", sphere(3, -0.2)))).volume;
   double whole = 0.0;  // of the closed polyhedron, by the divergence theorem
@@ -231,7 +231,7 @@ TEST(stl, ClippingConservesTheFacetedVolume) {
   EXPECT_NEAR(below + above, whole, 1e-9 * whole);
 }
 
-TEST(stl, DeckOnTheWaterlineIsDropped) {
+TEST(Stl, DeckOnTheWaterlineIsDropped) {
   LogCapture log;
   const Mesh m = read(write_binary("decked.stl", box(-1.0, 0.0)));
   EXPECT_TRUE(log.contains("2 on z = 0 (a deck) dropped"));
@@ -240,7 +240,7 @@ TEST(stl, DeckOnTheWaterlineIsDropped) {
   EXPECT_NEAR(waterline_length(m), 8.0, 1e-6);
 }
 
-TEST(stl, InwardNormalsAreRefused) {
+TEST(Stl, InwardNormalsAreRefused) {
   auto tris = box(-1.0, 1.0);
   for (auto& t : tris) std::swap(t[1], t[2]);
   const std::string e = error_of(write_ascii("inward.stl", tris, -1.0));
@@ -248,7 +248,7 @@ TEST(stl, InwardNormalsAreRefused) {
   EXPECT_NE(e.find("facet normals point out"), std::string::npos) << e;
 }
 
-TEST(stl, InconsistentOrientationNamesTheTriangles) {
+TEST(Stl, InconsistentOrientationNamesTheTriangles) {
   auto tris = box(-1.0, 1.0);
   std::swap(tris[5][1], tris[5][2]);
   const std::string e = error_of(write_ascii("flipped.stl", tris));
@@ -258,14 +258,14 @@ TEST(stl, InconsistentOrientationNamesTheTriangles) {
   EXPECT_NE(b.find("triangle 6"), std::string::npos) << b;
 }
 
-TEST(stl, DisagreeingFacetNormalsAreReportedAndTheVertexOrderKept) {
+TEST(Stl, DisagreeingFacetNormalsAreReportedAndTheVertexOrderKept) {
   LogCapture log;
   const Mesh m = read(write_ascii("normals.stl", box(-1.0, 1.0), -1.0));
   EXPECT_TRUE(log.contains("12 of 12 facet normals disagree with their vertex order"));
   EXPECT_NEAR(hydrostatics(m).volume, 4.0, 1e-12);
 }
 
-TEST(stl, WrittenMeshReadsBackInBothEncodings) {
+TEST(Stl, WrittenMeshReadsBackInBothEncodings) {
   const Mesh m = read(write_binary("sphere3.stl", sphere(3, 0.2)));
   for (const char* format : {"stl", "stl_ascii"}) {
     SCOPED_TRACE(format);
@@ -279,7 +279,7 @@ TEST(stl, WrittenMeshReadsBackInBothEncodings) {
   }
 }
 
-TEST(stl, MalformedFilesNameTheLineOrTriangle) {
+TEST(Stl, MalformedFilesNameTheLineOrTriangle) {
   const fs::path cube = write_ascii("ok.stl", box(-1.0, 1.0));
   std::ifstream in(cube);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -77,7 +77,7 @@ double maccamy_fuchs_drift(double k, double a, double h) {
 // assembly): the full-mesh solve gives the same A, B, X, panel potentials and
 // sources, and every drift value, to 3e-14 (once 1e-11, far_field's
 // near-zero values at ka = 0.1) of each one's largest. ~15 s of CPU.
-TEST(FiniteDepth, BottomMountedCylinderMatchesMacCamyFuchs) {
+TEST(FiniteDepthSolver, BottomMountedCylinderMatchesMacCamyFuchs) {
   const double a = 1.0, h = 1.0;
   Mesh mesh = generate_mesh("cylinder", {{"radius", a}, {"draft", h}, {"bottom", false}, {"panels", 1500LL}});
   mesh.set_symmetry({true, true});
@@ -114,7 +114,7 @@ TEST(FiniteDepth, BottomMountedCylinderMatchesMacCamyFuchs) {
 // force in h = 3, 6, 12 m approach the deep-water values monotonically.
 // Solved by the planes x = 0 and y = 0 (the full-mesh solve's A, B, X to
 // 1.1e-14 of their largest, measured, in each depth).
-TEST(FiniteDepth, TruncatedCylinderTendsToDeepWater) {
+TEST(FiniteDepthSolver, TruncatedCylinderTendsToDeepWater) {
   Mesh mesh = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 800LL}});
   mesh.set_symmetry({true, true});
   const FirstOrderSolver deep({body("cyl", mesh)}, water(), deep_water());

@@ -70,7 +70,7 @@ double relative_error(const hydra::PanelInfluence& a, const hydra::PanelInfluenc
 // the error by ((D/R)^2 + (K D)^2) / 24 (the integrand varies on the scales
 // R and 1/K); the claim allows twice that. The Gauss rules nearer or for
 // larger K D: < 1e-3.
-TEST(deepWaterPlugin, WaveInfluenceMatchesHighOrderQuadrature) {
+TEST(DeepWater, WaveInfluenceMatchesHighOrderQuadrature) {
   hydra::PluginRegistry r;
   auto green = plugin(r);
   hydra::Environment env;
@@ -97,7 +97,7 @@ TEST(deepWaterPlugin, WaveInfluenceMatchesHighOrderQuadrature) {
   std::printf("worst relative error of the wave influence: %.2e\n", worst);
 }
 
-TEST(deepWaterPlugin, LimitsAndPointValues) {
+TEST(DeepWater, LimitsAndPointValues) {
   hydra::PluginRegistry r;
   auto green = plugin(r);
   hydra::Environment env;
@@ -151,7 +151,7 @@ TEST(deepWaterPlugin, LimitsAndPointValues) {
 // 10 m of water: K h >= 6 pi from 4.30 rad/s), then the body's size against
 // the depth (the 2 m wide panel in 10 m); core shows the first, at the
 // config's `green`.
-TEST(deepWaterPlugin, ValidateReturnsEveryRefusal) {
+TEST(DeepWater, ValidateReturnsEveryRefusal) {
   hydra::PluginRegistry r;
   auto green = plugin(r);
   hydra::Environment env;
@@ -190,7 +190,7 @@ const double kOmegas[] = {0.0, 0.5, 2.0, 3.1, 8.0, hydra::kInfiniteFrequency};
 // A block of every panel at every centroid and its mirror images equals
 // the entries asked one by one, bit for bit, and the entries the core skips
 // keep what it wrote there.
-TEST(deepWaterPlugin, BlocksEqualTheirEntriesAndLeaveSkippedOnes) {
+TEST(DeepWater, BlocksEqualTheirEntriesAndLeaveSkippedOnes) {
   hydra::PluginRegistry r;
   const hydra::Mesh mesh = test_panels();
   const auto kernel = plugin(r)->bind(mesh.panels(), hydra::Environment{});
@@ -236,7 +236,7 @@ TEST(deepWaterPlugin, BlocksEqualTheirEntriesAndLeaveSkippedOnes) {
 // for bit) the two entries the kernel's blocks hold, for near and far pairs,
 // small and large panels (the centroid rule holding for one panel of the
 // pair only), the limits, and field points reflected in the symmetry planes.
-TEST(deepWaterPlugin, CorePairShortcutEqualsTwoEntries) {
+TEST(DeepWater, CorePairShortcutEqualsTwoEntries) {
   hydra::PluginRegistry r;
   const hydra::Mesh mesh = test_panels();
   const auto kernel = plugin(r)->bind(mesh.panels(), hydra::Environment{});
@@ -270,7 +270,7 @@ TEST(deepWaterPlugin, CorePairShortcutEqualsTwoEntries) {
 // The source at rest refuses what forward speed would ask (the contract's
 // reserved parts): a frequency with a speed, and the waterline integrals,
 // whose default refuses rather than returning zero.
-TEST(deepWaterPlugin, RefusesForwardSpeedAndWaterlineIntegrals) {
+TEST(DeepWater, RefusesForwardSpeedAndWaterlineIntegrals) {
   hydra::PluginRegistry r;
   const hydra::Mesh mesh = test_panels();
   const auto kernel = plugin(r)->bind(mesh.panels(), hydra::Environment{});

@@ -141,7 +141,7 @@ Errors compare(const hydra::GreenKernel& green, double R, double z, double zeta,
 // Requirement 1: G and grad G to 1e-6 relative over R/h in [0, 50], field and
 // source depths from near z = 0 to the sea bed, Kh in [0.01, 50]. The
 // reference's own accuracy (checked by halving its steps) is ~1e-10.
-TEST(finiteDepth, PointValuesMatchIntegralRepresentation) {
+TEST(FiniteDepth, PointValuesMatchIntegralRepresentation) {
   auto green = load("finite_depth");
   const double h = 1.0;
   const bool long_run = std::getenv("HYDRA_LONG_TESTS") != nullptr;
@@ -240,7 +240,7 @@ const hydra::Mesh& two_panels() {
 // its own (negative, K >> 1/h) image in the free surface, 1/r2 - 1/r2'
 // ~ -z/(2h²) + O(R²/h³): an O(1/h²) depth effect, not an error, below 1e-4 of
 // G only for |z| <= 0.6 m, R <= 1 m and h >= 100 m, which is what is compared.
-TEST(finiteDepth, DeepWaterLimit) {
+TEST(FiniteDepth, DeepWaterLimit) {
   auto fd = load("finite_depth"), deep = load("deep_water");
   double worst_point = 0, worst_panel = 0;
   for (auto [K, h] : std::vector<std::pair<double, double>>{{0.2, 100.0}, {0.5, 100.0}, {0.2, 250.0}}) {
@@ -278,7 +278,7 @@ TEST(finiteDepth, DeepWaterLimit) {
 // distances, in h = 1 and 3 m, Kh = 0.5 .. 10. Same claims as deep_water's
 // test: beyond 3 D with κ D <= 0.5 the midpoint rule errs by
 // ((D/R)^2 + (κ D)^2)/24 (twice that allowed); the Gauss rules < 1e-3.
-TEST(finiteDepth, WaveInfluenceMatchesFineQuadrature) {
+TEST(FiniteDepth, WaveInfluenceMatchesFineQuadrature) {
   auto green = load("finite_depth");
   double worst = 0;
   for (double h : {1.0, 3.0}) {
@@ -312,7 +312,7 @@ TEST(finiteDepth, WaveInfluenceMatchesFineQuadrature) {
 // Requirement 4: vertices below the sea bed are refused with the panel's
 // index and input line; panels touching it (bottom-mounted bodies) work, the
 // bed image of such a panel lying next to it.
-TEST(finiteDepth, SeaBedChecksAndBottomMountedPanels) {
+TEST(FiniteDepth, SeaBedChecksAndBottomMountedPanels) {
   auto green = load("finite_depth");
   std::vector<hydra::Panel> panels = two_panels().panels();
   panels[1] = hydra::make_panel({Vec3(0, -0.1, -1.2), Vec3(0, 0.1, -1.2), Vec3(0, 0.1, -1.0), Vec3(0, -0.1, -1.0)}, 4, 17);
@@ -349,7 +349,7 @@ TEST(finiteDepth, SeaBedChecksAndBottomMountedPanels) {
 }
 
 // Requirement 5.
-TEST(finiteDepth, SupportsFiniteDepthOnly) {
+TEST(FiniteDepth, SupportsFiniteDepthOnly) {
   auto green = load("finite_depth");
   EXPECT_TRUE(green->validate(depth(10.0), {}, {}).empty());
   const auto deep = green->validate(hydra::Environment{}, {}, {});
@@ -361,7 +361,7 @@ TEST(finiteDepth, SupportsFiniteDepthOnly) {
 
 // The two limits: omega = infinity gives G = 0 on z = 0; omega = 0 dG/dz = 0
 // on z = 0 (and on the bed), both finite.
-TEST(finiteDepth, FrequencyLimits) {
+TEST(FiniteDepth, FrequencyLimits) {
   auto green = load("finite_depth");
   const auto kernel = green->bind(two_panels().panels(), depth(2.0));
   for (double R : {0.2, 1.5, 3.0}) {
@@ -390,7 +390,7 @@ TEST(finiteDepth, FrequencyLimits) {
 // approach deep water as h grows. Printed trend; the claim checked is that the
 // deviation shrinks with h at each frequency and is < 2% at h = 12 (its
 // bottom is 11 m, ~ 3.5 wavelengths/2π at the lowest K = 0.5, above the bed).
-TEST(finiteDepth, CylinderApproachesDeepWater) {
+TEST(FiniteDepth, CylinderApproachesDeepWater) {
   using namespace hydra;
   using namespace hydra::testing;
   const Mesh mesh = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 400LL}});
@@ -426,7 +426,7 @@ TEST(finiteDepth, CylinderApproachesDeepWater) {
 // points): 1e-13 of each influence's size, pairs near and far, panels small
 // and large, in shallow and deeper water, and at the limit omega = infinity.
 // Blocks equal their entries asked one by one, bit for bit.
-TEST(finiteDepth, CorePairShortcutAndBlocksEqualTheEntries) {
+TEST(FiniteDepth, CorePairShortcutAndBlocksEqualTheEntries) {
   auto green = load("finite_depth");
   std::vector<std::array<Vec3, 4>> quads;
   for (int k = 0; k < 6; ++k) {
