@@ -63,12 +63,13 @@ struct Agreement {
 // Solves `bodies` with and without their symmetry at each omega and returns
 // the largest relative differences; also checks the solver used `expected`.
 Agreement compare_with_full(const std::vector<SolverBody>& bodies, const Symmetry& expected,
-                            const std::vector<double>& omegas, bool velocities = false) {
+                            const std::vector<double>& omegas, bool velocities = false,
+                            std::shared_ptr<GreenFunction> green = deep_water()) {
   SolverOptions reduced_options, full_options;
   reduced_options.velocities = full_options.velocities = velocities;
   full_options.symmetry = false;
-  const FirstOrderSolver reduced(bodies, water(), deep_water(), reduced_options);
-  const FirstOrderSolver full(bodies, water(), deep_water(), full_options);
+  const FirstOrderSolver reduced(bodies, water(), green, reduced_options);
+  const FirstOrderSolver full(bodies, water(), green, full_options);
   EXPECT_EQ(reduced.symmetry().x_plane, expected.x_plane);
   EXPECT_EQ(reduced.symmetry().y_plane, expected.y_plane);
   EXPECT_FALSE(full.symmetry().x_plane || full.symmetry().y_plane);
@@ -102,6 +103,60 @@ Agreement compare_with_full(const std::vector<SolverBody>& bodies, const Symmetr
 }
 
 const std::vector<double> kOmegas = {0.0, 1.7, std::sqrt(9.81), 4.5, kInfiniteFrequency};
+
+// deep_water's kernel, declaring that G is not symmetric about the plane x = 0
+// (fore_aft) or y = 0 (port_starboard) where `fore_aft` or `port_starboard`
+// is false: as a kernel with forward speed along x must declare for x = 0.
+// Its values are deep_water's, so the full problem's results are the
+// reference, and the solver must reduce by the declared planes alone.
+class DeclaredAsymmetric final : public GreenKernel {
+ public:
+  DeclaredAsymmetric(std::shared_ptr<const GreenKernel> inner, bool fore_aft, bool port_starboard)
+      : inner_(std::move(inner)), fore_aft_(fore_aft), port_starboard_(port_starboard) {}
+  KernelProperties properties() const override {
+    KernelProperties p = inner_->properties();
+    p.fore_aft_symmetric = p.fore_aft_symmetric && fore_aft_;
+    p.port_starboard_symmetric = p.port_starboard_symmetric && port_starboard_;
+    return p;
+  }
+  GreenValue evaluate(const Vec3& x, const Vec3& xi, const WaveFrequency& f) const override {
+    return inner_->evaluate(x, xi, f);
+  }
+  void rankine_block(const BlockRequest& request, RankineBlock& block) const override {
+    inner_->rankine_block(request, block);
+  }
+  void wave_block(const BlockRequest& request, const WaveFrequency& f, WaveBlock& block) const override {
+    inner_->wave_block(request, f, block);
+  }
+  double centroid_weight(int panel, const Vec3& x, const WaveFrequency& f) const override {
+    return inner_->centroid_weight(panel, x, f);
+  }
+  KernelPoint centroid_point(int panel, const Vec3& x, const WaveFrequency& f) const override {
+    return inner_->centroid_point(panel, x, f);
+  }
+
+ private:
+  std::shared_ptr<const GreenKernel> inner_;
+  bool fore_aft_, port_starboard_;
+};
+
+class DeclaredAsymmetricGreen final : public GreenFunction {
+ public:
+  DeclaredAsymmetricGreen(bool fore_aft, bool port_starboard)
+      : inner_(deep_water()), fore_aft_(fore_aft), port_starboard_(port_starboard) {}
+  std::vector<std::string> validate(const Environment& environment, const std::vector<Panel>& panels,
+                                    const std::vector<double>& omegas) const override {
+    return inner_->validate(environment, panels, omegas);
+  }
+  std::shared_ptr<const GreenKernel> bind(const std::vector<Panel>& panels,
+                                          const Environment& environment) const override {
+    return std::make_shared<DeclaredAsymmetric>(inner_->bind(panels, environment), fore_aft_, port_starboard_);
+  }
+
+ private:
+  std::shared_ptr<GreenFunction> inner_;
+  bool fore_aft_, port_starboard_;
+};
 
 }  // namespace
 
@@ -153,6 +208,22 @@ TEST(Symmetry, HemisphereOffCentreAboutYOnlyWithReferenceOffThePlanes) {
   const auto d = compare_with_full({body("hemi", with_symmetry(m, false, true), Vec3(1.5, 0.3, -0.2))},
                                    {false, true}, kOmegas);
   EXPECT_LT(d.worst(), kAgreement);
+}
+
+// A kernel that is not symmetric about x = 0 (KernelProperties::fore_aft_symmetric
+// false, as with forward speed) is reduced by y = 0 alone, one not symmetric
+// about y = 0 by x = 0 alone, although the body has both planes; the
+// results are the full problem's.
+TEST(Symmetry, KernelPropertiesLimitThePlanesUsed) {
+  const Mesh m = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 600LL}});
+  const std::vector<SolverBody> bodies = {body("hemi", with_symmetry(m, true, true), Vec3(0.2, -0.1, -0.3))};
+  const std::vector<double> omegas = {0.0, 2.0, kInfiniteFrequency};
+  const auto y_only = compare_with_full(bodies, {false, true}, omegas, true,
+                                        std::make_shared<DeclaredAsymmetricGreen>(false, true));
+  EXPECT_LT(y_only.worst(), kAgreement);
+  const auto x_only = compare_with_full(bodies, {true, false}, omegas, false,
+                                        std::make_shared<DeclaredAsymmetricGreen>(true, false));
+  EXPECT_LT(x_only.worst(), kAgreement);
 }
 
 // Source formulation: sources, surface velocities and field points.
