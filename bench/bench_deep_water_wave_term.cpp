@@ -5,10 +5,10 @@
 #include "hydra/greens/deep_water_wave_term.hpp"
 
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <numbers>
 #include <random>
 #include <string>
@@ -74,8 +74,8 @@ int main(int argc, char** argv) {
       const auto w = dw::pv_wave_term(s.X, s.Y);
       return w.F + w.dF_dX + w.dF_dY;
     });
-    std::printf("  %-8s %6.2f M/s per core (%5.1f ns each)   [wall clock: %6.2f M/s]\n", kind, r.cpu / 1e6,
-                1e9 / r.cpu, r.wall / 1e6);
+    std::printf("  %-8s %6.2f M/s per core (%5.1f ns each)   [wall clock: %6.2f M/s]\n", kind, r.cpu / 1e6, 1e9 / r.cpu,
+                r.wall / 1e6);
   }
   const auto pts = make("log", 1 << 18);
   const Rate r = evaluations_per_second(pts, n / 4, [](const Sample& s) {
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
     const auto g = dw::green(x, xi, 1.0);
     return g.G.real() + g.grad.x().imag();
   });
-  std::printf("green() complex G + gradient incl. 1/r, 1/r' (log): %6.2f M/s per core (%5.1f ns each)\n",
-              r.cpu / 1e6, 1e9 / r.cpu);
+  std::printf("green() complex G + gradient incl. 1/r, 1/r' (log): %6.2f M/s per core (%5.1f ns each)\n", r.cpu / 1e6,
+              1e9 / r.cpu);
   return 0;
 }

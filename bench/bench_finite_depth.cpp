@@ -23,8 +23,9 @@ int main(int argc, char** argv) {
     const auto& p = registry.get(name, hydra::PluginKind::green);
     hydra::Environment env;
     if (name == "finite_depth") env.depth = std::atof(argv[2]);
-    const hydra::FirstOrderSolver solver({hydra::SolverBody{"hemi", mesh, hydra::Vec3::Zero(), false, {}}}, env,
-                                         registry.create_as<hydra::GreenFunction>(p, hydra::ParamSet::defaults(p.descriptor.params)));
+    const hydra::FirstOrderSolver solver(
+        {hydra::SolverBody{"hemi", mesh, hydra::Vec3::Zero(), false, {}}}, env,
+        registry.create_as<hydra::GreenFunction>(p, hydra::ParamSet::defaults(p.descriptor.params)));
     double best = 1e300, total = 1e300;
     for (int r = 0; r < 3; ++r) {
       const double omega = std::sqrt(9.81) * (1.0 + 0.01 * r);  // a new frequency each time (tables rebuilt)
@@ -33,7 +34,7 @@ int main(int argc, char** argv) {
       total = std::min(total, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
       best = std::min(best, hydra::FirstOrderAccess::timings(sol).assembly);
     }
-    std::printf("%-12s panels %zu: rankine (once) %.3f s, per frequency: assembly %.3f s, total %.3f s\n",
-                name.c_str(), mesh.size(), solver.rankine_assembly_seconds(), best, total);
+    std::printf("%-12s panels %zu: rankine (once) %.3f s, per frequency: assembly %.3f s, total %.3f s\n", name.c_str(),
+                mesh.size(), solver.rankine_assembly_seconds(), best, total);
   }
 }

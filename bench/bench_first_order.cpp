@@ -56,7 +56,9 @@ double dgemm_gflops(int n) {
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: bench_first_order PANELS THREADS [REPEAT] [none|y|xy] [none|lid] [potential|velocities] [METHOD] [BLAS_THREADS]\n");
+    std::fprintf(stderr,
+                 "usage: bench_first_order PANELS THREADS [REPEAT] [none|y|xy] [none|lid] [potential|velocities] "
+                 "[METHOD] [BLAS_THREADS]\n");
     return 2;
   }
   const long long panels = std::atoll(argv[1]);
@@ -74,7 +76,8 @@ int main(int argc, char** argv) {
   const std::string method = argc > 7 ? argv[7] : "lu";
   if ((lid != "none" && lid != "lid") || (formulation != "potential" && formulation != "velocities") ||
       !hydra::parse_linear_method(method, options.linear.method)) {
-    std::fprintf(stderr, "bench_first_order: LID is none or lid, VELOCITIES potential or velocities, METHOD "
+    std::fprintf(stderr,
+                 "bench_first_order: LID is none or lid, VELOCITIES potential or velocities, METHOD "
                  "automatic, lu, mixed or gmres\n");
     return 2;
   }
@@ -90,8 +93,8 @@ int main(int argc, char** argv) {
   params.set("panels", panels);
   hydra::Mesh mesh = registry.create_as<hydra::MeshGenerator>(gen, {})->generate(params);
   const auto& green_plugin = registry.get("deep_water", hydra::PluginKind::green);
-  auto green = registry.create_as<hydra::GreenFunction>(green_plugin,
-                                                       hydra::ParamSet::defaults(green_plugin.descriptor.params));
+  auto green =
+      registry.create_as<hydra::GreenFunction>(green_plugin, hydra::ParamSet::defaults(green_plugin.descriptor.params));
   mesh.set_symmetry({symmetry == "xy", symmetry != "none"});
   hydra::Environment env;
   env.rho = 1000;
@@ -117,14 +120,17 @@ int main(int argc, char** argv) {
   const double m = (n + n_lid) / blocks;  // size of each class's matrix
   const double systems = options.velocities ? 2.0 : 1.0;
   const double lu_gflops = systems * blocks * (8.0 / 3.0) * m * m * m / best.factorization * 1e-9;
-  const double matrices_mb = blocks * (1.0 + systems) * 16.0 * m * m / 1e6;  // S, 2 pi I - D (and the source system) of every class
-  const double peak_mb = usage.ru_maxrss / 1024.0;  // before the dgemm's own matrices
+  const double matrices_mb =
+      blocks * (1.0 + systems) * 16.0 * m * m / 1e6;  // S, 2 pi I - D (and the source system) of every class
+  const double peak_mb = usage.ru_maxrss / 1024.0;    // before the dgemm's own matrices
   const double dgemm = dgemm_gflops(2048);
-  std::printf("panels %6.0f lid %4.0f threads %d (BLAS %d) symmetry %-4s %-10s | rankine (once) %7.3f s | per frequency: total %7.3f s = "
-              "assembly %7.3f + LU %7.3f (%5.1f GFLOP/s, %3.0f%% of dgemm %5.1f) + rest %6.3f | peak RSS %7.1f MB "
-              "(complex matrices %7.1f MB) | %s %s\n",
-              n, n_lid, threads, blas_threads, symmetry.c_str(), formulation.c_str(), solver.rankine_assembly_seconds(), best_total,
-              best.assembly, best.factorization, lu_gflops, 100.0 * lu_gflops / dgemm, dgemm, best.solve, peak_mb,
-              matrices_mb, method.c_str(), hydra::describe(best.linear_solves).c_str());
+  std::printf(
+      "panels %6.0f lid %4.0f threads %d (BLAS %d) symmetry %-4s %-10s | rankine (once) %7.3f s | per frequency: total "
+      "%7.3f s = "
+      "assembly %7.3f + LU %7.3f (%5.1f GFLOP/s, %3.0f%% of dgemm %5.1f) + rest %6.3f | peak RSS %7.1f MB "
+      "(complex matrices %7.1f MB) | %s %s\n",
+      n, n_lid, threads, blas_threads, symmetry.c_str(), formulation.c_str(), solver.rankine_assembly_seconds(),
+      best_total, best.assembly, best.factorization, lu_gflops, 100.0 * lu_gflops / dgemm, dgemm, best.solve, peak_mb,
+      matrices_mb, method.c_str(), hydra::describe(best.linear_solves).c_str());
   return 0;
 }

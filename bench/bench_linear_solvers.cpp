@@ -53,8 +53,8 @@ struct System {
 
 // (2 pi I - D) and -S q at omega, as in FirstOrderSolver::solve: the
 // kernel's blocks column by column (every centroid, one panel).
-System assemble(const hydra::Mesh& mesh, const hydra::GreenFunction& green, const hydra::Environment& env,
-                double omega, int headings) {
+System assemble(const hydra::Mesh& mesh, const hydra::GreenFunction& green, const hydra::Environment& env, double omega,
+                int headings) {
   const auto& panels = mesh.panels();
   const int n = static_cast<int>(panels.size());
   const auto kernel = green.bind(panels, env);
@@ -133,8 +133,8 @@ int main(int argc, char** argv) {
   registry.load_all();
   const auto& gen = registry.generator("hemisphere");
   const auto& green_plugin = registry.get("deep_water", hydra::PluginKind::green);
-  auto green = registry.create_as<hydra::GreenFunction>(green_plugin,
-                                                       hydra::ParamSet::defaults(green_plugin.descriptor.params));
+  auto green =
+      registry.create_as<hydra::GreenFunction>(green_plugin, hydra::ParamSet::defaults(green_plugin.descriptor.params));
   hydra::Environment env;
   env.rho = 1000;
   env.g = 9.81;
@@ -181,10 +181,10 @@ int main(int argc, char** argv) {
           const char* unit = stats.attempted == LinearMethod::mixed   ? "refinement"
                              : stats.attempted == LinearMethod::gmres ? "iterations"
                                                                       : "";
-          std::printf("  panels %5d rhs %2d threads %d %-19s %8.3f s (%5.2f x lu) | %3d %-10s | residual %8.1e | "
-                      "vs LU %8.1e",
-                      n, columns, threads, v.name, best, best / lu_seconds, stats.iterations, unit, stats.residual,
-                      diff);
+          std::printf(
+              "  panels %5d rhs %2d threads %d %-19s %8.3f s (%5.2f x lu) | %3d %-10s | residual %8.1e | "
+              "vs LU %8.1e",
+              n, columns, threads, v.name, best, best / lu_seconds, stats.iterations, unit, stats.residual, diff);
           if (v.method == LinearMethod::gmres && stats.iterations > 0) {
             const double break_even = lu_seconds / (best / stats.iterations);
             std::printf(" | break-even %4.0f iterations = %.3f N / rhs", break_even, break_even * columns / n);

@@ -28,8 +28,8 @@
 
 #include "bem/solver.hpp"
 #include "config/config.hpp"
-#include "run/pipeline.hpp"
 #include "plugin/registry.hpp"
+#include "run/pipeline.hpp"
 
 namespace fs = std::filesystem;
 
@@ -56,15 +56,17 @@ hydra::RunConfig hemisphere_sweep(const hydra::PluginRegistry& registry, long lo
   b.mesh.generator_params.set("panels", panels);
   b.symmetry = {symmetry == "xy", symmetry != "none"};
   // The example's mass: rho (2/3) pi a^3, CoG at z = -3a/8 (configs/examples/hemisphere.yaml).
-  b.mass = hydra::MassProperties{2094.395, hydra::Vec3(0, 0, -0.375),
-                                 2094.395 * hydra::Vec3(0.5093 * 0.5093, 0.5093 * 0.5093, 0.6325 * 0.6325).asDiagonal()};
+  b.mass =
+      hydra::MassProperties{2094.395, hydra::Vec3(0, 0, -0.375),
+                            2094.395 * hydra::Vec3(0.5093 * 0.5093, 0.5093 * 0.5093, 0.6325 * 0.6325).asDiagonal()};
   c.bodies.push_back(b);
   for (int i = 0; i < frequencies; ++i) c.omegas.push_back(0.5 + 2.5 * i / std::max(frequencies - 1, 1));
   c.headings_deg = {0, 90};
   c.greens.push_back(choice(registry, green, hydra::PluginKind::green));
   if (drift != "none") c.drifts.push_back(choice(registry, "near_field", hydra::PluginKind::drift));
   if (drift == "all")
-    for (const char* m : {"far_field", "middle_field"}) c.drifts.push_back(choice(registry, m, hydra::PluginKind::drift));
+    for (const char* m : {"far_field", "middle_field"})
+      c.drifts.push_back(choice(registry, m, hydra::PluginKind::drift));
   c.outputs.directory = out;  // no formats: nothing is written
   return c;
 }
@@ -134,7 +136,8 @@ std::string compare(const hydra::RunResults& a, const hydra::RunResults& b) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_parallel_frequencies PANELS [FREQUENCIES] [none|near|all] [REPEAT] [none|y|xy] "
+    std::fprintf(stderr,
+                 "usage: bench_parallel_frequencies PANELS [FREQUENCIES] [none|near|all] [REPEAT] [none|y|xy] "
                  "[THREADS] [GREEN]\n");
     return 2;
   }
@@ -150,7 +153,8 @@ int main(int argc, char** argv) {
   const int threads = argc > 6 ? std::atoi(argv[6]) : omp_get_max_threads();
   const std::string green_name = argc > 7 ? argv[7] : "deep_water";
   spdlog::set_level(spdlog::level::err);
-  mallopt(M_MMAP_THRESHOLD, 1 << 20);  // fixed: glibc would raise it after the first frees  // the 1.5% mass warning of coarse meshes
+  mallopt(M_MMAP_THRESHOLD,
+          1 << 20);  // fixed: glibc would raise it after the first frees  // the 1.5% mass warning of coarse meshes
 
   hydra::PluginRegistry registry;
   registry.add_search_path(HYDRA_PLUGIN_DIR);
@@ -183,11 +187,13 @@ int main(int argc, char** argv) {
   const Timed one_thread = run(config, registry, false, 1);
   fs::remove_all(out);
 
-  const double serial = (best[0].seconds - rankine) / frequencies, concurrent = (best[1].seconds - rankine) / frequencies;
-  std::printf("%s panels %5zu symmetry %-4s drift %-4s threads %d frequencies %d | Rankine %.3f s | per frequency: "
-              "serial %.3f s, concurrent %.3f s (%.2fx) | peak RSS %.0f / %.0f MB\n",
-              green_name.c_str(), mesh.size(), symmetry.c_str(), drift.c_str(), threads, frequencies, rankine, serial, concurrent,
-              serial / concurrent, best[0].peak_mb, best[1].peak_mb);
+  const double serial = (best[0].seconds - rankine) / frequencies,
+               concurrent = (best[1].seconds - rankine) / frequencies;
+  std::printf(
+      "%s panels %5zu symmetry %-4s drift %-4s threads %d frequencies %d | Rankine %.3f s | per frequency: "
+      "serial %.3f s, concurrent %.3f s (%.2fx) | peak RSS %.0f / %.0f MB\n",
+      green_name.c_str(), mesh.size(), symmetry.c_str(), drift.c_str(), threads, frequencies, rankine, serial,
+      concurrent, serial / concurrent, best[0].peak_mb, best[1].peak_mb);
   std::printf("  runs: serial%s s, concurrent%s s\n", samples[0].c_str(), samples[1].c_str());
   std::printf("  concurrent vs serial on 1 thread: %s\n", compare(one_thread.results, best[1].results).c_str());
   std::printf("  concurrent vs serial on %d threads: %s\n", threads, compare(best[0].results, best[1].results).c_str());

@@ -19,7 +19,8 @@ struct Result {
 inline std::string quote(const std::string& s) { return "'" + s + "'"; }
 
 // Runs `ENV hydra ARGS` in `cwd` (ENV: "OMP_NUM_THREADS=1 ..." or empty).
-inline Result run_hydra(const std::string& args, const std::filesystem::path& cwd = std::filesystem::temp_directory_path(),
+inline Result run_hydra(const std::string& args,
+                        const std::filesystem::path& cwd = std::filesystem::temp_directory_path(),
                         const std::string& env = "") {
   const std::string command =
       "cd " + quote(cwd.string()) + " && " + env + " " + quote(HYDRA_EXE) + " " + args + " 2>&1";

@@ -76,7 +76,8 @@ class XmlParser {
     if (e == std::string::npos) fail("unterminated reference");
     const std::string r = s_.substr(p_, e - p_);
     p_ = e + 1;
-    static const std::map<std::string, char> named = {{"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
+    static const std::map<std::string, char> named = {
+        {"amp", '&'}, {"lt", '<'}, {"gt", '>'}, {"quot", '"'}, {"apos", '\''}};
     if (const auto it = named.find(r); it != named.end()) return it->second;
     if (r.size() > 1 && r[0] == '#') {
       const long v = r[1] == 'x' ? std::stol(r.substr(2), nullptr, 16) : std::stol(r.substr(1));

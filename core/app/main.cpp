@@ -6,33 +6,33 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <limits>
 #include <numbers>
-#include <iostream>
 #include <optional>
 #include <utility>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include "compare/compare.hpp"
+#include "compare/comparison_plot.hpp"
 #include "config/config.hpp"
-#include "config/describe.hpp"
 #include "config/defaults.hpp"
+#include "config/describe.hpp"
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/mesh_io.hpp"
 #include "hydra/io/result_io.hpp"
 #include "hydra/io/text.hpp"
+#include "hydra/version.hpp"
 #include "mesh/checks.hpp"
+#include "plugin/registry.hpp"
 #include "run/pipeline.hpp"
 #include "run/prepare.hpp"
-#include "compare/comparison_plot.hpp"
-#include "plugin/registry.hpp"
 #include "util/interrupt.hpp"
-#include "hydra/version.hpp"
 
 namespace fs = std::filesystem;
 using namespace hydra;
@@ -80,15 +80,17 @@ int run_exit_code(const RunConfig& config, const RunResults& results) {
   const RunMetadata& m = results.metadata;
   const std::size_t total = config.omegas.size() * config.greens.size(), written = results.frequencies.size();
   if (m.interrupted_by != 0) {
-    fmt::print(stderr, "hydra: error: interrupted by {}: {} holds the {} of {} frequencies finished; {} solves the "
-               "others\n", signal_name(m.interrupted_by), config.outputs.directory.string(), written, total,
-               resume_command(m));
+    fmt::print(stderr,
+               "hydra: error: interrupted by {}: {} holds the {} of {} frequencies finished; {} solves the "
+               "others\n",
+               signal_name(m.interrupted_by), config.outputs.directory.string(), written, total, resume_command(m));
     return 128 + m.interrupted_by;
   }
   if (!m.failures.empty()) {
-    fmt::print(stderr, "hydra: error: {} of {} frequencies failed (logged above); {} holds the other {}; fix the "
-               "cause, then {} solves only the failed ones\n", m.failures.size(), total,
-               config.outputs.directory.string(), written, resume_command(m));
+    fmt::print(stderr,
+               "hydra: error: {} of {} frequencies failed (logged above); {} holds the other {}; fix the "
+               "cause, then {} solves only the failed ones\n",
+               m.failures.size(), total, config.outputs.directory.string(), written, resume_command(m));
     return 3;
   }
   return 0;
@@ -107,7 +109,7 @@ int cmd_check(PluginRegistry& registry, const fs::path& file, const std::vector<
 // The reader (or writer) and format name for a mesh file: `format` if given,
 // else the format whose extension the file has (case-insensitive: CAD writes ".STL").
 std::pair<const LoadedPlugin*, std::string> mesh_format_of(const PluginRegistry& registry, const fs::path& file,
-                                                          std::string format, bool write = false) {
+                                                           std::string format, bool write = false) {
   if (!format.empty()) return {write ? &registry.mesh_writer(format) : &registry.mesh_format(format), format};
   std::string ext = file.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -220,8 +222,7 @@ int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
   const std::vector<fs::path> references(a.references.begin(), a.references.end());
   const RunResults reference = up_to_omega(reader->read(references, reference_params), a.max_omega);
   const auto rows = compare_results(result, reference);
-  if (rows.empty())
-    throw InputError("nothing to compare: the result and the reference hold no quantity in common");
+  if (rows.empty()) throw InputError("nothing to compare: the result and the reference hold no quantity in common");
 
   fmt::print("{:<20} {:>4} {:>4} {:>7} {:>12} {:>12} {:>12} {:>11} {:>11} {:>8}\n", "quantity", "i", "j", "points",
              "max_abs", "ref_peak", "max_rel", "omega", "period", "heading");
@@ -240,14 +241,14 @@ int cmd_compare(PluginRegistry& registry, const CompareArgs& a) {
   if (!a.plots.empty()) write_comparison_plots(a.plots, result, reference, rows);
 
   if (a.max_relative) {
-    const auto worst = std::max_element(rows.begin(), rows.end(), [](const auto& x, const auto& y) {
-      return x.max_relative < y.max_relative;
-    });
-    const auto above = std::count_if(rows.begin(), rows.end(), [&](const auto& r) { return r.max_relative > *a.max_relative; });
+    const auto worst = std::max_element(rows.begin(), rows.end(),
+                                        [](const auto& x, const auto& y) { return x.max_relative < y.max_relative; });
+    const auto above =
+        std::count_if(rows.begin(), rows.end(), [&](const auto& r) { return r.max_relative > *a.max_relative; });
     if (above > 0) {
-      fmt::print(stderr, "hydra: compare: {} of {} rows above --max-relative {:g} (largest: {} {} {} at {:.4e})\n", above,
-                 rows.size(), *a.max_relative, worst->quantity, worst->i, worst->j > 0 ? std::to_string(worst->j) : "",
-                 worst->max_relative);
+      fmt::print(stderr, "hydra: compare: {} of {} rows above --max-relative {:g} (largest: {} {} {} at {:.4e})\n",
+                 above, rows.size(), *a.max_relative, worst->quantity, worst->i,
+                 worst->j > 0 ? std::to_string(worst->j) : "", worst->max_relative);
       return 1;
     }
   }
@@ -273,18 +274,22 @@ int main(int argc, char** argv) {
   auto* run = app.add_subcommand("run", "run a pipeline config");
   run->add_option("config", config_file, "YAML config")->required();
   std::vector<std::string> overrides;
-  run->add_option("--set", overrides, "KEY=VALUE: set a config value over the file's (KEY a dotted path such as "
-                                      "frequencies.omega or bodies.0.lid, VALUE YAML); repeatable");
+  run->add_option("--set", overrides,
+                  "KEY=VALUE: set a config value over the file's (KEY a dotted path such as "
+                  "frequencies.omega or bodies.0.lid, VALUE YAML); repeatable");
   bool resume = false;
-  run->add_flag("--resume", resume, "continue an interrupted run: take the finished frequencies of OUTDIR/checkpoint "
-                                    "and solve only the others (the inputs must be the same; frequencies may be added)");
+  run->add_flag("--resume", resume,
+                "continue an interrupted run: take the finished frequencies of OUTDIR/checkpoint "
+                "and solve only the others (the inputs must be the same; frequencies may be added)");
   auto* check = app.add_subcommand("check", "validate a config (and its meshes) without solving");
   check->add_option("config", config_file, "YAML config")->required();
   check->add_option("--set", overrides, "KEY=VALUE: as for run");
   auto* plugins = app.add_subcommand("plugins", "list the plugins found");
   auto* describe = app.add_subcommand("describe", "print a plugin's parameters or a config section's keys");
-  describe->add_option("name", name, "a plugin's name, or a config section (environment, bodies, frequencies, "
-                                     "headings, solver, parallel, outputs, plugins, config)")
+  describe
+      ->add_option("name", name,
+                   "a plugin's name, or a config section (environment, bodies, frequencies, "
+                   "headings, solver, parallel, outputs, plugins, config)")
       ->required();
   std::string describe_format_name = "text";
   describe->add_option("--format", describe_format_name, "text, markdown or json");
@@ -306,26 +311,32 @@ int main(int argc, char** argv) {
       "compare", "compare a run's WAMIT files with reference WAMIT/HAMS files (writes comparison.csv)");
   compare->add_option("result", compare_args.result, "HydRA output directory with wamit files, or their stem")
       ->required();
-  compare->add_option("references", compare_args.references,
-                      "reference stems (every WAMIT file of that stem) or files (.1 .3 .3fk .3sc .4 .hst .7 .8 .9 .out)")
+  compare
+      ->add_option("references", compare_args.references,
+                   "reference stems (every WAMIT file of that stem) or files (.1 .3 .3fk .3sc .4 .hst .7 .8 .9 .out)")
       ->required();
   compare->add_option("--reference-first-column", compare_args.reference_column, "first column of the reference files")
       ->check(CLI::IsMember({"period", "omega", "wavenumber"}));
-  compare->add_option("--result-first-column", compare_args.result_column,
-                      "first column of the result files (the writer's first_column)")
+  compare
+      ->add_option("--result-first-column", compare_args.result_column,
+                   "first column of the result files (the writer's first_column)")
       ->check(CLI::IsMember({"period", "omega"}));
-  compare->add_option("--depth", compare_args.depth, "water depth [m] for reference wavenumbers (default: the .out's, else infinite)")
+  compare
+      ->add_option("--depth", compare_args.depth,
+                   "water depth [m] for reference wavenumbers (default: the .out's, else infinite)")
       ->check(CLI::PositiveNumber);
   compare->add_option("--g", compare_args.g, "gravity [m/s^2] (default 9.80665)")->check(CLI::PositiveNumber);
-  compare->add_option("--output", compare_args.output, "comparison CSV file (default: RESULT's directory/comparison.csv)");
+  compare->add_option("--output", compare_args.output,
+                      "comparison CSV file (default: RESULT's directory/comparison.csv)");
   compare->add_option("--plots", compare_args.plots,
                       "directory (created) of SVG plots of result and reference against omega, one per row");
-  compare->add_option("--max-omega", compare_args.max_omega,
-                      "leave out wave frequencies above this [rad/s] on both sides, e.g. where the mesh no longer "
-                      "resolves the waves (limits 0 and infinity are kept)")
+  compare
+      ->add_option("--max-omega", compare_args.max_omega,
+                   "leave out wave frequencies above this [rad/s] on both sides, e.g. where the mesh no longer "
+                   "resolves the waves (limits 0 and infinity are kept)")
       ->check(CLI::PositiveNumber);
-  compare->add_option("--max-relative", compare_args.max_relative,
-                      "exit 1 if any row's max_relative exceeds this value")
+  compare
+      ->add_option("--max-relative", compare_args.max_relative, "exit 1 if any row's max_relative exceeds this value")
       ->check(CLI::NonNegativeNumber);
 
   try {
@@ -355,7 +366,8 @@ int main(int argc, char** argv) {
     if (*plugins) return cmd_plugins(registry);
     if (*describe) return cmd_describe(registry, name, describe_format_name);
     if (*mesh_info) return cmd_mesh_info(registry, mesh_file, mesh_format);
-    if (*mesh_convert) return cmd_mesh_convert(registry, convert_in, convert_out, convert_in_format, convert_out_format);
+    if (*mesh_convert)
+      return cmd_mesh_convert(registry, convert_in, convert_out, convert_in_format, convert_out_format);
     if (*compare) return cmd_compare(registry, compare_args);
   } catch (const InputError& e) {
     fmt::print(stderr, "hydra: error: {}\n", e.what());

@@ -16,7 +16,6 @@ namespace hydra {
 
 namespace {
 
-
 // hydrostatics.csv: body,quantity,value (SI units; docs/config.md lists the quantities).
 Table hydrostatics_table(const RunResults& results) {
   Table t{"hydrostatics", {"body", "quantity", "value"}, {}};
@@ -46,15 +45,14 @@ Table hydrostatics_table(const RunResults& results) {
 }
 
 // added_mass.csv / damping.csv: green,omega,body_i,dof_i,body_j,dof_j,value.
-Table coefficient_table(const RunResults& results, const std::string& name,
-                        Eigen::MatrixXd FrequencyResults::*matrix) {
+Table coefficient_table(const RunResults& results, const std::string& name, Eigen::MatrixXd FrequencyResults::*matrix) {
   Table t{name, {"green", "omega", "body_i", "dof_i", "body_j", "dof_j", "value"}, {}};
   for (const auto& f : results.frequencies) {
     const Eigen::MatrixXd& m = f.*matrix;
     for (Eigen::Index i = 0; i < m.rows(); ++i)
       for (Eigen::Index j = 0; j < m.cols(); ++j)
-        t.rows.push_back({f.green, f.omega, results.bodies[i / 6].name, dof_name(i % 6),
-                          results.bodies[j / 6].name, dof_name(j % 6), m(i, j)});
+        t.rows.push_back({f.green, f.omega, results.bodies[i / 6].name, dof_name(i % 6), results.bodies[j / 6].name,
+                          dof_name(j % 6), m(i, j)});
   }
   return t;
 }
@@ -65,7 +63,8 @@ std::vector<Cell> complex_cells(std::complex<double> z) {
 
 // excitation.csv: green,omega,heading_deg,body,dof,component,re,im,abs,phase_deg.
 Table excitation_table(const RunResults& results) {
-  Table t{"excitation", {"green", "omega", "heading_deg", "body", "dof", "component", "re", "im", "abs", "phase_deg"}, {}};
+  Table t{
+      "excitation", {"green", "omega", "heading_deg", "body", "dof", "component", "re", "im", "abs", "phase_deg"}, {}};
   const std::pair<const char*, Eigen::MatrixXcd FrequencyResults::*> parts[] = {
       {"froude_krylov", &FrequencyResults::froude_krylov},
       {"diffraction", &FrequencyResults::diffraction},
@@ -74,8 +73,12 @@ Table excitation_table(const RunResults& results) {
     for (Eigen::Index h = 0; h < f.excitation.cols(); ++h)
       for (Eigen::Index i = 0; i < f.excitation.rows(); ++i)
         for (const auto& [component, member] : parts) {
-          std::vector<Cell> row = {f.green, f.omega, results.headings_deg[h], results.bodies[i / 6].name,
-                                   dof_name(i % 6), std::string(component)};
+          std::vector<Cell> row = {f.green,
+                                   f.omega,
+                                   results.headings_deg[h],
+                                   results.bodies[i / 6].name,
+                                   dof_name(i % 6),
+                                   std::string(component)};
           for (auto& c : complex_cells((f.*member)(i, h))) row.push_back(c);
           t.rows.push_back(std::move(row));
         }
@@ -113,8 +116,8 @@ Table drift_table(const RunResults& results) {
   Table t{"drift", {"green", "method", "omega", "heading_deg", "body", "dof", "value"}, {}};
   for (const auto& d : results.drift)
     if (d.term == "total")
-      t.rows.push_back({d.green, d.method, d.omega, d.heading_deg, results.bodies[d.body].name,
-                        dof_name(d.dof), d.value});
+      t.rows.push_back(
+          {d.green, d.method, d.omega, d.heading_deg, results.bodies[d.body].name, dof_name(d.dof), d.value});
   return t;
 }
 
@@ -122,17 +125,18 @@ Table drift_terms_table(const RunResults& results) {
   Table t{"drift_terms", {"green", "omega", "heading_deg", "body", "dof", "term", "value"}, {}};
   for (const auto& d : results.drift)
     if (d.term != "total")
-      t.rows.push_back({d.green, d.omega, d.heading_deg, results.bodies[d.body].name, dof_name(d.dof),
-                        d.term, d.value});
+      t.rows.push_back(
+          {d.green, d.omega, d.heading_deg, results.bodies[d.body].name, dof_name(d.dof), d.term, d.value});
   return t;
 }
 
 Table drift_comparison_table(const RunResults& results) {
   Table t{"drift_comparison",
-          {"green", "body", "dof", "method_a", "method_b", "max_absolute_difference", "max_relative_difference"}, {}};
+          {"green", "body", "dof", "method_a", "method_b", "max_absolute_difference", "max_relative_difference"},
+          {}};
   for (const auto& c : compare_drift(results))
-    t.rows.push_back({c.green, results.bodies[c.body].name, dof_name(c.dof), c.method_a, c.method_b,
-                      c.max_absolute, c.max_relative});
+    t.rows.push_back({c.green, results.bodies[c.body].name, dof_name(c.dof), c.method_a, c.method_b, c.max_absolute,
+                      c.max_relative});
   return t;
 }
 
@@ -187,10 +191,11 @@ std::vector<std::complex<double>> comparable_values(const FrequencyResults& f, c
 
 Table green_comparison_table(const RunResults& results) {
   Table t{"green_comparison",
-          {"quantity", "body", "dof", "green_a", "green_b", "max_absolute_difference", "max_relative_difference"}, {}};
+          {"quantity", "body", "dof", "green_a", "green_b", "max_absolute_difference", "max_relative_difference"},
+          {}};
   for (const auto& c : compare_greens(results))
-    t.rows.push_back({c.quantity, results.bodies[c.body].name, dof_name(c.dof), c.green_a, c.green_b,
-                      c.max_absolute, c.max_relative});
+    t.rows.push_back({c.quantity, results.bodies[c.body].name, dof_name(c.dof), c.green_a, c.green_b, c.max_absolute,
+                      c.max_relative});
   return t;
 }
 

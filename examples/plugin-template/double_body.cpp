@@ -94,16 +94,18 @@ class DoubleBody final : public hydra::GreenFunction {
                                     const std::vector<double>& omegas) const override {
     std::vector<std::string> refusals;
     if (!env.deep())
-      refusals.push_back("double_body: only in deep water (environment.depth: infinite); a sea bed needs its own images");
+      refusals.push_back(
+          "double_body: only in deep water (environment.depth: infinite); a sea bed needs its own images");
     for (double omega : omegas)
       if (omega != 0.0)
-        refusals.push_back("double_body: the rigid free surface is the omega -> 0 limit, not omega = " +
-                           std::to_string(omega) + " rad/s; give frequencies: {omega: [0]} (or use deep_water for waves)");
+        refusals.push_back(
+            "double_body: the rigid free surface is the omega -> 0 limit, not omega = " + std::to_string(omega) +
+            " rad/s; give frequencies: {omega: [0]} (or use deep_water for waves)");
     return refusals;
   }
 
   std::shared_ptr<const hydra::GreenKernel> bind(const std::vector<hydra::Panel>& panels,
-                                                  const hydra::Environment&) const override {
+                                                 const hydra::Environment&) const override {
     return std::make_shared<DoubleBodyKernel>(panels, far_ratio_);
   }
 
@@ -112,7 +114,13 @@ class DoubleBody final : public hydra::GreenFunction {
 };
 
 std::vector<hydra::ParamSpec> params() {
-  return {hydra::ParamSpec{"far_ratio", hydra::ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0, {},
+  return {hydra::ParamSpec{"far_ratio",
+                           hydra::ParamType::real,
+                           "",
+                           hydra::bem::kDefaultFarRatio,
+                           2.0,
+                           100.0,
+                           {},
                            "exact panel integrals nearer than this many panel diameters, multipole beyond"}};
 }
 

@@ -63,7 +63,9 @@ struct Case {
 };
 
 // The start of an executable, NUL bytes and all: a binary file given as a GDF.
-constexpr char elf_header[] = "\x7f" "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0\x01\0\0\0\n\xff\xfe\x01\n";
+constexpr char elf_header[] =
+    "\x7f"
+    "ELF\x02\x01\x01\0\0\0\0\0\0\0\0\0\x03\0>\0\x01\0\0\0\n\xff\xfe\x01\n";
 
 std::vector<Case> cases() {
   const std::string fixture = std::string(HYDRA_TEST_PLUGIN_DIR);
@@ -74,8 +76,7 @@ std::vector<Case> cases() {
        "check c.yaml",
        {"mesh.gdf:16", "file ends after 3 of the 5 panels declared by NPAN", "must match"}},
       {"garbage_gdf",
-       {{"mesh.gdf", std::string(std::begin(elf_header), std::end(elf_header) - 1)},
-        {"c.yaml", box_body}},
+       {{"mesh.gdf", std::string(std::begin(elf_header), std::end(elf_header) - 1)}, {"c.yaml", box_body}},
        "check c.yaml",
        {"mesh.gdf:1:1", "byte 0x7f is not text: a GDF is a text file"}},
       {"empty_gdf", {{"mesh.gdf", ""}, {"c.yaml", box_body}}, "check c.yaml", {"mesh.gdf:1", "file is empty"}},
@@ -92,12 +93,22 @@ std::vector<Case> cases() {
        "check c.yaml",
        {"mesh.gdf:10:5", "y of vertex 2 of panel 2 is 'abc', not a number"}},
       {"nan_coordinate",
-       {{"mesh.gdf", [] { auto s = box_gdf(); s.replace(s.find("1 0.5 -0.5"), 10, "1 nan -0.5"); return s; }()},
+       {{"mesh.gdf",
+         [] {
+           auto s = box_gdf();
+           s.replace(s.find("1 0.5 -0.5"), 10, "1 nan -0.5");
+           return s;
+         }()},
         {"c.yaml", box_body}},
        "check c.yaml",
        {"mesh.gdf:6:4", "y of vertex 2 of panel 1 is 'nan', not a finite number"}},
       {"huge_coordinate",
-       {{"mesh.gdf", [] { auto s = box_gdf(); s.replace(s.find("1 0.5 -0.5"), 10, "1e300 0.5 -0.5"); return s; }()},
+       {{"mesh.gdf",
+         [] {
+           auto s = box_gdf();
+           s.replace(s.find("1 0.5 -0.5"), 10, "1e300 0.5 -0.5");
+           return s;
+         }()},
         {"c.yaml", box_body}},
        "check c.yaml",
        {"mesh.gdf:5", "panel 1 has a vertex coordinate of 1e+300 m", "check its units"}},
@@ -119,8 +130,9 @@ std::vector<Case> cases() {
       {"open_wetted_surface",
        {{"mesh.gdf", "flat\n1 9.81\n0 0\n1\n-1 -1 -1\n1 -1 -1\n1 1 -1\n-1 1 -1\n"}, {"c.yaml", box_body}},
        "check c.yaml",
-       {"mesh.gdf:5", "panel 1 has an open edge, from (-1, -1, -1) to (1, -1, -1), that no other panel shares: the "
-                      "wetted surface is open below the free surface (the mesh has no waterline",
+       {"mesh.gdf:5",
+        "panel 1 has an open edge, from (-1, -1, -1) to (1, -1, -1), that no other panel shares: the "
+        "wetted surface is open below the free surface (the mesh has no waterline",
         "a wetted surface may end only at the waterline z = 0: close it"}},
       {"normals_into_the_body",
        {{"mesh.gdf", test_mesh("bad_inverted.gdf")}, {"c.yaml", box_body}},
@@ -133,7 +145,8 @@ std::vector<Case> cases() {
       {"generated_mesh_above_water",
        {{"c.yaml", "bodies:\n  - mesh: {generator: sphere, radius: 1, centre_z: 3, panels: 64}\n    fixed: true\n"}},
        "check c.yaml",
-       {"c.yaml:2:11", "centre_z = 3 m with radius = 1 m puts the sphere above the free surface", "give centre_z < radius"}},
+       {"c.yaml:2:11", "centre_z = 3 m with radius = 1 m puts the sphere above the free surface",
+        "give centre_z < radius"}},
       {"missing_mesh_file",
        {{"c.yaml", "bodies:\n  - mesh: {file: nowhere.gdf}\n    fixed: true\n"}},
        "check c.yaml",
@@ -144,16 +157,20 @@ std::vector<Case> cases() {
        "check c.yaml",
        {"c.yaml:3:18", "bodies[0].mass.mass: -5 is out of range: expected a value > 0"}},
       {"inertia_not_positive_definite",
-       {{"c.yaml", hemisphere("{mass: 2094.395, cog: [0, 0, -0.375], inertia: [[500, 0, 0], [0, -500, 0], [0, 0, 700]]}")}},
+       {{"c.yaml",
+         hemisphere("{mass: 2094.395, cog: [0, 0, -0.375], inertia: [[500, 0, 0], [0, -500, 0], [0, 0, 700]]}")}},
        "check c.yaml",
-       {"c.yaml:3:58", "bodies[0].mass.inertia: the inertia matrix must be positive semi-definite, its smallest principal moment is -500 kg m^2"}},
+       {"c.yaml:3:58",
+        "bodies[0].mass.inertia: the inertia matrix must be positive semi-definite, its smallest principal moment is "
+        "-500 kg m^2"}},
       {"mesh_below_sea_bed",
        {{"c.yaml", "environment: {depth: 0.5}\n" + hemisphere(hemisphere_mass)}},
        "check c.yaml",
        {"c.yaml:3:11", "generator hemisphere: body 'body1' reaches z = -1 m, below the sea bed at z = -0.5 m",
         "increase environment.depth"}},
       {"inertia_not_symmetric",
-       {{"c.yaml", hemisphere("{mass: 2094.395, cog: [0, 0, -0.375], inertia: [[500, 1, 0], [0, 500, 0], [0, 0, 700]]}")}},
+       {{"c.yaml",
+         hemisphere("{mass: 2094.395, cog: [0, 0, -0.375], inertia: [[500, 1, 0], [0, 500, 0], [0, 0, 700]]}")}},
        "check c.yaml",
        {"c.yaml:3:58", "bodies[0].mass.inertia: the inertia matrix must be symmetric"}},
       {"free_body_without_mass",
@@ -189,8 +206,9 @@ std::vector<Case> cases() {
       {"empty_frequency_list",
        {{"c.yaml", hemisphere(hemisphere_mass) + "frequencies: {omega: []}\n"}},
        "check c.yaml",
-       {"c.yaml:4:22", "frequencies.omega: the list is empty; give at least one frequency, or leave out "
-                       "'frequencies' for hydrostatics only"}},
+       {"c.yaml:4:22",
+        "frequencies.omega: the list is empty; give at least one frequency, or leave out "
+        "'frequencies' for hydrostatics only"}},
       {"deep_water_green_in_shallow_water",
        {{"c.yaml", "environment: {depth: 10}\n" + hemisphere(hemisphere_mass) +
                        "green: deep_water\nfrequencies: {omega: [1.0, 2.0]}\n"}},
@@ -201,8 +219,9 @@ std::vector<Case> cases() {
       // across): hydra check passed it, the run refused it inside the sweep
       // without a place.
       {"deep_water_green_body_large_against_depth",
-       {{"c.yaml", "environment: {depth: 50}\nbodies:\n  - mesh: {generator: hemisphere, radius: 5, panels: 64}\n"
-                   "    fixed: true\ngreen: deep_water\nfrequencies: {omega: [2.0]}\n"}},
+       {{"c.yaml",
+         "environment: {depth: 50}\nbodies:\n  - mesh: {generator: hemisphere, radius: 5, panels: 64}\n"
+         "    fixed: true\ngreen: deep_water\nfrequencies: {omega: [2.0]}\n"}},
        "check c.yaml",
        {"c.yaml:5:8", "deep_water: the depth 50 m is 5.0 times the bodies' size 10 m",
         "use the finite_depth Green function, or depth: infinite"}},
@@ -273,10 +292,12 @@ std::vector<Case> cases() {
       // It ended in "hydra: error: std::bad_alloc" (exit 1) after the
       // hydrostatics; the sizes depend on the machine's memory.
       {"dense_matrices_beyond_the_memory",
-       {{"c.yaml", "bodies:\n  - mesh: {generator: hemisphere, panels: 1000000}\n    fixed: true\n"
-                   "frequencies: {omega: [1.0]}\n"}},
+       {{"c.yaml",
+         "bodies:\n  - mesh: {generator: hemisphere, panels: 1000000}\n    fixed: true\n"
+         "frequencies: {omega: [1.0]}\n"}},
        "check c.yaml",
-       {"c.yaml:2:11", "body 'body1': the dense matrices of 1022090 panels need ", " TB (", " of memory are available: about ",
+       {"c.yaml:2:11", "body 'body1': the dense matrices of 1022090 panels need ", " TB (",
+        " of memory are available: about ",
         " panels fit; give fewer panels (the memory grows as their square) or declare the symmetry planes"}},
       {"abi_mismatched_plugin",
        {},
@@ -286,11 +307,9 @@ std::vector<Case> cases() {
        {},
        "--plugin-path " + quote(fixture + "/align_mismatch") + " plugins",
        {"align_mismatch/libhydra_plugin_testalign.so: plugin was built with EIGEN_MAX_ALIGN_BYTES = 64 but this "
-        "hydra with ", "rebuild the plugin with the compiler, Eigen and flags this hydra was built with"}},
-      {"missing_config",
-       {},
-       "check nowhere.yaml",
-       {"nowhere.yaml", "config file not found"}},
+        "hydra with ",
+        "rebuild the plugin with the compiler, Eigen and flags this hydra was built with"}},
+      {"missing_config", {}, "check nowhere.yaml", {"nowhere.yaml", "config file not found"}},
   };
 }
 
@@ -324,8 +343,8 @@ TEST(BadInput, EveryCaseExitsWithCode2AndOneLineNamingFileAndPosition) {
     std::vector<std::string> lines;
     std::istringstream in(r.output);
     for (std::string line; std::getline(in, line);) lines.push_back(line);
-    const auto errors = std::count_if(lines.begin(), lines.end(),
-                                      [](const std::string& l) { return l.find("hydra: error: ") != std::string::npos; });
+    const auto errors = std::count_if(
+        lines.begin(), lines.end(), [](const std::string& l) { return l.find("hydra: error: ") != std::string::npos; });
     EXPECT_EQ(errors, 1) << r.output;
     ASSERT_FALSE(lines.empty());
     EXPECT_EQ(lines.back().rfind("hydra: error: ", 0), 0u) << r.output;
@@ -349,7 +368,8 @@ TEST(BadInput, MissingDefaultWriterIsRefusedByCheck) {
   std::ofstream(dir / "e.yaml") << hemisphere(hemisphere_mass) + "outputs: {formats: [csv]}\n";
   const auto installed = [&](const std::string& args) {
     Result r{-1, ""};
-    FILE* pipe = popen(("cd " + quote(dir.string()) + " && " + quote((bin / "hydra").string()) + " " + args + " 2>&1").c_str(), "r");
+    FILE* pipe = popen(
+        ("cd " + quote(dir.string()) + " && " + quote((bin / "hydra").string()) + " " + args + " 2>&1").c_str(), "r");
     if (!pipe) return r;
     char buffer[4096];
     while (fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
@@ -360,7 +380,9 @@ TEST(BadInput, MissingDefaultWriterIsRefusedByCheck) {
   for (const char* command : {"check c.yaml", "run c.yaml"}) {
     SCOPED_TRACE(command);
     expect_one_error_line(installed(command), {"c.yaml: outputs: no I/O plugin provides the default output format "
-                                               "'json' (", "bin/defaults.yaml:", "install its plugin, or list the "
+                                               "'json' (",
+                                               "bin/defaults.yaml:",
+                                               "install its plugin, or list the "
                                                "formats to write in outputs.formats"});
   }
   expect_one_error_line(installed("check d.yaml"), {"d.yaml:4:10: outputs: no I/O plugin provides the default output "

@@ -9,9 +9,9 @@
 #include <fstream>
 #include <iterator>
 #include <map>
-#include <set>
 #include <numbers>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <tuple>
 #include <vector>
@@ -20,8 +20,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 #include "cli_support.hpp"
-#include "xml_check.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "xml_check.hpp"
 
 using hydra::testing::scratch_directory;
 
@@ -118,7 +118,7 @@ void expect_report_metadata(const fs::path& file, const std::string& config, con
   text << in.rdbuf();
   const std::string html = text.str();
   const XmlElement page = parse_xml(html.substr(html.find('\n') + 1));  // after <!DOCTYPE html>
-  std::vector<std::vector<std::string>> rows;  // of every table
+  std::vector<std::vector<std::string>> rows;                           // of every table
   for (const auto* tr : page.all("tr")) {
     rows.emplace_back();
     for (const auto& td : tr->children) rows.back().push_back(td.text);
@@ -132,14 +132,19 @@ void expect_report_metadata(const fs::path& file, const std::string& config, con
   EXPECT_EQ(row({"config file"}).at(1), config);
   EXPECT_EQ(row({"hydra version"}).at(1), hydra_version());
   EXPECT_EQ(row({"hemi"}), (std::vector<std::string>{"hemi", panels, "0"}));  // hull and lid panels
-  EXPECT_EQ(row({"deep_water", "40"}).size(), 6u);                           // 40 frequencies timed
+  EXPECT_EQ(row({"deep_water", "40"}).size(), 6u);                            // 40 frequencies timed
   EXPECT_GT(std::stod(row({"wall time [s]"}).at(1)), 0.0);
   EXPECT_EQ(row({"started"}).at(1).size(), 24u);  // 2025-01-31T14:05:00+0100
   // Every plugin the run used, by role, with its kind and a version.
-  for (const auto& [role, name, kind] : std::vector<std::tuple<std::string, std::string, std::string>>{
-           {"mesh", "primitives", "io"}, {"green", "deep_water", "green"}, {"drift", "near_field", "drift"},
-           {"drift", "far_field", "drift"}, {"drift", "middle_field", "drift"}, {"output", "csv", "io"},
-           {"output", "json", "io"}, {"output", "html", "io"}})
+  for (const auto& [role, name, kind] :
+       std::vector<std::tuple<std::string, std::string, std::string>>{{"mesh", "primitives", "io"},
+                                                                      {"green", "deep_water", "green"},
+                                                                      {"drift", "near_field", "drift"},
+                                                                      {"drift", "far_field", "drift"},
+                                                                      {"drift", "middle_field", "drift"},
+                                                                      {"output", "csv", "io"},
+                                                                      {"output", "json", "io"},
+                                                                      {"output", "html", "io"}})
     EXPECT_FALSE(row({role, name, kind}).at(3).empty()) << name;
   const auto pre = page.all("pre");
   ASSERT_FALSE(pre.empty());
@@ -226,8 +231,7 @@ TEST(Cli, DriftExampleWritesThreeMethodsAndTheirComparison) {
   const std::vector<std::pair<std::string, std::string>> headers = {
       {"drift.csv", "green,method,omega,heading_deg,body,dof,value"},
       {"drift_terms.csv", "green,omega,heading_deg,body,dof,term,value"},
-      {"drift_comparison.csv",
-       "green,body,dof,method_a,method_b,max_absolute_difference,max_relative_difference"}};
+      {"drift_comparison.csv", "green,body,dof,method_a,method_b,max_absolute_difference,max_relative_difference"}};
   for (const auto& [file, header] : headers) {
     std::ifstream in(out / file);
     std::string first;
@@ -334,10 +338,12 @@ TEST(Cli, BadConfigsGiveOneLineErrorsWithFileLineColumn) {
       {"green", body + "green: deep_watr\n", {"green.yaml:4", "unknown green plugin 'deep_watr'"}},
       {"mesh", "bodies:\n  - mesh: {file: inverted.gdf}\n    fixed: true\n", {"inverted.gdf", "normals point into"}},
       // deep_water in 10 m of water for waves up to 40 m long: refused before any work.
-      {"shallow", "environment: {depth: 10}\n" + body + "green: deep_water\nfrequencies: {omega: [1.0, 2.0]}\n",
+      {"shallow",
+       "environment: {depth: 10}\n" + body + "green: deep_water\nfrequencies: {omega: [1.0, 2.0]}\n",
        {"shallow.yaml:5", "omega = 1 rad/s", "use the finite_depth Green function"}},
       // The unit hemisphere reaches z = -1 m, below a 0.5 m deep sea bed.
-      {"seabed", "environment: {depth: 0.5}\n" + body + "frequencies: {omega: [1.0]}\n",
+      {"seabed",
+       "environment: {depth: 0.5}\n" + body + "frequencies: {omega: [1.0]}\n",
        {"generator hemisphere", "below the sea bed", "increase environment.depth"}},
   };
   for (const auto& [name, text, fragments] : cases) {
@@ -375,21 +381,21 @@ TEST(Cli, LidAutomaticOrFromAFile) {
   const fs::path cwd = scratch_directory("hydra_cli_lid");
   fs::remove_all(cwd);
   fs::create_directories(cwd);
-  auto write = [&](const std::string& name, const std::string& text) {
-    std::ofstream(cwd / name) << text;
-  };
-  const std::string lid_gdf = "lid of the box\n1.0 9.81\n0 0\n2\n"
-                              "-1 -0.5 0\n0 -0.5 0\n0 0.5 0\n-1 0.5 0\n"
-                              "0 -0.5 0\n1 -0.5 0\n1 0.5 0\n0 0.5 0\n";
+  auto write = [&](const std::string& name, const std::string& text) { std::ofstream(cwd / name) << text; };
+  const std::string lid_gdf =
+      "lid of the box\n1.0 9.81\n0 0\n2\n"
+      "-1 -0.5 0\n0 -0.5 0\n0 0.5 0\n-1 0.5 0\n"
+      "0 -0.5 0\n1 -0.5 0\n1 0.5 0\n0 0.5 0\n";
   write("lid.gdf", lid_gdf);
   std::string off = lid_gdf;
   off.replace(off.find("1 0.5 0\n0 0.5 0"), 15, "1 0.5 -0.2\n0 0.5 0");
   write("off.gdf", off);
   // Three panels across x in [-1, 1]: not symmetric about x = 0.
-  write("lopsided.gdf", "lopsided lid\n1.0 9.81\n0 0\n3\n"
-                        "-1 -0.5 0\n0 -0.5 0\n0 0.5 0\n-1 0.5 0\n"
-                        "0 -0.5 0\n0.4 -0.5 0\n0.4 0.5 0\n0 0.5 0\n"
-                        "0.4 -0.5 0\n1 -0.5 0\n1 0.5 0\n0.4 0.5 0\n");
+  write("lopsided.gdf",
+        "lopsided lid\n1.0 9.81\n0 0\n3\n"
+        "-1 -0.5 0\n0 -0.5 0\n0 0.5 0\n-1 0.5 0\n"
+        "0 -0.5 0\n0.4 -0.5 0\n0.4 0.5 0\n0 0.5 0\n"
+        "0.4 -0.5 0\n1 -0.5 0\n1 0.5 0\n0.4 0.5 0\n");
   auto config = [&](const std::string& lid, const std::string& symmetry = "") {
     return "bodies:\n  - mesh: {file: " + data + "/meshes/box.gdf}\n    fixed: true\n    lid: " + lid + symmetry +
            "\nfrequencies: {omega: [3.0]}\nheadings: [0]\noutputs: {directory: out, formats: [csv]}\n";
@@ -591,9 +597,11 @@ TEST(Cli, WamitWriterParametersAreValidated) {
   fs::create_directories(dir);
   const std::string body = "bodies:\n  - mesh: {generator: hemisphere, panels: 64}\n    fixed: true\n";
   const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> cases = {
-      {"key", body + "outputs: {formats: [csv, {plugin: wamit, first_colum: omega}]}\n",
+      {"key",
+       body + "outputs: {formats: [csv, {plugin: wamit, first_colum: omega}]}\n",
        {"key.yaml:4:", "unknown key 'first_colum'", "did you mean 'first_column'"}},
-      {"value", body + "outputs:\n  formats:\n    - {plugin: wamit, first_column: hertz}\n",
+      {"value",
+       body + "outputs:\n  formats:\n    - {plugin: wamit, first_column: hertz}\n",
        {"value.yaml:6:", "'hertz' is not allowed"}},
       {"plugin", body + "outputs: {formats: [{plugin: wamitt}]}\n", {"plugin.yaml:4:", "wamit"}},
   };
@@ -628,7 +636,8 @@ TEST(Cli, MeshConvertRoundTripsThroughEveryFormat) {
   expect_contains(r, "volume [m^3]:      1 ");
   expect_contains(r, "waterplane area [m^2]:  2\n");
   expect_contains(r, "waterline length [m]:   6\n");
-  for (const char* step : {"again.gdf box.dat", "box.dat box.msh", "box.msh box.pnl", "box.pnl BOX.STL --out-format stl_ascii"}) {
+  for (const char* step :
+       {"again.gdf box.dat", "box.dat box.msh", "box.msh box.pnl", "box.pnl BOX.STL --out-format stl_ascii"}) {
     r = run_hydra(std::string("mesh-convert ") + step, cwd);
     EXPECT_EQ(r.exit_code, 0) << step << ": " << r.output;
   }
@@ -662,11 +671,12 @@ TEST(Cli, ClosedStlHullHasTheHydrostaticsOfTheGeneratedBox) {
   std::string stl = "solid box\n";
   for (const auto& f : faces)
     for (const auto& t : {std::array<int, 3>{f[0], f[1], f[2]}, std::array<int, 3>{f[0], f[2], f[3]}})
-      stl += fmt::format("facet normal 0 0 0\nouter loop\nvertex {}\nvertex {}\nvertex {}\nendloop\nendfacet\n", p(t[0]),
-                         p(t[1]), p(t[2]));
+      stl += fmt::format("facet normal 0 0 0\nouter loop\nvertex {}\nvertex {}\nvertex {}\nendloop\nendfacet\n",
+                         p(t[0]), p(t[1]), p(t[2]));
   std::ofstream(cwd / "box.stl") << stl + "endsolid box\n";
   auto config = [](const std::string& mesh) {
-    return "bodies:\n  - name: b\n    mesh: " + mesh + "\n    fixed: true\n"
+    return "bodies:\n  - name: b\n    mesh: " + mesh +
+           "\n    fixed: true\n"
            "frequencies: {omega: [1.0]}\nheadings: [0]\noutputs: {directory: out, formats: [csv]}\n";
   };
   std::ofstream(cwd / "stl.yaml") << config("{file: box.stl}");

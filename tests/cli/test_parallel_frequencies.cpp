@@ -67,9 +67,11 @@ struct Sweep {
     return R"(name: sweep
 bodies:
   - name: hemi
-    mesh: {generator: hemisphere, radius: 1.0, panels: )" + std::to_string(panels) + R"(}
+    mesh: {generator: hemisphere, radius: 1.0, panels: )" +
+           std::to_string(panels) + R"(}
     mass: {mass: 2094.395, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
-)" + extra + "frequencies: {omega: " + omegas + "}\nheadings: [0, 90]\ndrift: " + drift +
+)" + extra +
+           "frequencies: {omega: " + omegas + "}\nheadings: [0, 90]\ndrift: " + drift +
            "\noutputs: {directory: out, formats: [csv], kochin_directions: 12}\nparallel: " + parallel + "\n";
   }
 };
@@ -164,10 +166,12 @@ TEST(CliParallelFrequencies, ConcurrentSweepWritesTheSerialFilesBitForBit) {
     SCOPED_TRACE(name);
     const Sweep sweep{extra};
     const Scratch serial("serial"), concurrent("concurrent"), one("one");
-    const auto s = run_hydra("run " + quote(serial.write("sweep.yaml", sweep.config("{threads: 3, frequencies: false}")).string()),
-                         serial.dir());
-    const auto c = run_hydra("run " + quote(concurrent.write("sweep.yaml", sweep.config("{threads: 3, frequencies: true}")).string()),
-                         concurrent.dir());
+    const auto s =
+        run_hydra("run " + quote(serial.write("sweep.yaml", sweep.config("{threads: 3, frequencies: false}")).string()),
+                  serial.dir());
+    const auto c = run_hydra(
+        "run " + quote(concurrent.write("sweep.yaml", sweep.config("{threads: 3, frequencies: true}")).string()),
+        concurrent.dir());
     ASSERT_EQ(s.exit_code, 0) << s.output;
     ASSERT_EQ(c.exit_code, 0) << c.output;
     expect_contains(s, "deep_water: one frequency at a time on 3 threads, OpenBLAS on 1");
@@ -175,7 +179,8 @@ TEST(CliParallelFrequencies, ConcurrentSweepWritesTheSerialFilesBitForBit) {
     expect_contains(c, "[5/5] deep_water");
     std::vector<fs::path> others = {concurrent.dir()};
     if (name == "full") {  // and the thread count does not matter either
-      const auto o = run_hydra("run " + quote(one.write("sweep.yaml", sweep.config("{threads: 1}")).string()), one.dir());
+      const auto o =
+          run_hydra("run " + quote(one.write("sweep.yaml", sweep.config("{threads: 1}")).string()), one.dir());
       ASSERT_EQ(o.exit_code, 0) << o.output;
       others.push_back(one.dir());
     }
@@ -206,10 +211,12 @@ TEST(CliParallelFrequencies, ForcedConcurrencyAboveTheCrossoverAgreesToRoundOff)
   sweep.omegas = "[0.8, 1.6]";
   sweep.drift = "[near_field, far_field]";
   const Scratch serial("serial_large"), concurrent("concurrent_large");
-  const auto s = run_hydra("run " + quote(serial.write("sweep.yaml", sweep.config("{threads: 2, frequencies: false}")).string()),
-                       serial.dir());
-  const auto c = run_hydra("run " + quote(concurrent.write("sweep.yaml", sweep.config("{threads: 2, frequencies: true}")).string()),
-                       concurrent.dir());
+  const auto s =
+      run_hydra("run " + quote(serial.write("sweep.yaml", sweep.config("{threads: 2, frequencies: false}")).string()),
+                serial.dir());
+  const auto c = run_hydra(
+      "run " + quote(concurrent.write("sweep.yaml", sweep.config("{threads: 2, frequencies: true}")).string()),
+      concurrent.dir());
   ASSERT_EQ(s.exit_code, 0) << s.output;
   ASSERT_EQ(c.exit_code, 0) << c.output;
   expect_contains(s, "deep_water: one frequency at a time on 2 threads, OpenBLAS on 2 (1572 unknowns per system");
@@ -222,7 +229,8 @@ TEST(CliParallelFrequencies, ForcedConcurrencyAboveTheCrossoverAgreesToRoundOff)
       EXPECT_LE(d.largest(), 1e-11 * d.peak);
       continue;
     }
-    EXPECT_LE(d.column.at("max_absolute_difference"), 1e-11 * csv_difference(out_s / "drift.csv", out_c / "drift.csv").peak);
+    EXPECT_LE(d.column.at("max_absolute_difference"),
+              1e-11 * csv_difference(out_s / "drift.csv", out_c / "drift.csv").peak);
     EXPECT_LE(d.column.at("max_relative_difference"), 1e-9);
   }
 }
@@ -232,8 +240,9 @@ TEST(CliParallelFrequencies, ForcedConcurrencyAboveTheCrossoverAgreesToRoundOff)
 // fail (Error). Both modes name the same three, write the other three
 // frequencies' files bit for bit alike, and exit 3 (docs/errors.md).
 TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
-  const std::string sweep = hemisphere_run("frequencies: {omega: [0.5, 1.0, 3.5, 4.0, 1.5, 5.0]}\n"
-                                            "drift: [{plugin: far_field, directions: 16}]\n");
+  const std::string sweep = hemisphere_run(
+      "frequencies: {omega: [0.5, 1.0, 3.5, 4.0, 1.5, 5.0]}\n"
+      "drift: [{plugin: far_field, directions: 16}]\n");
   // The error lines without their "[i/n]" (the order frequencies finish in).
   const auto failures = [](const Result& r) {
     std::set<std::string> lines;
@@ -248,10 +257,11 @@ TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
       "deep_water at omega = 5 rad/s (frequency 6 of 6): far_field: the Kochin function"};
   const Scratch serial("failing_serial"), concurrent("failing_concurrent");
   for (const auto* dir : {&serial, &concurrent}) {
-    const std::string parallel = dir == &serial ? "{threads: 3, frequencies: false}" : "{threads: 3, frequencies: true}";
+    const std::string parallel =
+        dir == &serial ? "{threads: 3, frequencies: false}" : "{threads: 3, frequencies: true}";
     SCOPED_TRACE(parallel);
-    const auto r = run_hydra("run " + quote(dir->write("failing.yaml", sweep + "parallel: " + parallel + "\n").string()),
-                         dir->dir());
+    const auto r = run_hydra(
+        "run " + quote(dir->write("failing.yaml", sweep + "parallel: " + parallel + "\n").string()), dir->dir());
     EXPECT_EQ(r.exit_code, 3) << r.output;
     std::set<std::string> named;
     for (const auto& line : failures(r)) named.insert(line.substr(0, line.find(" function") + 9));
@@ -270,17 +280,19 @@ TEST(CliParallelFrequencies, FailingFrequenciesAreReportedAsInTheSerialSweep) {
 // (InputError, the config's fault): both modes stop with the serial sweep's
 // error, the lowest frequency named, exit 2, and write nothing.
 TEST(CliParallelFrequencies, AnInputErrorAtAFrequencyStopsTheRunAsInTheSerialSweep) {
-  const std::string config = hemisphere_run("frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}\n"
-                                            "drift: [{plugin: middle_field, radius: 0.9}]\n");
+  const std::string config = hemisphere_run(
+      "frequencies: {omega: [0.5, 1.0, 1.5, 2.0]}\n"
+      "drift: [{plugin: middle_field, radius: 0.9}]\n");
   // At the drift's place in the config (line 7, column 9: `{plugin: middle_field, ...}`).
-  const std::string error = "failing.yaml:7:9: deep_water at omega = 0.5 rad/s (frequency 1 of 4): middle_field: body "
-                            "'hemi': the control surface";
+  const std::string error =
+      "failing.yaml:7:9: deep_water at omega = 0.5 rad/s (frequency 1 of 4): middle_field: body "
+      "'hemi': the control surface";
   std::string first;
   for (const std::string parallel : {"{threads: 3, frequencies: false}", "{threads: 3, frequencies: true}"}) {
     SCOPED_TRACE(parallel);
     const Scratch dir("failing");
-    const auto r = run_hydra("run " + quote(dir.write("failing.yaml", config + "parallel: " + parallel + "\n").string()),
-                         dir.dir());
+    const auto r = run_hydra(
+        "run " + quote(dir.write("failing.yaml", config + "parallel: " + parallel + "\n").string()), dir.dir());
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_NE(error_line(r).find(error), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(dir.dir() / "out"));
@@ -298,18 +310,19 @@ TEST(CliParallelFrequencies, ThreadsFollowTheConfigElseOmpNumThreads) {
   const auto automatic = dir.write("automatic.yaml", body);
   auto r = run_hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  expect_contains(r, "deep_water: one frequency at a time on 1 thread, OpenBLAS on 1 (256 unknowns per system; "
-                    "parallel.frequencies: automatic)");
+  expect_contains(r,
+                  "deep_water: one frequency at a time on 1 thread, OpenBLAS on 1 (256 unknowns per system; "
+                  "parallel.frequencies: automatic)");
   r = run_hydra("run " + quote(automatic.string()), dir.dir(), "OMP_NUM_THREADS=3");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "deep_water: 3 frequencies at a time, 1 thread each (256 unknowns per system");
   r = run_hydra("run " + quote(dir.write("two.yaml", body + "parallel: {threads: 2}\n").string()), dir.dir(),
-            "OMP_NUM_THREADS=1");
+                "OMP_NUM_THREADS=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "deep_water: 2 frequencies at a time, 1 thread each");
   // Never more workers than frequencies.
   r = run_hydra("run " + quote(dir.write("few.yaml", body + "parallel: {threads: 8, frequencies: true}\n").string()),
-            dir.dir());
+                dir.dir());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "deep_water: 4 frequencies at a time, 1 thread each");
 }
@@ -318,13 +331,18 @@ TEST(CliParallelFrequencies, BadValuesGiveOneLineErrorsWithFileLineColumn) {
   const Scratch dir("configs");
   const std::string body = "bodies:\n  - mesh: {generator: hemisphere}\n    fixed: true\n";
   const std::vector<std::tuple<std::string, std::string, std::vector<std::string>>> cases = {
-      {"key", body + "parallel: {frequncies: true}\n", {"key.yaml:4:12", "unknown key 'frequncies'", "did you mean 'frequencies'"}},
+      {"key",
+       body + "parallel: {frequncies: true}\n",
+       {"key.yaml:4:12", "unknown key 'frequncies'", "did you mean 'frequencies'"}},
       {"scalar", body + "parallel: true\n", {"scalar.yaml:4:11", "parallel: expected a mapping"}},
-      {"mode", body + "parallel: {frequencies: sometimes}\n",
+      {"mode",
+       body + "parallel: {frequencies: sometimes}\n",
        {"mode.yaml:4:25", "parallel.frequencies: 'sometimes' is not allowed", "automatic", "true", "false"}},
       {"zero", body + "parallel: {threads: 0}\n", {"zero.yaml:4:21", "parallel.threads: 0 is out of range"}},
-      {"word", body + "parallel: {threads: many}\n",
-       {"word.yaml:4:21", "parallel.threads: 'many' is not a number of threads: expected automatic or an integer >= 1"}},
+      {"word",
+       body + "parallel: {threads: many}\n",
+       {"word.yaml:4:21",
+        "parallel.threads: 'many' is not a number of threads: expected automatic or an integer >= 1"}},
       {"list", body + "parallel: {threads: [2]}\n", {"list.yaml:4:21", "expected a single value"}},
   };
   for (const auto& [name, text, fragments] : cases) {
@@ -336,6 +354,9 @@ TEST(CliParallelFrequencies, BadValuesGiveOneLineErrorsWithFileLineColumn) {
     for (const auto& f : fragments) expect_contains(r, f);
   }
   // Valid values pass the check.
-  const auto r = run_hydra("check " + quote(dir.write("ok.yaml", body + "parallel: {threads: automatic, frequencies: automatic}\n").string()), dir.dir());
+  const auto r = run_hydra(
+      "check " +
+          quote(dir.write("ok.yaml", body + "parallel: {threads: automatic, frequencies: automatic}\n").string()),
+      dir.dir());
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }

@@ -44,10 +44,13 @@ bodies:
     mass: {mass: 2063.53, cog: [0, 0, -0.375], radii_of_gyration: [0.5093, 0.5093, 0.6325]}
 frequencies: {omega: [0, 0.5, 1.0, 1.5, 2.0, 2.5, infinite]}
 headings: [0, 90]
-drift: [far_field, {plugin: faulty, )" + faulty + R"(}]
-plugins: {paths: [)" + kFaulty + R"(]}
+drift: [far_field, {plugin: faulty, )" +
+         faulty + R"(}]
+plugins: {paths: [)" +
+         kFaulty + R"(]}
 outputs: {directory: out, formats: [csv, json], kochin_directions: 12}
-parallel: )" + parallel + "\n";
+parallel: )" +
+         parallel + "\n";
 }
 
 fs::path fresh(const std::string& name) {
@@ -79,7 +82,8 @@ std::size_t records(const fs::path& out) {
 pid_t start(const fs::path& dir) {
   const pid_t pid = fork();
   if (pid == 0) {
-    const std::string command = "cd " + quote(dir.string()) + " && exec " + quote(HYDRA_EXE) + " run run.yaml > log 2>&1";
+    const std::string command =
+        "cd " + quote(dir.string()) + " && exec " + quote(HYDRA_EXE) + " run run.yaml > log 2>&1";
     execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
@@ -192,7 +196,8 @@ TEST(Resume, InterruptedRunWritesTheFinishedFrequenciesAndExits128PlusTheSignal)
     std::ifstream in(dir / "out" / "damping.csv");
     std::string line;
     std::getline(in, line);
-    for (; std::getline(in, line);) omegas.insert(line.substr(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1));
+    for (; std::getline(in, line);)
+      omegas.insert(line.substr(line.find(',') + 1, line.find(',', line.find(',') + 1) - line.find(',') - 1));
     EXPECT_EQ(omegas.size(), kept) << read(dir / "out" / "damping.csv").substr(0, 300);
     const Result r = run_hydra("run run.yaml --resume", dir);
     ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -214,8 +219,9 @@ TEST(Resume, FailedFrequencyIsNamedAndTheOthersWritten) {
     const Result r = run_hydra("run run.yaml", dir);
     EXPECT_EQ(r.exit_code, 3) << r.output;
     expect_contains(r, "hydra: error: [4/7] deep_water at omega = 1.5 rad/s (frequency 4 of 7): " + why);
-    EXPECT_EQ(last_line(r.output), "hydra: error: 1 of 7 frequencies failed (logged above); out holds the other 6; fix "
-                                   "the cause, then `hydra run run.yaml --resume` solves only the failed ones");
+    EXPECT_EQ(last_line(r.output),
+              "hydra: error: 1 of 7 frequencies failed (logged above); out holds the other 6; fix "
+              "the cause, then `hydra run run.yaml --resume` solves only the failed ones");
     EXPECT_EQ(records(dir / "out"), 6u);
     const std::string damping = read(dir / "out" / "damping.csv");
     EXPECT_EQ(damping.find(",1.5,"), std::string::npos);
@@ -259,8 +265,9 @@ TEST(Resume, RefusesOtherInputsAndSolvesAddedFrequencies) {
             "with `hydra run CONFIG --resume`, or delete out/checkpoint to start over");
   const Result other = run_hydra("run run.yaml --resume --set headings=[0,45]", dir);
   EXPECT_EQ(other.exit_code, 2);
-  expect_contains(other, "out/checkpoint/run.json: the checkpoint was written for other inputs: 'headings_deg' "
-                         "differs from the config's");
+  expect_contains(other,
+                  "out/checkpoint/run.json: the checkpoint was written for other inputs: 'headings_deg' "
+                  "differs from the config's");
   // The same inputs with 1.5 rad/s left out and 3 rad/s added: only 3 is solved.
   const Result added = run_hydra("run run.yaml --resume --set frequencies.omega=[0,0.5,1.0,2.0,2.5,3.0,infinite]", dir);
   EXPECT_EQ(added.exit_code, 0) << added.output;

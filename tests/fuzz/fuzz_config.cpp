@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <filesystem>
 
-#include "fuzz_support.hpp"
 #include "config/config.hpp"
+#include "fuzz_support.hpp"
 
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   hydra::fuzz::registry();

@@ -9,8 +9,8 @@
 #include "fuzz_support.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/mesh_io.hpp"
-#include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
+#include "mesh/checks.hpp"
 
 namespace {
 

@@ -20,8 +20,8 @@
 #include <system_error>
 
 #include "hydra/error.hpp"
-#include "plugin/registry.hpp"
 #include "hydra/util/log.hpp"
+#include "plugin/registry.hpp"
 
 namespace hydra::fuzz {
 
@@ -49,7 +49,10 @@ inline const std::filesystem::path& scratch_directory() {
     if (!std::filesystem::is_directory(base, ec)) base = std::filesystem::temp_directory_path();
     auto d = base / ("hydra-fuzz-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
-    std::atexit([] { std::error_code ignored; std::filesystem::remove_all(scratch_directory(), ignored); });
+    std::atexit([] {
+      std::error_code ignored;
+      std::filesystem::remove_all(scratch_directory(), ignored);
+    });
     return d;
   }();
   return dir;

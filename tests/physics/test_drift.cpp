@@ -5,8 +5,8 @@
 // the issue sets them for axisymmetric bodies, 5% for the Wigley hull.
 #include <cstdio>
 
-#include "first_order_support.hpp"
 #include "bem/motions.hpp"
+#include "first_order_support.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 
@@ -84,14 +84,15 @@ std::vector<double> omegas_for_ka(const std::vector<double>& kas, double a) {
 void print(const char* title, const std::vector<Drift>& sweep, const std::vector<double>& omegas, int dof) {
   std::printf("%s, dof %d: omega near far middle [N/m^2]\n", title, dof);
   for (std::size_t i = 0; i < sweep.size(); ++i)
-    std::printf("  %.3f %10.4f %10.4f %10.4f\n", omegas[i], sweep[i].at("near_field")[dof], sweep[i].at("far_field")[dof],
-                sweep[i].at("middle_field")[dof]);
+    std::printf("  %.3f %10.4f %10.4f %10.4f\n", omegas[i], sweep[i].at("near_field")[dof],
+                sweep[i].at("far_field")[dof], sweep[i].at("middle_field")[dof]);
 }
 
 }  // namespace
 
 TEST(Drift, FixedCylinderThreeMethodsAgree) {
-  const Case c{generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 3000LL}}), true, MassProperties{}};
+  const Case c{generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", 3000LL}}), true,
+               MassProperties{}};
   const auto omegas = omegas_for_ka({0.2, 0.6, 1.2, 2.0}, 1.0);
   const auto sweep = solve_drift(c, omegas, 0.0);
   print("fixed cylinder a = T = 1", sweep, omegas, 0);

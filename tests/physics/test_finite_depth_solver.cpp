@@ -94,8 +94,8 @@ TEST(FiniteDepthSolver, BottomMountedCylinderMatchesMacCamyFuchs) {
     const double drift_ref = maccamy_fuchs_drift(k, a, h);
     const Eigen::MatrixXcd rao = Eigen::MatrixXcd::Zero(6, 1);
     const DriftInput input{sol, rao, mass, statics};
-    std::printf("ka %.1f: |X1| %.1f vs %.1f (%.2f%%), phase %.2f vs %.2f deg; drift", ka, std::abs(x1),
-                std::abs(ref), 100 * (std::abs(x1) / std::abs(ref) - 1), std::arg(x1) * 180 / std::numbers::pi,
+    std::printf("ka %.1f: |X1| %.1f vs %.1f (%.2f%%), phase %.2f vs %.2f deg; drift", ka, std::abs(x1), std::abs(ref),
+                100 * (std::abs(x1) / std::abs(ref) - 1), std::arg(x1) * 180 / std::numbers::pi,
                 std::arg(ref) * 180 / std::numbers::pi);
     EXPECT_LT(std::abs(x1 - ref), 0.01 * std::abs(ref)) << "ka " << ka;
     for (const char* name : {"far_field", "middle_field", "near_field"}) {
@@ -121,8 +121,8 @@ TEST(FiniteDepthSolver, TruncatedCylinderTendsToDeepWater) {
   for (double omega : {1.5, 2.5}) {
     const auto d = deep.solve(omega, {0.0});
     const double a33 = d.added_mass()(2, 2), b33 = d.damping()(2, 2), x3 = std::abs(d.excitation()(2, 0));
-    std::printf("omega %.1f: deep A33 %.1f B33 %.1f |X3| %.1f; relative difference in h = 3, 6, 12:", omega, a33,
-                b33, x3);
+    std::printf("omega %.1f: deep A33 %.1f B33 %.1f |X3| %.1f; relative difference in h = 3, 6, 12:", omega, a33, b33,
+                x3);
     double previous = INFINITY;
     for (double h : {3.0, 6.0, 12.0}) {
       const FirstOrderSolver solver({body("cyl", mesh)}, water_of_depth(h), finite_depth());

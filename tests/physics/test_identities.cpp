@@ -3,9 +3,9 @@
 // the damping and the far-field (Kochin) flux, symmetry, limits.
 #include <cstdio>
 
+#include "bem/motions.hpp"
 #include "first_order_support.hpp"
 #include "hydra/error.hpp"
-#include "bem/motions.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 
 using namespace hydra;
@@ -16,7 +16,8 @@ namespace {
 // A body without symmetry about its reference point: a cylinder off the
 // origin, reference point elsewhere, so every coupling is nonzero.
 FirstOrderSolver asymmetric_solver() {
-  Mesh m = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 0.8}, {"panels", 800LL}}).translated(Vec3(0.4, -0.3, 0));
+  Mesh m =
+      generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 0.8}, {"panels", 800LL}}).translated(Vec3(0.4, -0.3, 0));
   return FirstOrderSolver({body("cyl", m, Vec3(-0.2, 0.1, -0.3))}, water(), deep_water());
 }
 
@@ -69,8 +70,8 @@ TEST(Identities, DampingEqualsRadiatedEnergyFlux) {
     const Eigen::MatrixXd B = sol.damping();
     for (int j = 0; j < 6; ++j) {
       const Eigen::VectorXcd H = sol.kochin(j, thetas);
-      const double flux = 1000.0 * omega * sol.wavenumber() / (4 * std::numbers::pi) * H.squaredNorm() *
-                          (2 * std::numbers::pi / nt);
+      const double flux =
+          1000.0 * omega * sol.wavenumber() / (4 * std::numbers::pi) * H.squaredNorm() * (2 * std::numbers::pi / nt);
       if (j == 5) {  // yaw of a vertical cylinder radiates only through its offset: tiny, check absolute
         EXPECT_NEAR(B(j, j), flux, 0.01 * B.diagonal().head(3).maxCoeff());
         continue;
@@ -85,8 +86,8 @@ TEST(Identities, DampingEqualsRadiatedEnergyFlux) {
 // zero to round-off relative to the diagonal (1e-6 allows for quadrature
 // point sets that are not exactly mirror-symmetric).
 TEST(Identities, SymmetryForbiddenCouplingsVanish) {
-  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 512LL}}), Vec3(0, 0, -0.3))}, water(),
-                                deep_water());
+  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 512LL}}), Vec3(0, 0, -0.3))},
+                                water(), deep_water());
   const auto sol = solver.solve(2.0, {});
   const Eigen::MatrixXd A = sol.added_mass(), B = sol.damping();
   const double sa = A.diagonal().head(3).maxCoeff(), sb = B.diagonal().head(3).maxCoeff();
@@ -146,7 +147,8 @@ TEST(Identities, HeaveRaoTendsToOneInLongWaves) {
 // independent of the heading. This ties the diffraction solution (X3 from
 // phi_I + phi_D) to the radiation solution (B33): 1% as for Haskind.
 TEST(Identities, HeaveExcitationFromDampingForAnAxisymmetricBody) {
-  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 800LL}}))}, water(), deep_water());
+  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 800LL}}))}, water(),
+                                deep_water());
   const double rho = 1000.0, g = 9.81;
   for (double omega : {1.0, 2.5, 4.0}) {
     const auto sol = solver.solve(omega, {0.0, 1.0});
@@ -173,10 +175,12 @@ TEST(Identities, HeaveExcitationTendsToHydrostaticInLongWaves) {
 // Misuse of the post-processing API is an error naming the shapes, not a crash:
 // a fixed body still has its 6 (zero) RAO rows.
 TEST(FirstOrderApi, TotalWeightsCheckTheRaoShape) {
-  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 100LL}}))}, water(), deep_water());
+  const FirstOrderSolver solver({body("hemi", generate_mesh("hemisphere", {{"panels", 100LL}}))}, water(),
+                                deep_water());
   const auto sol = solver.solve(2.0, {0.0, 0.5});
   EXPECT_NO_THROW(sol.total_weights(Eigen::MatrixXcd::Zero(6, 2), 1));
-  for (const auto& bad : {Eigen::MatrixXcd(Eigen::MatrixXcd::Zero(0, 2)), Eigen::MatrixXcd(Eigen::MatrixXcd::Zero(6, 1))}) {
+  for (const auto& bad :
+       {Eigen::MatrixXcd(Eigen::MatrixXcd::Zero(0, 2)), Eigen::MatrixXcd(Eigen::MatrixXcd::Zero(6, 1))}) {
     try {
       sol.total_weights(bad, 0);
       ADD_FAILURE() << "accepted a " << bad.rows() << " x " << bad.cols() << " RAO";

@@ -7,13 +7,13 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "first_order_support.hpp"
 #include "bem/lid.hpp"
 #include "bem/motions.hpp"
+#include "first_order_support.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "run/pipeline.hpp"
 #include "hydra/testing/errors.hpp"
+#include "run/pipeline.hpp"
 
 using namespace hydra;
 using namespace hydra::test;
@@ -207,7 +207,7 @@ namespace {
 // in waves along +x: velocities at field points near the hull (diffraction
 // and heave radiation) and the surge drift of the three methods.
 struct Flow {
-  Eigen::MatrixXcd velocity;  // points x (3 components x 2 problems)
+  Eigen::MatrixXcd velocity;             // points x (3 components x 2 problems)
   double near = 0, middle = 0, far = 0;  // Fx / (rho g a) per unit amplitude squared
 };
 
@@ -254,7 +254,8 @@ std::vector<Flow> flows(long long panels, bool lid, const std::vector<double>& o
               lid ? "on" : "off");
   for (std::size_t i = 0; i < omegas.size(); ++i) {
     std::printf("  %.4f ", omegas[i]);
-    for (Eigen::Index p = 0; p < out[i].velocity.rows(); ++p) std::printf(" %.5f", out[i].velocity.row(p).head(3).norm());
+    for (Eigen::Index p = 0; p < out[i].velocity.rows(); ++p)
+      std::printf(" %.5f", out[i].velocity.row(p).head(3).norm());
     std::printf(" | %.5f %.5f %.5f\n", out[i].near, out[i].middle, out[i].far);
   }
   return out;
@@ -271,9 +272,7 @@ double velocity_kink(const std::vector<Flow>& v) {
   return (v[1].velocity - line).cwiseAbs().maxCoeff() / v[1].velocity.cwiseAbs().maxCoeff();
 }
 
-double drift_kink(const std::vector<Flow>& v, double Flow::*m) {
-  return std::abs(v[1].*m - 0.5 * (v[0].*m + v[2].*m));
-}
+double drift_kink(const std::vector<Flow>& v, double Flow::*m) { return std::abs(v[1].*m - 0.5 * (v[0].*m + v[2].*m)); }
 
 }  // namespace
 
@@ -342,8 +341,8 @@ TEST(Irregular, LidLeavesVelocitiesAwayFromIrregularFrequencies) {
 // 456 free-surface panels in the full body. With `lid: true` they become
 // the lid; without, solving them as hull would be silently wrong: an error.
 TEST(Lid, PanelsOnTheFreeSurfaceOfAGdfAreItsLid) {
-  const fs::path gdf = fs::path(HYDRA_REFERENCE_DATA) / "iea15_umaine_semi" / "wamit_inputs_1stOrder" /
-                       "IEA-15-240-RWT.gdf";
+  const fs::path gdf =
+      fs::path(HYDRA_REFERENCE_DATA) / "iea15_umaine_semi" / "wamit_inputs_1stOrder" / "IEA-15-240-RWT.gdf";
   if (!fs::exists(gdf)) FAIL() << gdf << " not found";
   BodyConfig config;
   config.name = "semi";

@@ -10,8 +10,8 @@
 // ran (or, where it may not converge, that it fell back to the LU).
 #include <cstdio>
 
-#include "first_order_support.hpp"
 #include "bem/lid.hpp"
+#include "first_order_support.hpp"
 #include "hydra/util/log.hpp"
 
 using namespace hydra;
@@ -130,7 +130,9 @@ Mesh barge(long long panels, double x = 0.0) {
   return generate_mesh("barge", {{"length", 3.0}, {"beam", 1.2}, {"draft", 0.6}, {"panels", panels}, {"centre_x", x}});
 }
 
-Mesh cylinder(long long panels) { return generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}}); }
+Mesh cylinder(long long panels) {
+  return generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}});
+}
 
 // omega^2 a / g = ka for a body of size a = 1.
 double omega_of(double ka) { return std::sqrt(9.81 * ka); }
@@ -138,7 +140,8 @@ double omega_of(double ka) { return std::sqrt(9.81 * ka); }
 }  // namespace
 
 TEST(LinearSolvers, Hemisphere) {
-  expect_all_methods_agree({"hemisphere 1024", {body("hemi", hemisphere(1024))},
+  expect_all_methods_agree({"hemisphere 1024",
+                            {body("hemi", hemisphere(1024))},
                             {0.0, omega_of(0.5), omega_of(1.0), omega_of(3.0), kInfiniteFrequency}});
 }
 
@@ -149,7 +152,8 @@ TEST(LinearSolvers, SharpEdgedBarge) {
 }
 
 TEST(LinearSolvers, TwoBodies) {
-  expect_all_methods_agree({"hemisphere + barge", {body("hemi", hemisphere(500)), body("barge", barge(500, 3.5), Vec3(3.5, 0, 0))},
+  expect_all_methods_agree({"hemisphere + barge",
+                            {body("hemi", hemisphere(500)), body("barge", barge(500, 3.5), Vec3(3.5, 0, 0))},
                             {omega_of(1.0)}});
 }
 

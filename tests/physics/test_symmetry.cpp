@@ -9,17 +9,17 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "first_order_support.hpp"
 #include "bem/lid.hpp"
 #include "bem/motions.hpp"
+#include "first_order_support.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "run/pipeline.hpp"
 #include "hydra/testing/errors.hpp"
 #include "hydra/testing/meshes.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "run/pipeline.hpp"
 
-using hydra::testing::scratch_directory;
 using hydra::testing::expect_input_error;
+using hydra::testing::scratch_directory;
 
 using namespace hydra;
 using namespace hydra::test;
@@ -55,9 +55,7 @@ BodyDynamics dynamics(const SolverBody& b) {
 
 struct Agreement {
   double added_mass = 0, damping = 0, excitation = 0, rao = 0, potential = 0, sources = 0, velocity = 0, field = 0;
-  double worst() const {
-    return std::max({added_mass, damping, excitation, rao, potential, sources, velocity, field});
-  }
+  double worst() const { return std::max({added_mass, damping, excitation, rao, potential, sources, velocity, field}); }
 };
 
 // Solves `bodies` with and without their symmetry at each omega and returns
@@ -183,7 +181,8 @@ Mesh graded_barge(double length, double beam, double draft, long long panels, do
     if (p.centroid.x() < 0 || p.centroid.y() < 0) continue;
     std::array<Vec3, 4> v = p.vertices;
     for (auto& x : v)
-      x = Vec3(grade(x.x(), 0.5 * length), grade(x.y(), 0.5 * beam), grade(x.z() + 0.5 * draft, 0.5 * draft) - 0.5 * draft);
+      x = Vec3(grade(x.x(), 0.5 * length), grade(x.y(), 0.5 * beam),
+               grade(x.z() + 0.5 * draft, 0.5 * draft) - 0.5 * draft);
     quarter.push_back(v);
   }
   Mesh q = Mesh::from_quads(quarter);
@@ -205,8 +204,8 @@ TEST(Symmetry, BargeAboutBothPlanesAndAboutOne) {
 // antisymmetric), which the projection of each right-hand side handles.
 TEST(Symmetry, HemisphereOffCentreAboutYOnlyWithReferenceOffThePlanes) {
   const Mesh m = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 900LL}, {"centre_x", 1.5}});
-  const auto d = compare_with_full({body("hemi", with_symmetry(m, false, true), Vec3(1.5, 0.3, -0.2))},
-                                   {false, true}, kOmegas);
+  const auto d =
+      compare_with_full({body("hemi", with_symmetry(m, false, true), Vec3(1.5, 0.3, -0.2))}, {false, true}, kOmegas);
   EXPECT_LT(d.worst(), kAgreement);
 }
 
@@ -218,11 +217,11 @@ TEST(Symmetry, KernelPropertiesLimitThePlanesUsed) {
   const Mesh m = generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", 600LL}});
   const std::vector<SolverBody> bodies = {body("hemi", with_symmetry(m, true, true), Vec3(0.2, -0.1, -0.3))};
   const std::vector<double> omegas = {0.0, 2.0, kInfiniteFrequency};
-  const auto y_only = compare_with_full(bodies, {false, true}, omegas, true,
-                                        std::make_shared<DeclaredAsymmetricGreen>(false, true));
+  const auto y_only =
+      compare_with_full(bodies, {false, true}, omegas, true, std::make_shared<DeclaredAsymmetricGreen>(false, true));
   EXPECT_LT(y_only.worst(), kAgreement);
-  const auto x_only = compare_with_full(bodies, {true, false}, omegas, false,
-                                        std::make_shared<DeclaredAsymmetricGreen>(true, false));
+  const auto x_only =
+      compare_with_full(bodies, {true, false}, omegas, false, std::make_shared<DeclaredAsymmetricGreen>(true, false));
   EXPECT_LT(x_only.worst(), kAgreement);
 }
 
@@ -233,8 +232,8 @@ TEST(Symmetry, VelocitiesOfTheSourceFormulation) {
   EXPECT_LT(both.worst(), kAgreement);
   EXPECT_GT(both.velocity, 0.0);  // compared, not skipped
   const Mesh w = generate_mesh("wigley", {{"panels", 600LL}, {"centre_x", 0.8}});
-  const auto y = compare_with_full({body("wigley", with_symmetry(w, false, true), Vec3(0.8, 0, 0))}, {false, true},
-                                   {3.0}, true);
+  const auto y =
+      compare_with_full({body("wigley", with_symmetry(w, false, true), Vec3(0.8, 0, 0))}, {false, true}, {3.0}, true);
   EXPECT_LT(y.worst(), kAgreement);
 }
 
@@ -324,7 +323,6 @@ TEST(Symmetry, ConfigClaimingSymmetryOfAnAsymmetricMeshIsAnInputError) {
   config.symmetry = {true, false};  // x = 0 it has
   EXPECT_TRUE(load_body_mesh(config, registry).symmetry().x_plane);
 }
-
 
 namespace {
 
@@ -432,5 +430,6 @@ TEST(Symmetry, AsymmetricLidIsRefused) {
       quads.push_back({p.vertices[0], p.vertices[1], p.vertices[2], p.vertices[p.vertex_count - 1]});
   b.lid = Mesh::from_quads(quads);
   b.lid.set_source("half.gdf");
-  expect_input_error([&] { FirstOrderSolver({b}, water(), deep_water()); }, {"body 'cylinder'", "lid", "not symmetric"});
+  expect_input_error([&] { FirstOrderSolver({b}, water(), deep_water()); },
+                     {"body 'cylinder'", "lid", "not symmetric"});
 }

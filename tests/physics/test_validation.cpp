@@ -79,7 +79,8 @@ std::vector<Row> validate(const std::string& name, const std::vector<std::string
   std::string refs;
   for (const auto& r : references) refs += " " + quote((kRefdata / r).string());
   const Result compare = run_hydra("-q compare " + quote(out.string()) + refs + " " + options + " --output " +
-                                   quote((out / "comparison.csv").string()), kRoot);
+                                       quote((out / "comparison.csv").string()),
+                                   kRoot);
   EXPECT_EQ(compare.exit_code, 0) << compare.output;
   return read_comparison(out / "comparison.csv");
 }
@@ -97,7 +98,8 @@ struct Missed {
 void expect_within(const std::vector<Row>& rows, const std::map<std::string, double>& targets,
                    const std::vector<std::string>& required, const std::vector<Missed>& missed = {}) {
   for (const auto& q : required)
-    EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [&](const Row& r) { return r.quantity == q; })) << q << " not compared";
+    EXPECT_TRUE(std::any_of(rows.begin(), rows.end(), [&](const Row& r) { return r.quantity == q; }))
+        << q << " not compared";
   for (const auto& r : rows) {
     const auto t = targets.find(r.quantity);
     if (t == targets.end()) continue;
@@ -119,8 +121,8 @@ void expect_within(const std::vector<Row>& rows, const std::map<std::string, dou
 // with that limit); it is compared, not bounded.
 TEST(Validation, MssTankerAgainstWamit) {
   const auto rows = validate("mss_tanker", {"frequencies.period=[8.63]", "headings={from: 0, to: 180, count: 7}"},
-                             {"mss_tanker/tanker.1", "mss_tanker/tanker.3", "mss_tanker/tanker.4", "mss_tanker/tanker.hst",
-                              "mss_tanker/tanker.out"},
+                             {"mss_tanker/tanker.1", "mss_tanker/tanker.3", "mss_tanker/tanker.4",
+                              "mss_tanker/tanker.hst", "mss_tanker/tanker.out"},
                              "--max-omega 1.99");
   expect_within(rows, {{"added_mass", 0.02}, {"damping", 0.02}, {"excitation", 0.02}, {"rao", 0.05}},
                 {"added_mass", "damping", "excitation", "rao", "drift_near_field"});
@@ -134,9 +136,10 @@ TEST(Validation, MssTankerAgainstWamit) {
 // excitation by 2.7% (the exported panels facet the bilge and the transom,
 // which these weigh by their lever arms): bounded by those measured figures.
 TEST(Validation, MssFpsoAgainstWamitHigherOrder) {
-  const auto rows = validate("mss_fpso", {"frequencies.period=[10.44]", "headings={from: 0, to: 180, count: 7}"},
-                             {"mss_fpso/fpso.1", "mss_fpso/fpso.3", "mss_fpso/fpso.4", "mss_fpso/fpso.hst", "mss_fpso/fpso.9"},
-                             "--max-omega 0.9");
+  const auto rows =
+      validate("mss_fpso", {"frequencies.period=[10.44]", "headings={from: 0, to: 180, count: 7}"},
+               {"mss_fpso/fpso.1", "mss_fpso/fpso.3", "mss_fpso/fpso.4", "mss_fpso/fpso.hst", "mss_fpso/fpso.9"},
+               "--max-omega 0.9");
   std::vector<Row> diagonal, coupling;
   for (const auto& r : rows) ((r.j == 0 || r.i == r.j) ? diagonal : coupling).push_back(r);
   expect_within(diagonal, {{"added_mass", 0.02}, {"damping", 0.02}, {"excitation", 0.02}, {"rao", 0.05}},

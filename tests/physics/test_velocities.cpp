@@ -62,8 +62,8 @@ TEST(Velocities, SurfaceVelocityOfATranslatingSphere) {
 // formulation's centroid-collocation error is O(h), approached from above
 // (measured 4.5%, 2.9%, 1.6% of |grad phi| on 300, 1200, 4800 panels, as
 // other source-distribution codes are 1.4-2.7% high at 1000 panels): it must
-// fall by 1.4x or more from 300 to 1200 panels and be within 3.5% at 1200. The added mass comes from the potential formulation:
-// A11 = rho (2/3) pi a^3 within 1%.
+// fall by 1.4x or more from 300 to 1200 panels and be within 3.5% at 1200. The added mass comes from the potential
+// formulation: A11 = rho (2/3) pi a^3 within 1%.
 TEST(Velocities, FieldPointsAndAddedMassOfATranslatingSphere) {
   const std::vector<Vec3> points = {centre + Vec3(1.5, 0, 0), centre + Vec3(0, 2, 0), centre + Vec3(1, 1, 1),
                                     centre + Vec3(0, 0, 3)};
@@ -119,7 +119,8 @@ TEST(Velocities, GradientIsTheDerivativeOfThePotential) {
   for (int p = 0; p < sol.problem_count(); ++p) {
     // Central differences err by h^2 |phi'''| ~ 1e-8 of the velocity; 1e-10 absolute
     // floor for problems (roll about the axis of a hemisphere) whose flow is zero.
-    const double scale = std::abs(f.velocity[0](0, p)) + std::abs(f.velocity[1](0, p)) + std::abs(f.velocity[2](0, p)) + 1e-5;
+    const double scale =
+        std::abs(f.velocity[0](0, p)) + std::abs(f.velocity[1](0, p)) + std::abs(f.velocity[2](0, p)) + 1e-5;
     for (int c = 0; c < 3; ++c) {
       const std::complex<double> fd = (f.potential(1 + 2 * c, p) - f.potential(2 + 2 * c, p)) / (2 * h);
       EXPECT_LT(std::abs(fd - f.velocity[c](0, p)), 1e-5 * scale) << "problem " << p << " component " << c;

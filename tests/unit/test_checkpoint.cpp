@@ -76,7 +76,8 @@ FrequencyRecord record(double omega, std::mt19937_64& rng, bool pressures) {
   r.drift = {{"deep_water", "near_field", omega, 22.5, 1, 4, "waterline", 1.0 / 3.0},
              {"deep_water", "far_field", omega, -0.0, 0, 0, "total", -7.25e-300}};
   r.timing = {"deep_water", omega, 0.125, 2.5, 1e-3};
-  if (pressures) r.pressures = PanelPressures{"deep_water", omega, awkward_complex(40, 12, rng), awkward_complex(40, 3, rng)};
+  if (pressures)
+    r.pressures = PanelPressures{"deep_water", omega, awkward_complex(40, 12, rng), awkward_complex(40, 3, rng)};
   return r;
 }
 
@@ -97,7 +98,8 @@ void expect_same(const FrequencyRecord& a, const FrequencyRecord& b) {
     EXPECT_EQ(a.drift[i].body, b.drift[i].body);
     EXPECT_EQ(a.drift[i].dof, b.drift[i].dof);
     EXPECT_EQ(std::bit_cast<std::uint64_t>(a.drift[i].value), std::bit_cast<std::uint64_t>(b.drift[i].value));
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.drift[i].heading_deg), std::bit_cast<std::uint64_t>(b.drift[i].heading_deg));
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.drift[i].heading_deg),
+              std::bit_cast<std::uint64_t>(b.drift[i].heading_deg));
   }
   EXPECT_EQ(a.timing.assembly, b.timing.assembly);
   EXPECT_EQ(a.timing.factorization, b.timing.factorization);
@@ -157,8 +159,9 @@ TEST(Checkpoint, ResumesOnlyTheSameInputsAndNeverOverwritesWithoutBeingAsked) {
                 .find("checkpoint/run.json: an unfinished run left 2 finished frequencies here; continue it with "
                       "`hydra run CONFIG --resume`"),
             std::string::npos);
-  EXPECT_NE(message_of([&] { Checkpoint(out, R"({"bodies": [1, 2], "headings_deg": [0, 45]})", true); })
-                .find("the checkpoint was written for other inputs: 'headings_deg' differs from the config's"),
+  EXPECT_NE(message_of([&] {
+              Checkpoint(out, R"({"bodies": [1, 2], "headings_deg": [0, 45]})", true);
+            }).find("the checkpoint was written for other inputs: 'headings_deg' differs from the config's"),
             std::string::npos);
   Checkpoint resumed(out, inputs, true);
   EXPECT_EQ(resumed.size(), 2u);

@@ -44,8 +44,8 @@ RunResults results(const std::vector<double>& omegas, const std::vector<double>&
   r.headings_deg = headings;
   for (double omega : omegas) r.frequencies.push_back(frequency("deep_water", omega, headings));
   for (double omega : drift_omegas)
-    for (double heading : headings) r.drift.push_back(DriftResult{"deep_water", "near_field", omega, heading, 0, 0,
-                                                                  "total", f1(omega, heading)});
+    for (double heading : headings)
+      r.drift.push_back(DriftResult{"deep_water", "near_field", omega, heading, 0, 0, "total", f1(omega, heading)});
   return r;
 }
 
@@ -62,8 +62,8 @@ struct Pair {
   RunResults reference = results({0.0, 0.5, 0.75, 1.0, 2.0, kInf}, {0.0, 150.0}, {0.5, 0.75, 1.0});
   RunResults result = results({0.0, 1.0, 0.5, kInf}, {150.0, 0.0}, {0.5, 1.0, 2.5});
   Pair() {
-    result.frequencies[1].added_mass(2, 2) += 5.0;      // omega = 1
-    result.frequencies[2].excitation(0, 0) += 0.5;      // omega = 0.5, 150 deg
+    result.frequencies[1].added_mass(2, 2) += 5.0;  // omega = 1
+    result.frequencies[2].excitation(0, 0) += 0.5;  // omega = 0.5, 150 deg
     for (auto& d : result.drift)
       if (d.omega == 1.0 && d.heading_deg == 150.0) d.value += 20.0;
     auto other = result.frequencies;

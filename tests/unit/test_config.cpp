@@ -11,10 +11,10 @@
 #include "config/config.hpp"
 #include "config/defaults.hpp"
 #include "hydra/greens/green_function.hpp"
-#include "plugin/registry.hpp"
-#include "test_support.hpp"
 #include "hydra/testing/errors.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "plugin/registry.hpp"
+#include "test_support.hpp"
 
 using hydra::testing::scratch_directory;
 
@@ -51,7 +51,8 @@ const std::string body = R"(bodies:
 TEST(Config, FullConfigIsReadWithUnitsAndDefaults) {
   const auto c = load("full", R"(name: hemisphere
 environment: {rho: 1025, g: 9.80665, depth: infinite}
-plugins: {paths: [)" + fixture_dir + R"(]}
+plugins: {paths: [)" + fixture_dir +
+                                  R"(]}
 )" + body + R"(frequencies: {omega: {from: 0.3, to: 5.4, count: 40}}
 headings: [0, 90]
 drift: [{plugin: fixture, label: a, distance: 7.5, order: 2, weights: [0.5, 1]}]
@@ -144,8 +145,9 @@ TEST(Config, MeshErrors) {
                      {"nofile.yaml:2:18", "does not exist", "relative to the config file"});
   expect_input_error([] { load("gen", "bodies:\n  - mesh: {generator: hemisphre}\n    fixed: true\n"); },
                      {"gen.yaml:2:23", "did you mean 'hemisphere'"});
-  expect_input_error([] { load("genparam", "bodies:\n  - mesh: {generator: hemisphere, radius: -1}\n    fixed: true\n"); },
-                     {"genparam.yaml:2", "radius", "out of range"});
+  expect_input_error(
+      [] { load("genparam", "bodies:\n  - mesh: {generator: hemisphere, radius: -1}\n    fixed: true\n"); },
+      {"genparam.yaml:2", "radius", "out of range"});
   expect_input_error([] { load("genkey", "bodies:\n  - mesh: {generator: hemisphere, raduis: 1}\n    fixed: true\n"); },
                      {"genkey.yaml:2", "unknown key 'raduis'", "did you mean 'radius'"});
   expect_input_error([] { load("both", "bodies:\n  - mesh: {generator: hemisphere, file: a.gdf}\n    fixed: true\n"); },
@@ -169,8 +171,9 @@ TEST(Config, PluginNamesAndParameters) {
                      {"pkey.yaml:6", "unknown key 'distnce'", "did you mean 'distance'"});
   expect_input_error([&] { load("pbool", head + "drift: {plugin: fixture, label: a, enabled: maybe}\n"); },
                      {"pbool.yaml:6", "not a boolean"});
-  expect_input_error([&] { load("twice", head + "drift: [{plugin: fixture, label: a}, {plugin: fixture, label: b}]\n"); },
-                     {"twice.yaml:6", "listed twice"});
+  expect_input_error(
+      [&] { load("twice", head + "drift: [{plugin: fixture, label: a}, {plugin: fixture, label: b}]\n"); },
+      {"twice.yaml:6", "listed twice"});
   expect_input_error([&] { load("format", body + "outputs: {formats: [csv, netcfd]}\n"); },
                      {"format.yaml:5", "output format 'netcfd'"});
 }
@@ -180,20 +183,28 @@ TEST(Config, StructuralErrors) {
   expect_input_error([] { load("scalar", "just a string\n"); }, {"scalar.yaml", "must be a mapping"});
   expect_input_error([] { load("dup", body + "  - name: hemi\n    mesh: {generator: hemisphere}\n    fixed: true\n"); },
                      {"dup.yaml:5", "two bodies are named 'hemi'"});
-  expect_input_error([] { load("inertia", "bodies:\n  - mesh: {generator: hemisphere}\n    mass: {mass: 1, cog: [0, 0, 0], inertia: [[1, 2, 0], [0, 1, 0], [0, 0, 1]]}\n"); },
-                     {"inertia.yaml:3", "symmetric"});
+  expect_input_error(
+      [] {
+        load("inertia",
+             "bodies:\n  - mesh: {generator: hemisphere}\n    mass: {mass: 1, cog: [0, 0, 0], inertia: [[1, 2, 0], [0, "
+             "1, 0], [0, 0, 1]]}\n");
+      },
+      {"inertia.yaml:3", "symmetric"});
   expect_input_error([] { load("nofile_at_all_xyz_missing", ""); }, {"must be a mapping"});
   hydra::PluginRegistry registry;
-  expect_input_error([&] { hydra::load_config("/nonexistent/x.yaml", registry); }, {"/nonexistent/x.yaml", "not found"});
+  expect_input_error([&] { hydra::load_config("/nonexistent/x.yaml", registry); },
+                     {"/nonexistent/x.yaml", "not found"});
 }
 
 // Keys that are not names: an anchor with no key after it (the input
 // tests/fuzz found), a list and a mapping as keys.
 TEST(Config, KeysMustBeNames) {
-  expect_input_error([] { load("anchorkey", "bodies:\n  - mesh: {generator: hemisphere}\n    mass: {mass: 1,&cog: [0, 0, 0]}\n"); },
-                     {"anchorkey.yaml:3:20", "bodies[0].mass: a key must be a name, not a list, a mapping or empty"});
+  expect_input_error(
+      [] { load("anchorkey", "bodies:\n  - mesh: {generator: hemisphere}\n    mass: {mass: 1,&cog: [0, 0, 0]}\n"); },
+      {"anchorkey.yaml:3:20", "bodies[0].mass: a key must be a name, not a list, a mapping or empty"});
   expect_input_error([] { load("listkey", "[name, x]: 1\n"); }, {"listkey.yaml:1:1", "a key must be a name"});
-  expect_input_error([] { load("mapkey", "environment: {{a: 1}: 2}\n"); }, {"mapkey.yaml:1:15", "environment: a key must be a name"});
+  expect_input_error([] { load("mapkey", "environment: {{a: 1}: 2}\n"); },
+                     {"mapkey.yaml:1:15", "environment: a key must be a name"});
 }
 
 TEST(Config, ExclusiveMinimumOfALength) {
@@ -263,9 +274,11 @@ TEST(Config, LinearSolver) {
   EXPECT_EQ(c.linear_solver.tolerance, 1e-12);
   EXPECT_EQ(c.linear_solver.max_iterations, 50);
   for (const std::string m : {"automatic", "lu", "mixed", "gmres"})
-    EXPECT_EQ(hydra::linear_method_name(load("solver_" + m, body + "solver: {method: " + m + "}\n").linear_solver.method), m);
-  expect_input_error([] { load("solvermethod", body + "solver: {method: gmrs}\n"); },
-                     {"solvermethod.yaml:5:18", "solver.method", "'gmrs' is not a linear solver", "did you mean 'gmres'"});
+    EXPECT_EQ(
+        hydra::linear_method_name(load("solver_" + m, body + "solver: {method: " + m + "}\n").linear_solver.method), m);
+  expect_input_error(
+      [] { load("solvermethod", body + "solver: {method: gmrs}\n"); },
+      {"solvermethod.yaml:5:18", "solver.method", "'gmrs' is not a linear solver", "did you mean 'gmres'"});
   expect_input_error([] { load("solverkey", body + "solver: {methd: lu}\n"); },
                      {"solverkey.yaml:5:10", "unknown key 'methd'", "did you mean 'method'"});
   expect_input_error([] { load("solvertol", body + "solver: {tolerance: 1e-2}\n"); },
@@ -293,9 +306,9 @@ hydra::RunConfig load_with(const std::string& name, const std::string& text, con
 // `hydra run CONFIG --set KEY=VALUE`: a value over the file's, validated as
 // if written there; its errors name the option.
 TEST(Config, OverridesReplaceAndAddValues) {
-  const auto c = load_with("set", body + "frequencies: {omega: [1, 2, 3]}\nheadings: [0, 90]\n",
-                           {"frequencies.omega=[0.5]", "headings=45", "bodies.0.lid=true",
-                            "environment.depth=50", "solver={method: lu}"});
+  const auto c = load_with(
+      "set", body + "frequencies: {omega: [1, 2, 3]}\nheadings: [0, 90]\n",
+      {"frequencies.omega=[0.5]", "headings=45", "bodies.0.lid=true", "environment.depth=50", "solver={method: lu}"});
   ASSERT_EQ(c.omegas.size(), 1u);
   EXPECT_EQ(c.omegas[0], 0.5);
   EXPECT_EQ(c.headings_deg, std::vector<double>{45.0});
@@ -379,10 +392,11 @@ TEST(Defaults, TheShippedFileNamesInstalledPluginsInTheirRoles) {
 }
 
 TEST(Defaults, MistakesInTheFileNameItsLine) {
-  const std::string good = "green: {infinite_depth: deep_water, finite_depth: finite_depth}\n"
-                           "outputs: {formats: [csv]}\n"
-                           "compare:\n  format: wamit\n"
-                           "  parameters: {rho: rho, g: g, length_scale: ULEN, first_column: first_column, depth: depth}\n";
+  const std::string good =
+      "green: {infinite_depth: deep_water, finite_depth: finite_depth}\n"
+      "outputs: {formats: [csv]}\n"
+      "compare:\n  format: wamit\n"
+      "  parameters: {rho: rho, g: g, length_scale: ULEN, first_column: first_column, depth: depth}\n";
   EXPECT_EQ(hydra::read_defaults(write_config("good_defaults", good)).formats, std::vector<std::string>{"csv"});
   const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
       {"gren: {}\n" + good, {"bad_defaults.yaml:1:1", "unknown key 'gren'", "did you mean 'green'"}},

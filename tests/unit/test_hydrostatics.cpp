@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "test_support.hpp"
 #include "hydra/testing/meshes.hpp"
+#include "test_support.hpp"
 
 using hydra::Hydrostatics;
 using hydra::MassProperties;
@@ -36,7 +36,8 @@ double rel(double value, double exact) { return std::abs(value - exact) / std::a
 TEST(Hydrostatics, BoxIsExact) {
   const double L = 2.0, B = 1.0, T = 0.5, V = L * B * T;
   const Vec3 cog(0, 0, -0.1);
-  const Hydrostatics h = hydra::compute_hydrostatics(hydra::testing::box_mesh(L, B, T, 3), floating(V, cog), rho, g, cog);
+  const Hydrostatics h =
+      hydra::compute_hydrostatics(hydra::testing::box_mesh(L, B, T, 3), floating(V, cog), rho, g, cog);
   EXPECT_NEAR(h.volume, V, 1e-12);
   for (int i = 0; i < 3; ++i) EXPECT_NEAR(h.volume_estimates[i], V, 1e-12);
   EXPECT_LT(h.volume_spread(), 1e-12);
@@ -119,8 +120,10 @@ TEST(Hydrostatics, HemisphereConvergesToClosedForms) {
   std::printf("hemisphere relative errors (panels: volume z_B C33 C44)\n");
   for (auto [n, e] : {std::pair{256, coarse}, {1024, medium}, {4096, fine}})
     std::printf("  %5d: %.3e %.3e %.3e %.3e\n", n, e.volume, e.zb, e.c33, e.c44);
-  for (auto [c, m, f] : {std::tuple{coarse.volume, medium.volume, fine.volume}, {coarse.zb, medium.zb, fine.zb},
-                         {coarse.c33, medium.c33, fine.c33}, {coarse.c44, medium.c44, fine.c44}}) {
+  for (auto [c, m, f] : {std::tuple{coarse.volume, medium.volume, fine.volume},
+                         {coarse.zb, medium.zb, fine.zb},
+                         {coarse.c33, medium.c33, fine.c33},
+                         {coarse.c44, medium.c44, fine.c44}}) {
     EXPECT_GT(c, m);
     EXPECT_GT(m / f, 3.0);
     EXPECT_LT(m, 5e-3);

@@ -68,7 +68,7 @@ TEST(LineReader, NextDataSkipsCommentLinesAsTheFormatDefinesThem) {
   EXPECT_EQ(with.next_data(0), 1u);
   EXPECT_EQ(with.next_data(2), 3u);
   EXPECT_FALSE(with.is_data(2));
-  EXPECT_EQ(with.tokens(3).size(), 7u);  // the rest of a data line is the reader's to judge
+  EXPECT_EQ(with.tokens(3).size(), 7u);    // the rest of a data line is the reader's to judge
   const LineReader without("m", content);  // a format without comments: every token is data
   EXPECT_EQ(without.next_data(0), 0u);
 }
@@ -81,7 +81,7 @@ TEST(LineReader, IntegersAndTheirErrorsAtTheToken) {
   auto e = error_of([&] { r.integer(1, 2, "the node id", kInteger); });
   EXPECT_EQ(std::string(e.what()), "m.pnl:2:7: the node id is 'x', not an integer");
   e = error_of([&] { r.integer(1, 3, "the node id", kInteger); });
-  EXPECT_EQ(e.where().column, 9);  // 1.5 is a number, not an integer
+  EXPECT_EQ(e.where().column, 9);                         // 1.5 is a number, not an integer
   e = error_of([&] { r.integer(1, 4, "n", kInteger); });  // beyond long long
   EXPECT_EQ(std::string(e.what()), "m.pnl:2:13: n is '99999999999999999999', not an integer");
   e = error_of([&] { r.integer(0, 2, "NNODE", kInteger); });

@@ -8,8 +8,8 @@
 #include <numbers>
 #include <random>
 
-#include <Eigen/QR>
 #include <gtest/gtest.h>
+#include <Eigen/QR>
 
 #include "bem/linear_solve.hpp"
 #include "hydra/error.hpp"

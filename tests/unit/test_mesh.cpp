@@ -5,10 +5,10 @@
 
 #include <gtest/gtest.h>
 
-#include "mesh/checks.hpp"
-#include "test_support.hpp"
 #include "hydra/testing/errors.hpp"
 #include "hydra/testing/meshes.hpp"
+#include "mesh/checks.hpp"
+#include "test_support.hpp"
 
 using hydra::Mesh;
 using hydra::Vec3;
@@ -202,7 +202,8 @@ TEST(MeshChecks, OpenSurfaceNamesThePanelBesideTheHole) {
   const Mesh sunk = rebuilt(box, nullptr, Vec3(0, 0, -0.1));
   expect_input_error([&] { hydra::check_mesh(sunk, closed()); },
                      {"meshes/test.gdf:", "has an open edge", "no waterline, its highest vertex is at z = -0.1 m"});
-  const Mesh flat = with_source(Mesh::from_quads({{Vec3(-1, -1, -1), Vec3(1, -1, -1), Vec3(1, 1, -1), Vec3(-1, 1, -1)}}, {5}));
+  const Mesh flat =
+      with_source(Mesh::from_quads({{Vec3(-1, -1, -1), Vec3(1, -1, -1), Vec3(1, 1, -1), Vec3(-1, 1, -1)}}, {5}));
   expect_input_error([&] { hydra::check_mesh(flat, closed()); },
                      {"meshes/test.gdf:5", "panel 1 has an open edge", "may end only at the waterline z = 0"});
 }

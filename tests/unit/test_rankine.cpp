@@ -31,8 +31,8 @@
 #include <random>
 #include <vector>
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
 #include <gtest/gtest.h>
+#include <boost/math/quadrature/gauss_kronrod.hpp>
 
 #include "hydra/bem/rankine.hpp"
 #include "hydra/testing/meshes.hpp"
@@ -75,8 +75,9 @@ struct TestPanel {
 TestPanel placed(std::vector<V2> poly, double alpha, double beta, const Vec3& o) {
   TestPanel p;
   p.poly = std::move(poly);
-  const Eigen::Matrix3d r = (Eigen::AngleAxisd(alpha, Vec3::UnitZ()) * Eigen::AngleAxisd(beta, Vec3(1, 1, 0).normalized()))
-                                .toRotationMatrix();
+  const Eigen::Matrix3d r =
+      (Eigen::AngleAxisd(alpha, Vec3::UnitZ()) * Eigen::AngleAxisd(beta, Vec3(1, 1, 0).normalized()))
+          .toRotationMatrix();
   p.a = r.col(0);
   p.b = r.col(1);
   p.o = o;
@@ -110,7 +111,7 @@ RankineIntegrals reference_on_plane(const TestPanel& p, double sp, double tp) {
     if (std::abs(cross) < 1e-300) continue;
     const double ex = B[0] - A[0], ey = B[1] - A[1], len = std::hypot(ex, ey);
     const double mx = ey / len, my = -ex / len;  // outward normal
-    const double h = A[0] * mx + A[1] * my;     // distance of x from the edge line
+    const double h = A[0] * mx + A[1] * my;      // distance of x from the edge line
     const double th0 = std::atan2(A[1], A[0]);
     const double sweep = std::atan2(cross, A[0] * B[0] + A[1] * B[1]);
     auto rho = [&](double th) { return h / (std::cos(th) * mx + std::sin(th) * my); };
@@ -146,7 +147,7 @@ RankineIntegrals polar_reference(const TestPanel& p, const Vec3& y) {
     if (std::abs(cross) <= 1e-15 * std::hypot(A[0], A[1]) * std::hypot(B[0], B[1])) continue;  // degenerate
     const double ex = B[0] - A[0], ey = B[1] - A[1], len = std::hypot(ex, ey);
     const double mx = ey / len, my = -ex / len;  // outward normal of the edge
-    const double h = A[0] * mx + A[1] * my;     // distance of the projection from the edge line
+    const double h = A[0] * mx + A[1] * my;      // distance of the projection from the edge line
     const double th0 = std::atan2(A[1], A[0]);
     const double sweep = std::atan2(cross, A[0] * B[0] + A[1] * B[1]);
     const double lo = std::min(th0, th0 + sweep), hi = std::max(th0, th0 + sweep);
@@ -159,10 +160,14 @@ RankineIntegrals polar_reference(const TestPanel& p, const Vec3& y) {
                              auto f = [&](double rho) {
                                const double r2 = rho * rho + z * z, r = std::sqrt(r2);
                                switch (q) {
-                                 case 0: return rho / r;
-                                 case 1: return rho * rho * c / (r2 * r);
-                                 case 2: return rho * rho * s / (r2 * r);
-                                 default: return -z * rho / (r2 * r);
+                                 case 0:
+                                   return rho / r;
+                                 case 1:
+                                   return rho * rho * c / (r2 * r);
+                                 case 2:
+                                   return rho * rho * s / (r2 * r);
+                                 default:
+                                   return -z * rho / (r2 * r);
                                }
                              };
                              const double az = std::abs(z);
@@ -171,7 +176,8 @@ RankineIntegrals polar_reference(const TestPanel& p, const Vec3& y) {
                                const double rho = std::exp(lr);
                                return f(rho) * rho;
                              };
-                             if (az > 0.0 && az < rho_max) return gk(f, 0.0, az) + gk(f_log, std::log(az), std::log(rho_max));
+                             if (az > 0.0 && az < rho_max)
+                               return gk(f, 0.0, az) + gk(f_log, std::log(az), std::log(rho_max));
                              return gk(f, 0.0, rho_max);
                            },
                            lo, hi);
@@ -200,7 +206,9 @@ double rel_err(double a, double b) { return std::abs(a - b) / std::abs(b); }
 double rel_err(const Vec3& a, const Vec3& b) { return (a - b).norm() / b.norm(); }
 
 // Largest errors seen by expect_matches, printed by the quadrature tests.
-struct Worst { double s = 0, g = 0, d = 0; };
+struct Worst {
+  double s = 0, g = 0, d = 0;
+};
 Worst& worst_seen() {
   static Worst w;
   return w;
@@ -237,13 +245,21 @@ TEST(RankineExact, UnitSquareMatchesQuadratureOffThePlane) {
   const TestPanel sq = unit_square();
   const Panel panel = sq.panel();
   ASSERT_TRUE(panel.normal.isApprox(Vec3::UnitZ()));
-  struct Case { Vec3 x; const char* what; };
+  struct Case {
+    Vec3 x;
+    const char* what;
+  };
   const Case cases[] = {
-      {Vec3(0, 0, 0.01), "above centroid h=0.01"}, {Vec3(0, 0, 0.1), "above centroid h=0.1"},
-      {Vec3(0, 0, 1), "above centroid h=1"},       {Vec3(0, 0, 10), "above centroid h=10"},
-      {Vec3(0, 0, -0.1), "below centroid h=-0.1"}, {Vec3(0.5, 0.5, 0.1), "above vertex h=0.1"},
-      {Vec3(-0.5, 0.5, 0.01), "above vertex h=0.01"}, {Vec3(0.5, 0, 0.1), "above edge midpoint h=0.1"},
-      {Vec3(0.1, -0.5, -0.02), "below an edge h=-0.02"}, {Vec3(0.73, 0.21, 0.3), "off-axis outside"},
+      {Vec3(0, 0, 0.01), "above centroid h=0.01"},
+      {Vec3(0, 0, 0.1), "above centroid h=0.1"},
+      {Vec3(0, 0, 1), "above centroid h=1"},
+      {Vec3(0, 0, 10), "above centroid h=10"},
+      {Vec3(0, 0, -0.1), "below centroid h=-0.1"},
+      {Vec3(0.5, 0.5, 0.1), "above vertex h=0.1"},
+      {Vec3(-0.5, 0.5, 0.01), "above vertex h=0.01"},
+      {Vec3(0.5, 0, 0.1), "above edge midpoint h=0.1"},
+      {Vec3(0.1, -0.5, -0.02), "below an edge h=-0.02"},
+      {Vec3(0.73, 0.21, 0.3), "off-axis outside"},
       {Vec3(1.2, -0.5, 0.2), "above an edge's extension line"},
       {Vec3(0.499, 0.1, 1e-3), "close above, just inside an edge"},
       {Vec3(0.501, 0.1, -1e-3), "close below, just outside an edge"},
@@ -357,8 +373,8 @@ TEST(RankineExact, OnAnEdgeAndAtAVertexSourceIsExactAndNothingIsNaN) {
 
 TEST(RankineExact, TriangleAndSkewQuadMatchQuadratureAtRandomPoints) {
   const TestPanel shapes[] = {
-      placed({{0.0, 0.0}, {1.3, 0.2}, {0.4, 0.9}}, 0.3, 1.1, Vec3(0.2, -0.4, -1.0)),                // triangle
-      placed({{0.0, 0.0}, {2.0, 0.0}, {1.6, 0.7}, {0.3, 1.1}}, -0.7, 2.2, Vec3(-1.0, 0.5, -2.0)),  // skewed quad
+      placed({{0.0, 0.0}, {1.3, 0.2}, {0.4, 0.9}}, 0.3, 1.1, Vec3(0.2, -0.4, -1.0)),                 // triangle
+      placed({{0.0, 0.0}, {2.0, 0.0}, {1.6, 0.7}, {0.3, 1.1}}, -0.7, 2.2, Vec3(-1.0, 0.5, -2.0)),    // skewed quad
       placed({{-2.0, -0.25}, {2.0, -0.25}, {2.0, 0.25}, {-2.0, 0.25}}, 1.9, 0.4, Vec3(0, 0, -0.5)),  // 8:1 strip
   };
   std::mt19937 rng(12345);
@@ -372,7 +388,8 @@ TEST(RankineExact, TriangleAndSkewQuadMatchQuadratureAtRandomPoints) {
       // (|z| >= 0.01 diameter: the signed-triangle reference loses ~diameter/|z|
       // to cancellation for points outside the panel).
       const double s = 1.5 * U(rng), t = 1.5 * U(rng);
-      const double z = std::copysign(i % 3 == 0 ? 0.01 + 0.02 * std::abs(U(rng)) : 0.01 + 1.5 * std::abs(U(rng)), U(rng));
+      const double z =
+          std::copysign(i % 3 == 0 ? 0.01 + 0.02 * std::abs(U(rng)) : 0.01 + 1.5 * std::abs(U(rng)), U(rng));
       const Vec3 x = panel.centroid + g.diameter * (s * shape.a + t * shape.b + z * shape.normal());
       expect_matches(rankine_exact(g, x), reference(shape, x), kTol, "random point");
     }
@@ -409,7 +426,8 @@ TEST(RankineExact, GradientIsTheDerivativeOfTheSource) {
     const double h = 1e-4;
     for (int c = 0; c < 3; ++c) {
       const Vec3 dx = h * Vec3::Unit(c);
-      const double fd = (rankine_exact(panel, Vec3(x + dx)).source - rankine_exact(panel, Vec3(x - dx)).source) / (2 * h);
+      const double fd =
+          (rankine_exact(panel, Vec3(x + dx)).source - rankine_exact(panel, Vec3(x - dx)).source) / (2 * h);
       EXPECT_NEAR(fd, r.source_gradient[c], 1e-7);
     }
   }
@@ -433,8 +451,9 @@ TEST(RankineImage, MirroredPanelGivesTheImageKernelIntegrals) {
     const auto alt = rankine_exact(panel, mx);
     EXPECT_NEAR(alt.source, got.source, 1e-13 * std::abs(got.source));
     EXPECT_NEAR(alt.dipole, got.dipole, 1e-13 * std::abs(got.dipole));
-    EXPECT_LT((Vec3(alt.source_gradient.x(), alt.source_gradient.y(), -alt.source_gradient.z()) - got.source_gradient).norm(),
-              1e-13 * got.source_gradient.norm());
+    EXPECT_LT(
+        (Vec3(alt.source_gradient.x(), alt.source_gradient.y(), -alt.source_gradient.z()) - got.source_gradient).norm(),
+        1e-13 * got.source_gradient.norm());
   }
   // A triangle mirrors to a triangle.
   const Panel tri = placed({{0.0, 0.0}, {1.3, 0.2}, {0.4, 0.9}}, 0.3, 1.1, Vec3(0.2, -0.4, -1.0)).panel();
@@ -445,7 +464,9 @@ TEST(RankineImage, MirroredPanelGivesTheImageKernelIntegrals) {
 
 namespace {
 
-struct FarErrors { double s = 0, g = 0, d = 0; };
+struct FarErrors {
+  double s = 0, g = 0, d = 0;
+};
 
 // Largest relative errors of rankine_far against rankine_exact at distance
 // ratio*diameter from the centroid over random directions.
@@ -474,13 +495,14 @@ FarErrors far_errors(const Panel& panel, double ratio, std::mt19937& rng) {
 std::vector<Panel> far_test_panels() {
   return {
       unit_square().panel(),
-      placed({{-2.0, -0.5}, {2.0, -0.5}, {2.0, 0.5}, {-2.0, 0.5}}, 0.4, 0.8, Vec3(1, 2, -3)).panel(),     // 4:1
-      placed({{0.0, 0.0}, {1.3, 0.2}, {0.4, 0.9}}, 0.3, 1.1, Vec3(0.2, -0.4, -1.0)).panel(),              // triangle
-      placed({{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}}, 2.0, 0.3, Vec3(0, 0, -1)).panel(),                     // right triangle
-      placed({{0.0, 0.0}, {2.0, 0.0}, {1.6, 0.7}, {0.3, 1.1}}, -0.7, 2.2, Vec3(-1.0, 0.5, -2.0)).panel(),  // skewed quad
-      placed({{0.0, 0.0}, {3.0, 0.0}, {0.2, 0.3}, {0.0, 0.3}}, 1.0, 1.0, Vec3(0, 0, 0)).panel(),          // slender trapezoid
-      placed({{-5.0, -0.5}, {5.0, -0.5}, {5.0, 0.5}, {-5.0, 0.5}}, 0.1, 0.2, Vec3(0, 0, 0)).panel(),      // 10:1
-      placed({{0.0, 0.0}, {10.0, 0.0}, {0.0, 0.5}}, 0.1, 0.2, Vec3(0, 0, 0)).panel(),                     // needle triangle
+      placed({{-2.0, -0.5}, {2.0, -0.5}, {2.0, 0.5}, {-2.0, 0.5}}, 0.4, 0.8, Vec3(1, 2, -3)).panel(),  // 4:1
+      placed({{0.0, 0.0}, {1.3, 0.2}, {0.4, 0.9}}, 0.3, 1.1, Vec3(0.2, -0.4, -1.0)).panel(),           // triangle
+      placed({{0.0, 0.0}, {1.0, 0.0}, {0.0, 1.0}}, 2.0, 0.3, Vec3(0, 0, -1)).panel(),                  // right triangle
+      placed({{0.0, 0.0}, {2.0, 0.0}, {1.6, 0.7}, {0.3, 1.1}}, -0.7, 2.2, Vec3(-1.0, 0.5, -2.0))
+          .panel(),                                                                               // skewed quad
+      placed({{0.0, 0.0}, {3.0, 0.0}, {0.2, 0.3}, {0.0, 0.3}}, 1.0, 1.0, Vec3(0, 0, 0)).panel(),  // slender trapezoid
+      placed({{-5.0, -0.5}, {5.0, -0.5}, {5.0, 0.5}, {-5.0, 0.5}}, 0.1, 0.2, Vec3(0, 0, 0)).panel(),  // 10:1
+      placed({{0.0, 0.0}, {10.0, 0.0}, {0.0, 0.5}}, 0.1, 0.2, Vec3(0, 0, 0)).panel(),                 // needle triangle
   };
 }
 
@@ -526,9 +548,14 @@ TEST(RankineFar, PanelMomentsAreExact) {
   EXPECT_NEAR(sq.f_22, 1.0 / 144, 1e-15);
   EXPECT_NEAR(sq.f_04, 1.0 / 80, 1e-15);
   for (double m : {sq.m_uv, sq.t_uuu, sq.t_uuv, sq.t_uvv, sq.t_vvv, sq.f_31, sq.f_13}) EXPECT_NEAR(m, 0.0, 1e-16);
-  const PanelGeometry tri = make_panel_geometry(hydra::make_panel({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 1, 0)}, 3));
+  const PanelGeometry tri =
+      make_panel_geometry(hydra::make_panel({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 1, 0)}, 3));
   ASSERT_TRUE(tri.e1.isApprox(Vec3::UnitX()) && tri.e2.isApprox(Vec3::UnitY()));
-  auto fact = [](int k) { double f = 1; for (int i = 2; i <= k; ++i) f *= i; return f; };
+  auto fact = [](int k) {
+    double f = 1;
+    for (int i = 2; i <= k; ++i) f *= i;
+    return f;
+  };
   auto binom = [&](int n, int k) { return fact(n) / (fact(k) * fact(n - k)); };
   auto moment = [&](int p, int q) {  // ∫ (u - 1/3)^p (v - 1/3)^q over the triangle
     double sum = 0.0;
@@ -537,9 +564,10 @@ TEST(RankineFar, PanelMomentsAreExact) {
         sum += binom(p, i) * binom(q, j) * std::pow(-1.0 / 3, p - i + q - j) * fact(i) * fact(j) / fact(i + j + 2);
     return sum;
   };
-  const double got[12] = {tri.m_uu, tri.m_uv, tri.m_vv, tri.t_uuu, tri.t_uuv, tri.t_uvv, tri.t_vvv,
-                          tri.f_40, tri.f_31, tri.f_22, tri.f_13, tri.f_04};
-  const int pq[12][2] = {{2, 0}, {1, 1}, {0, 2}, {3, 0}, {2, 1}, {1, 2}, {0, 3}, {4, 0}, {3, 1}, {2, 2}, {1, 3}, {0, 4}};
+  const double got[12] = {tri.m_uu,  tri.m_uv, tri.m_vv, tri.t_uuu, tri.t_uuv, tri.t_uvv,
+                          tri.t_vvv, tri.f_40, tri.f_31, tri.f_22,  tri.f_13,  tri.f_04};
+  const int pq[12][2] = {{2, 0}, {1, 1}, {0, 2}, {3, 0}, {2, 1}, {1, 2},
+                         {0, 3}, {4, 0}, {3, 1}, {2, 2}, {1, 3}, {0, 4}};
   for (int k = 0; k < 12; ++k) EXPECT_NEAR(got[k], moment(pq[k][0], pq[k][1]), 1e-15) << pq[k][0] << "," << pq[k][1];
 }
 
@@ -616,7 +644,12 @@ TEST(RankineSolidAngle, ClosedSurfacesSumToMinusTwoPiOnTheSurface) {
     triangles += p.vertex_count == 3;
   }
   EXPECT_EQ(triangles, 48);
-  struct Surface { const std::vector<Panel>* panels; Vec3 inside, outside; double tol; const char* name; };
+  struct Surface {
+    const std::vector<Panel>* panels;
+    Vec3 inside, outside;
+    double tol;
+    const char* name;
+  };
   const Surface surfaces[] = {{&box, Vec3(0.3, -0.1, -0.2), Vec3(1.5, 0.2, -0.3), 1e-12, "box"},
                               {&sphere, Vec3(0.5, -0.1, -1.2), Vec3(0.3, -0.2, 0.0), 1e-12, "sphere"}};
   for (const auto& s : surfaces) {
@@ -637,8 +670,8 @@ TEST(RankineSolidAngle, ClosedSurfacesSumToMinusTwoPiOnTheSurface) {
     }
     EXPECT_NEAR(in, -4 * kPi, s.tol);
     EXPECT_NEAR(out, 0.0, s.tol);
-    std::printf("[ rankine solid angle ] %s (%zu panels): max |sum + 2pi| = %.1e, inside %+.1e, outside %+.1e\n", s.name,
-                s.panels->size(), worst, in + 4 * kPi, out);
+    std::printf("[ rankine solid angle ] %s (%zu panels): max |sum + 2pi| = %.1e, inside %+.1e, outside %+.1e\n",
+                s.name, s.panels->size(), worst, in + 4 * kPi, out);
   }
 }
 

@@ -8,9 +8,9 @@
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/io/mesh_io.hpp"
 #include "hydra/io/result_io.hpp"
-#include "test_support.hpp"
 #include "hydra/testing/errors.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "test_support.hpp"
 
 using hydra::testing::scratch_directory;
 
@@ -157,8 +157,7 @@ TEST(Registry, WrongInterfaceIsReported) {
   PluginRegistry r;
   r.add_search_path(HYDRA_PLUGIN_DIR);
   r.load_all();
-  expect_input_error([&] { r.create_as<hydra::DriftMethod>(r.get("csv"), hydra::ParamSet{}); },
-                     {"does not implement"});
+  expect_input_error([&] { r.create_as<hydra::DriftMethod>(r.get("csv"), hydra::ParamSet{}); }, {"does not implement"});
 }
 
 // ---- entries and roles (plugin.hpp: hydra::entry<T>, HYDRA_PLUGIN) ----------
@@ -193,7 +192,7 @@ TEST(Registry, AnEntrysKindAndRoleAreThoseOfItsClass) {
   EXPECT_EQ(d.role, hydra::PluginRole::drift_method);
   EXPECT_EQ(d.kind, hydra::PluginKind::drift);
   EXPECT_EQ(hydra::entry_name(d), "p");  // a drift method by its plugin's name
-  for (const auto& e : entries) {  // the plugin's part, once for every entry
+  for (const auto& e : entries) {        // the plugin's part, once for every entry
     EXPECT_EQ(e.descriptor.name, "p");
     EXPECT_EQ(e.descriptor.version, "2.0");
     EXPECT_EQ(e.descriptor.summary, "s");
@@ -217,9 +216,9 @@ TEST(Registry, ALibraryHoldsEntriesOfSeveralRoles) {
     EXPECT_EQ(p.descriptor.name, "multi");
     EXPECT_EQ(p.library.filename(), "libhydra_plugin_multi.so");
   }
-  EXPECT_EQ(roles, (std::vector<hydra::PluginRole>{hydra::PluginRole::result_writer, hydra::PluginRole::result_reader,
-                                                   hydra::PluginRole::mesh_generator,
-                                                   hydra::PluginRole::drift_method}));
+  EXPECT_EQ(roles,
+            (std::vector<hydra::PluginRole>{hydra::PluginRole::result_writer, hydra::PluginRole::result_reader,
+                                            hydra::PluginRole::mesh_generator, hydra::PluginRole::drift_method}));
   // One lookup per role, each finding its entry; the kinds follow the classes.
   EXPECT_EQ(r.get("multi", hydra::PluginKind::drift).descriptor.role, hydra::PluginRole::drift_method);
   EXPECT_EQ(r.get("multi", hydra::PluginKind::io).descriptor.role, hydra::PluginRole::result_writer);
@@ -239,8 +238,9 @@ TEST(Registry, ALibraryHoldsEntriesOfSeveralRoles) {
   read_params.set("offset", 0.25);
   const auto back = r.create_as<hydra::ResultReader>(reader, hydra::ParamSet{})->read({dir}, read_params);
   EXPECT_EQ(back.bodies.at(0).hydrostatics.volume, 2 * 1.5 + 0.25);
-  const auto mesh = r.create_as<hydra::MeshGenerator>(square, hydra::ParamSet{})
-                        ->generate(hydra::ParamSet::defaults(std::get<hydra::GeneratorSpec>(square.descriptor.spec).params));
+  const auto mesh =
+      r.create_as<hydra::MeshGenerator>(square, hydra::ParamSet{})
+          ->generate(hydra::ParamSet::defaults(std::get<hydra::GeneratorSpec>(square.descriptor.spec).params));
   ASSERT_EQ(mesh.size(), 1u);
   EXPECT_DOUBLE_EQ(mesh.panels()[0].area, 1.0);
   std::filesystem::remove_all(dir);
@@ -261,7 +261,8 @@ TEST(Registry, ALookupOfARoleAPluginLacksNamesWhatExists) {
                       "'gdf')"});
   // An entry made as another role's interface is refused before anything is made.
   expect_input_error([&] { r.create_as<hydra::MeshReader>(r.result_format("csv"), hydra::ParamSet{}); },
-                     {"libhydra_plugin_csv.so", "plugin 'csv' is a result writer 'csv': it does not implement the "
+                     {"libhydra_plugin_csv.so",
+                      "plugin 'csv' is a result writer 'csv': it does not implement the "
                       "mesh reader interface"});
 }
 

@@ -11,10 +11,10 @@
 #include "config/config.hpp"
 #include "config/describe.hpp"
 #include "config/schema.hpp"
-#include "plugin/registry.hpp"
-#include "test_support.hpp"
 #include "hydra/testing/errors.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "plugin/registry.hpp"
+#include "test_support.hpp"
 
 using hydra::testing::scratch_directory;
 
@@ -63,8 +63,9 @@ TEST(Schema, RangeRefusedWithTheSchemasRange) {
                {"parallel", "threads", "parallel: {threads: 5000}\n"},
                {"outputs", "kochin_directions", "outputs: {kochin_directions: -1}\n"},
                {"frequencies.range", "count", "frequencies: {omega: {from: 1, to: 2, count: 0}}\n"},
-               {"bodies.mass", "mass", "bodies: [{mesh: {generator: hemisphere}, mass: {mass: 0, cog: [0, 0, 0], "
-                                       "radii_of_gyration: [1, 1, 1]}}]\n"}};
+               {"bodies.mass", "mass",
+                "bodies: [{mesh: {generator: hemisphere}, mass: {mass: 0, cog: [0, 0, 0], "
+                "radii_of_gyration: [1, 1, 1]}}]\n"}};
   for (const auto& c : cases) {
     const std::string range = hydra::range_text(spec(c.section, c.key));
     ASSERT_FALSE(range.empty()) << c.key;
@@ -122,8 +123,8 @@ TEST(Describe, SectionJsonHoldsEveryKeyWithTypeUnitDefaultRangeDoc) {
       EXPECT_FALSE(k["doc"].get<std::string>().empty()) << s.name << "." << s.keys[i].param.name;
     }
   }
-  const auto env = nlohmann::json::parse(hydra::describe_section(hydra::section("environment"),
-                                                                 hydra::DescribeFormat::json));
+  const auto env =
+      nlohmann::json::parse(hydra::describe_section(hydra::section("environment"), hydra::DescribeFormat::json));
   EXPECT_EQ(env["keys"][0]["name"], "rho");
   EXPECT_EQ(env["keys"][0]["unit"], "kg/m^3");
   EXPECT_EQ(env["keys"][0]["default"], 1000.0);

@@ -12,8 +12,8 @@
 
 #include "hydra/error.hpp"
 #include "hydra/plot/svg_plot.hpp"
-#include "xml_check.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "xml_check.hpp"
 
 using hydra::testing::scratch_directory;
 
@@ -109,8 +109,8 @@ Plot three_series() {
   Plot p{"omega sweep", "omega [rad/s]", "A33 [kg]", {}, false};
   p.series.push_back({"result", {0.5, 1.0, 1.5, 2.0, 2.5}, {1e6, 1.2e6, 1.5e6, 1.3e6, 1.1e6}, Series::Style::line});
   p.series.push_back({"other", {0.5, 1.0, 2.0, 3.0}, {0.9e6, 1.1e6, 1.2e6, 1.0e6}, Series::Style::dashed});
-  p.series.push_back({"reference", {0.4, 0.8, 1.2, 1.6, 2.0, 2.4}, {1e6, 1.1e6, 1.4e6, 1.4e6, 1.2e6, 1.1e6},
-                      Series::Style::markers});
+  p.series.push_back(
+      {"reference", {0.4, 0.8, 1.2, 1.6, 2.0, 2.4}, {1e6, 1.1e6, 1.4e6, 1.4e6, 1.2e6, 1.1e6}, Series::Style::markers});
   return p;
 }
 
@@ -183,8 +183,15 @@ TEST(SvgPlot, TicksAreNiceAndSpanTheData) {
   EXPECT_LE(y.front(), 0.9e6);
   EXPECT_GE(y.back(), 1.5e6);
 
-  for (const auto& [lo, hi] : std::vector<Point>{{0, 1}, {-3.7, 12.2}, {1e5, 3e6}, {0.0012, 0.0013}, {-2e-7, 5e-8},
-                                                 {5, 5}, {-2, -2}, {0, 0}, {0.1, 0.7},
+  for (const auto& [lo, hi] : std::vector<Point>{{0, 1},
+                                                 {-3.7, 12.2},
+                                                 {1e5, 3e6},
+                                                 {0.0012, 0.0013},
+                                                 {-2e-7, 5e-8},
+                                                 {5, 5},
+                                                 {-2, -2},
+                                                 {0, 0},
+                                                 {0.1, 0.7},
                                                  {2000.0 - 4.5e-13, 2000.0}}) {  // round-off: padded like 5, 5
     SCOPED_TRACE(std::to_string(lo) + " " + std::to_string(hi));
     const auto t = nice_ticks(lo, hi);
@@ -253,7 +260,8 @@ TEST(SvgPlot, OnePointAndConstantDataAreDrawn) {
 
 TEST(SvgPlot, TextIsEscaped) {
   const std::string title = "a < b & c > \"d\" 'e'\nsecond <line>";
-  Plot p{title, "x & y", "<script>alert(1)</script>", {{"A & B \"quoted\"", {1, 2}, {1, 2}, Series::Style::line}}, false};
+  Plot p{
+      title, "x & y", "<script>alert(1)</script>", {{"A & B \"quoted\"", {1, 2}, {1, 2}, Series::Style::line}}, false};
   const std::string text = render_svg(p);
   EXPECT_EQ(text.find("<script"), std::string::npos);
   const XmlElement svg = parsed(text);

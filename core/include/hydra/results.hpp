@@ -27,7 +27,7 @@ struct BodyResults {
 // body's reference point, time dependence e^{i omega t}.
 struct FrequencyResults {
   std::string green;
-  double omega = 0.0;                     // rad/s; 0 and infinity are the limiting frequencies
+  double omega = 0.0;  // rad/s; 0 and infinity are the limiting frequencies
   Eigen::MatrixXd added_mass, damping;
   Eigen::MatrixXcd froude_krylov, diffraction, excitation, rao;  // no columns at limiting frequencies
   // Kochin function of the total disturbance (diffraction + radiation by the
@@ -92,9 +92,9 @@ struct RunMetadata {
   std::string config_text;             // the YAML as read, before overrides
   std::vector<std::string> overrides;  // hydra run --set KEY=VALUE, in order
   std::string hydra_version;
-  std::string started;                 // local time, ISO 8601 ("2025-01-31T14:05:00+0100")
+  std::string started;  // local time, ISO 8601 ("2025-01-31T14:05:00+0100")
   std::string host;
-  int threads = 0;                     // the run's threads (parallel.threads, else OpenMP's default)
+  int threads = 0;  // the run's threads (parallel.threads, else OpenMP's default)
   struct PluginUse {
     std::string role;  // "mesh", "green", "drift", "output"
     std::string name, kind, version;
@@ -110,9 +110,9 @@ struct RunMetadata {
     double omega = 0.0;
     double assembly = 0.0, factorization = 0.0, solve = 0.0;  // SolveTimings
   };
-  std::vector<FrequencyTiming> timings;  // in the order of RunResults::frequencies
+  std::vector<FrequencyTiming> timings;                          // in the order of RunResults::frequencies
   std::vector<std::pair<std::string, double>> rankine_assembly;  // per Green function: frequency-independent part
-  double wall_seconds = 0.0;  // from the start to the results, before the writers
+  double wall_seconds = 0.0;                                     // from the start to the results, before the writers
   // What an incomplete run misses (its tables leave these frequencies out):
   // the frequencies that failed at run time, and the signal (SIGINT,
   // SIGTERM) that stopped the run before every frequency was solved, 0 if none.

@@ -84,8 +84,9 @@ Eigen::MatrixXcd FirstOrderSolution::haskind_excitation() const {
   for (std::size_t p = 0; p < panels.size(); ++p) area[static_cast<Eigen::Index>(p)] = panels[p].area;
   const Eigen::MatrixXcd radiation = potential_.leftCols(radiation_count());
   const std::complex<double> i_omega_rho(0.0, omega_ * environment_.rho);
-  return i_omega_rho * (pressure_integral(incident_potential()) -
-                        radiation.transpose() * (area.cast<std::complex<double>>().asDiagonal() * incident_normal_velocity()));
+  return i_omega_rho *
+         (pressure_integral(incident_potential()) -
+          radiation.transpose() * (area.cast<std::complex<double>>().asDiagonal() * incident_normal_velocity()));
 }
 
 // The last field_flow() results of a solution, by their points (compared
@@ -152,8 +153,9 @@ class PointInfluences {
   }
   // G's influence of panel j: the Rankine part, then the wave part added.
   PanelInfluence influence(int j) const {
-    PanelInfluence f{rankine_.single(0, j), rankine_.dipole(0, j),
-                     Eigen::Vector3d(rankine_.gx(0, j), rankine_.gy(0, j), rankine_.gz(0, j)).cast<std::complex<double>>()};
+    PanelInfluence f{
+        rankine_.single(0, j), rankine_.dipole(0, j),
+        Eigen::Vector3d(rankine_.gx(0, j), rankine_.gy(0, j), rankine_.gz(0, j)).cast<std::complex<double>>()};
     f += PanelInfluence{wave_.single(0, j), wave_.dipole(0, j),
                         Eigen::Vector3cd(wave_.gx(0, j), wave_.gy(0, j), wave_.gz(0, j))};
     return f;
@@ -183,7 +185,7 @@ FlowValues FirstOrderSolution::cached_flow(const std::vector<Vec3>& points, bool
   if (!has_velocities()) throw Error("fluid velocities were not solved for (SolverOptions::velocities)");
   if (auto kept = flow_cache_->find(points)) return *kept;
   auto f = std::make_shared<const FlowValues>(hull_centroids && solver_->orbits ? evaluate_centroid_flow_by_symmetry()
-                                                                        : evaluate_field_flow(points));
+                                                                                : evaluate_field_flow(points));
   flow_cache_->add(points, f);
   return *f;
 }
@@ -231,7 +233,8 @@ FlowValues FirstOrderSolution::evaluate_centroid_flow_by_symmetry() const {
     for (int k = 0; k < n; ++k) {
       const PanelInfluence w = influences.influence(k);
       for (int r = 0; r < order; ++r) {
-        const auto sigma = solver.sources.row(o.image_of[static_cast<std::size_t>(o.reflections[r])][static_cast<std::size_t>(k)]);
+        const auto sigma =
+            solver.sources.row(o.image_of[static_cast<std::size_t>(o.reflections[r])][static_cast<std::size_t>(k)]);
         part[r].potential.row(f) += w.single_layer * sigma;
         for (int c = 0; c < 3; ++c) part[r].velocity[c].row(f) += w.gradient[c] * sigma;
       }
@@ -260,7 +263,8 @@ FlowValues FirstOrderSolution::panel_flow() const {
   FlowValues f = cached_flow(centroids, true);
   for (std::size_t i = 0; i < panels.size(); ++i)
     for (int c = 0; c < 3; ++c)
-      f.velocity[c].row(static_cast<Eigen::Index>(i)) -= 2.0 * std::numbers::pi * panels[i].normal[c] * solver_->sources.row(static_cast<Eigen::Index>(i));
+      f.velocity[c].row(static_cast<Eigen::Index>(i)) -=
+          2.0 * std::numbers::pi * panels[i].normal[c] * solver_->sources.row(static_cast<Eigen::Index>(i));
   f.potential = potential_;  // the potential formulation's, the more accurate
   return f;
 }

@@ -26,9 +26,9 @@ struct PanelOrbits {
 };
 
 struct SolveTimings {
-  double assembly = 0.0;        // s, influence matrices at this frequency
-  double factorization = 0.0;   // s, LU factorisations, or the whole mixed-precision or GMRES solves
-  double solve = 0.0;           // s, triangular solves and post-processing
+  double assembly = 0.0;       // s, influence matrices at this frequency
+  double factorization = 0.0;  // s, LU factorisations, or the whole mixed-precision or GMRES solves
+  double solve = 0.0;          // s, triangular solves and post-processing
   // Each linear system's method, iterations and times, in the order solved
   // (potential system, then the source system; per symmetry class).
   std::vector<LinearSolveStats> linear_solves;

@@ -14,16 +14,17 @@ namespace {
 using Quad = std::array<Vec3, 4>;
 
 [[noreturn]] void refuse(const Mesh& hull, const std::string& body, const std::string& why) {
-  throw InputError(SourceLocation{hull.source()},
-                   fmt::format("body '{}': no automatic lid: {}; give one with lid: {{file: ..., format: ...}}",
-                               body, why));
+  throw InputError(
+      SourceLocation{hull.source()},
+      fmt::format("body '{}': no automatic lid: {}; give one with lid: {{file: ..., format: ...}}", body, why));
 }
 
 // The waterline segments chained into one closed polygon, anticlockwise seen from above.
 std::vector<Vec3> waterline_polygon(const Mesh& hull, const std::string& body) {
   const double tol = 1e-6 * hull.characteristic_length();
   std::vector<WaterlineSegment> segments = hull.waterline(tol);
-  if (segments.size() < 3) refuse(hull, body, "the mesh has no waterline (a submerged body has no irregular frequencies)");
+  if (segments.size() < 3)
+    refuse(hull, body, "the mesh has no waterline (a submerged body has no irregular frequencies)");
   std::vector<Vec3> polygon{segments[0].start};
   Vec3 end = segments[0].end;
   std::vector<bool> used(segments.size(), false);
@@ -86,8 +87,8 @@ Symmetry polygon_symmetry(const std::vector<Vec3>& polygon, double tol) {
 // polygon star-shaped about a point on its boundary: the part is one arc.
 std::vector<Vec3> fundamental_arc(std::vector<Vec3> polygon, const Symmetry& planes, double tol) {
   const int m = static_cast<int>(polygon.size());
-  const std::vector<int> axes = planes.x_plane && planes.y_plane ? std::vector<int>{0, 1}
-                                                                 : std::vector<int>{planes.x_plane ? 0 : 1};
+  const std::vector<int> axes =
+      planes.x_plane && planes.y_plane ? std::vector<int>{0, 1} : std::vector<int>{planes.x_plane ? 0 : 1};
   for (auto& p : polygon)
     for (int axis : axes)
       if (std::abs(p[axis]) <= tol) p[axis] = 0.0;
@@ -97,9 +98,12 @@ std::vector<Vec3> fundamental_arc(std::vector<Vec3> polygon, const Symmetry& pla
     const Vec3 &a = polygon[k], &b = polygon[(k + 1) % m];
     double t0 = 0.0, t1 = 1.0;
     for (int axis : axes) {
-      if (a[axis] < 0.0 && b[axis] < 0.0) t1 = -1.0;
-      else if (a[axis] < 0.0) t0 = std::max(t0, a[axis] / (a[axis] - b[axis]));
-      else if (b[axis] < 0.0) t1 = std::min(t1, a[axis] / (a[axis] - b[axis]));
+      if (a[axis] < 0.0 && b[axis] < 0.0)
+        t1 = -1.0;
+      else if (a[axis] < 0.0)
+        t0 = std::max(t0, a[axis] / (a[axis] - b[axis]));
+      else if (b[axis] < 0.0)
+        t1 = std::min(t1, a[axis] / (a[axis] - b[axis]));
     }
     if (t1 - t0 <= 1e-12) continue;
     piece[k] = {a + t0 * (b - a), a + t1 * (b - a)};
@@ -197,16 +201,19 @@ void check_lid(const Mesh& lid, const Mesh& hull, const std::string& body) {
   Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
   for (const auto& p : hull.panels())
     for (int v = 0; v < p.vertex_count; ++v) lo = lo.cwiseMin(p.vertices[v]), hi = hi.cwiseMax(p.vertices[v]);
-  if (lid.size() == 0) throw InputError(SourceLocation{lid.source()}, "body '" + body + "': the lid mesh has no panels");
+  if (lid.size() == 0)
+    throw InputError(SourceLocation{lid.source()}, "body '" + body + "': the lid mesh has no panels");
   for (const auto& p : lid.panels())
     for (int v = 0; v < p.vertex_count; ++v) {
       const Vec3& x = p.vertices[v];
       if (std::abs(x.z()) > tol)
-        throw InputError(SourceLocation{lid.source(), p.source_line},
-                         fmt::format("body '{}': lid vertex at z = {:.6g}: a lid lies on the free surface z = 0", body, x.z()));
+        throw InputError(
+            SourceLocation{lid.source(), p.source_line},
+            fmt::format("body '{}': lid vertex at z = {:.6g}: a lid lies on the free surface z = 0", body, x.z()));
       if (x.x() < lo.x() - tol || x.x() > hi.x() + tol || x.y() < lo.y() - tol || x.y() > hi.y() + tol)
-        throw InputError(SourceLocation{lid.source(), p.source_line},
-                         fmt::format("body '{}': lid vertex ({:.6g}, {:.6g}) outside the hull's waterplane", body, x.x(), x.y()));
+        throw InputError(
+            SourceLocation{lid.source(), p.source_line},
+            fmt::format("body '{}': lid vertex ({:.6g}, {:.6g}) outside the hull's waterplane", body, x.x(), x.y()));
     }
 }
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <numeric>
 
-#include <Eigen/LU>
 #include <fmt/format.h>
+#include <Eigen/LU>
 
 #include "hydra/error.hpp"
 #include "hydra/util/log.hpp"
@@ -22,8 +22,8 @@ void cgetrs_(const char* trans, const int* n, const int* nrhs, const std::comple
              const int* ipiv, std::complex<float>* b, const int* ldb, int* info, std::size_t trans_len);
 void zgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
             const std::complex<double>* alpha, const std::complex<double>* a, const int* lda,
-            const std::complex<double>* b, const int* ldb, const std::complex<double>* beta,
-            std::complex<double>* c, const int* ldc, std::size_t la, std::size_t lb);
+            const std::complex<double>* b, const int* ldb, const std::complex<double>* beta, std::complex<double>* c,
+            const int* ldc, std::size_t la, std::size_t lb);
 }
 
 namespace hydra {
@@ -101,9 +101,7 @@ Eigen::VectorXd relative_residuals(const Eigen::MatrixXcd& R, const Eigen::Vecto
 }
 
 // The largest entry, or infinity if any is not finite (a NaN never passes a test).
-double worst(const Eigen::VectorXd& relative) {
-  return relative.allFinite() ? relative.maxCoeff() : kInf;
-}
+double worst(const Eigen::VectorXd& relative) { return relative.allFinite() ? relative.maxCoeff() : kInf; }
 
 LinearSolveStats fall_back(Eigen::MatrixXcd& matrix, Eigen::MatrixXcd& rhs, LinearSolveStats stats,
                            const std::string& why) {
@@ -250,7 +248,7 @@ class JacobiPreconditioner {
 
  private:
   Eigen::VectorXcd inverse_diagonal_;
-  std::vector<int> order_;   // the unknowns cluster by cluster
+  std::vector<int> order_;    // the unknowns cluster by cluster
   std::vector<int> offsets_;  // of each cluster in order_
   std::vector<Eigen::PartialPivLU<Eigen::MatrixXcd>> blocks_;
 };
@@ -381,8 +379,8 @@ LinearSolveStats gmres_solve(Eigen::MatrixXcd& A, Eigen::MatrixXcd& B, const Lin
   // memory (s (restart + 1) <= N / 2), but never below 10. The solver has
   // released the single-layer matrix, as large as this one, before the
   // solve, so the peak stays the assembly's.
-  const int restart = std::min({options.restart > 0 ? options.restart : kDefaultRestart, n, limit,
-                                std::max(10, n / (2 * s) - 1)});
+  const int restart =
+      std::min({options.restart > 0 ? options.restart : kDefaultRestart, n, limit, std::max(10, n / (2 * s) - 1)});
   const auto t0 = Clock::now();
   const JacobiPreconditioner M(A, options.preconditioner,
                                options.block_size > 0 ? options.block_size : kDefaultBlockSize, points);
@@ -401,15 +399,17 @@ LinearSolveStats gmres_solve(Eigen::MatrixXcd& A, Eigen::MatrixXcd& B, const Lin
       if (!(relative(j) <= options.tolerance)) active.push_back(j);  // NaN too
     if (active.empty()) break;
     if (stats.iterations >= limit)
-      return fall_back(A, B, stats, fmt::format("did not converge in {} iterations (relative residual {:.1e}, "
-                                                "tolerance {:.0e})", stats.iterations, stats.residual,
-                                                options.tolerance));
+      return fall_back(A, B, stats,
+                       fmt::format("did not converge in {} iterations (relative residual {:.1e}, "
+                                   "tolerance {:.0e})",
+                                   stats.iterations, stats.residual, options.tolerance));
     if (!(stats.residual < kCycleContraction * previous))
-      return fall_back(A, B, stats, fmt::format("stagnated at relative residual {:.1e} after {} iterations",
-                                                stats.residual, stats.iterations));
+      return fall_back(
+          A, B, stats,
+          fmt::format("stagnated at relative residual {:.1e} after {} iterations", stats.residual, stats.iterations));
     previous = stats.residual;
-    stats.iterations += gmres_cycle(A, M, R, b_norms, active, restart, limit - stats.iterations,
-                                    options.tolerance, krylov, X);
+    stats.iterations +=
+        gmres_cycle(A, M, R, b_norms, active, restart, limit - stats.iterations, options.tolerance, krylov, X);
   }
   B.swap(X);
   return stats;
@@ -419,10 +419,14 @@ LinearSolveStats gmres_solve(Eigen::MatrixXcd& A, Eigen::MatrixXcd& B, const Lin
 
 const char* linear_method_name(LinearMethod method) {
   switch (method) {
-    case LinearMethod::automatic: return "automatic";
-    case LinearMethod::lu: return "lu";
-    case LinearMethod::mixed: return "mixed";
-    case LinearMethod::gmres: return "gmres";
+    case LinearMethod::automatic:
+      return "automatic";
+    case LinearMethod::lu:
+      return "lu";
+    case LinearMethod::mixed:
+      return "mixed";
+    case LinearMethod::gmres:
+      return "gmres";
   }
   return "?";
 }
@@ -456,8 +460,10 @@ void lu_solve(Eigen::MatrixXcd& matrix, Eigen::MatrixXcd& rhs, double* factor_se
   zgetrf_(&n, &n, matrix.data(), &n, pivots.data(), &info);
   if (factor_seconds) *factor_seconds = seconds_since(t0);
   if (info != 0)
-    throw Error(fmt::format("the boundary-integral matrix is singular (LAPACK zgetrf info {}): check the mesh "
-                            "for duplicate or overlapping panels", info));
+    throw Error(
+        fmt::format("the boundary-integral matrix is singular (LAPACK zgetrf info {}): check the mesh "
+                    "for duplicate or overlapping panels",
+                    info));
   const char trans = 'N';
   zgetrs_(&trans, &n, &nrhs, matrix.data(), &n, pivots.data(), rhs.data(), &n, &info, 1);
   if (info != 0) throw Error(fmt::format("LAPACK zgetrs failed (info {})", info));
@@ -472,16 +478,24 @@ LinearSolveStats linear_solve(Eigen::MatrixXcd& matrix, Eigen::MatrixXcd& rhs, c
   LinearSolveStats stats;
   stats.size = static_cast<int>(matrix.rows());
   stats.columns = static_cast<int>(rhs.cols());
-  stats.attempted = options.method == LinearMethod::automatic ? automatic_method(stats.size, stats.columns) : options.method;
+  stats.attempted =
+      options.method == LinearMethod::automatic ? automatic_method(stats.size, stats.columns) : options.method;
   stats.method = stats.attempted;
   if (stats.size == 0 || stats.columns == 0) return stats;
   LinearSolveOptions resolved = options;
-  if (options.method == LinearMethod::automatic && stats.attempted == LinearMethod::gmres && options.max_iterations == 0)
+  if (options.method == LinearMethod::automatic && stats.attempted == LinearMethod::gmres &&
+      options.max_iterations == 0)
     resolved.max_iterations = lu_equivalent_iterations(stats.size, stats.columns);
   switch (stats.attempted) {
-    case LinearMethod::mixed: stats = mixed_solve(matrix, rhs, resolved, stats); break;
-    case LinearMethod::gmres: stats = gmres_solve(matrix, rhs, resolved, points, stats); break;
-    default: lu_solve(matrix, rhs, &stats.factor_seconds); break;
+    case LinearMethod::mixed:
+      stats = mixed_solve(matrix, rhs, resolved, stats);
+      break;
+    case LinearMethod::gmres:
+      stats = gmres_solve(matrix, rhs, resolved, points, stats);
+      break;
+    default:
+      lu_solve(matrix, rhs, &stats.factor_seconds);
+      break;
   }
   stats.seconds = seconds_since(t0);
   return stats;

@@ -115,16 +115,14 @@ struct LinearSolveStats {
   LinearMethod attempted = LinearMethod::lu;  // the method tried first (automatic resolved)
   bool fallback = false;                      // attempted failed: the LU solved the system
   int size = 0, columns = 0;
-  int iterations = 0;      // refinement steps (mixed) or GMRES iterations (gmres), those of the attempt
-  double residual = 0.0;   // largest relative residual of a column (mixed, gmres; 0 for lu)
+  int iterations = 0;           // refinement steps (mixed) or GMRES iterations (gmres), those of the attempt
+  double residual = 0.0;        // largest relative residual of a column (mixed, gmres; 0 for lu)
   double factor_seconds = 0.0;  // zgetrf, cgetrf, or the preconditioner's set-up
   double seconds = 0.0;         // the whole call
 
   // SolveTimings::factorization's share: the LU's factorisation (its
   // triangular solves are the cheap rest), or all of an iterative solve.
-  double factorization() const {
-    return attempted == LinearMethod::lu ? factor_seconds : seconds;
-  }
+  double factorization() const { return attempted == LinearMethod::lu ? factor_seconds : seconds; }
 };
 
 // The method `automatic` uses for a system of `size` unknowns and `columns`

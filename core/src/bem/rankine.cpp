@@ -215,9 +215,9 @@ RankineIntegrals rankine_far(const PanelGeometry& g, const Eigen::Vector3d& x) {
   // Octupole: (5 T(R,R,R) - 3 R^2 t·R) / (2 R^7), t_k = T_iik.
   const double tu = g.t_uuu * X * X + 2.0 * g.t_uuv * X * Y + g.t_uvv * Y * Y;  // T(R,R,.)_u
   const double tv = g.t_uuv * X * X + 2.0 * g.t_uvv * X * Y + g.t_vvv * Y * Y;  // T(R,R,.)_v
-  const double c = tu * X + tv * Y;                                              // T(R,R,R)
-  const double wu = g.t_uuu + g.t_uvv, wv = g.t_uuv + g.t_vvv;                   // t
-  const double w = wu * X + wv * Y;                                              // t·R
+  const double c = tu * X + tv * Y;                                             // T(R,R,R)
+  const double wu = g.t_uuu + g.t_uvv, wv = g.t_uuv + g.t_vvv;                  // t
+  const double w = wu * X + wv * Y;                                             // t·R
   const double b3 = 5.0 * c - 3.0 * R2 * w;
   s += 0.5 * b3 * iR7;
   // ∇: (15 T(R,R,.) - 6 w R - 3 R^2 t) / (2 R^7) - 7 b3 R / (2 R^9)
@@ -229,8 +229,8 @@ RankineIntegrals rankine_far(const PanelGeometry& g, const Eigen::Vector3d& x) {
   // Fourth order: (35 Q4 - 30 R^2 Q22 + 3 R^4 m4) / (8 R^9), Q4 = ∫(η·R)^4,
   // Q22 = ∫(η·R)^2 |η|^2, m4 = ∫|η|^4 (|η|^4 P4(cos γ) = (35 c^4 - 30 c^2 + 3)|η|^4 / 8).
   const double X2 = X * X, Y2 = Y * Y, XY = X * Y;
-  const double q4 = g.f_40 * X2 * X2 + 4.0 * g.f_31 * X2 * XY + 6.0 * g.f_22 * X2 * Y2 + 4.0 * g.f_13 * XY * Y2 +
-                    g.f_04 * Y2 * Y2;
+  const double q4 =
+      g.f_40 * X2 * X2 + 4.0 * g.f_31 * X2 * XY + 6.0 * g.f_22 * X2 * Y2 + 4.0 * g.f_13 * XY * Y2 + g.f_04 * Y2 * Y2;
   const double q4u = 4.0 * (g.f_40 * X2 * X + 3.0 * g.f_31 * X2 * Y + 3.0 * g.f_22 * X * Y2 + g.f_13 * Y2 * Y);
   const double q4v = 4.0 * (g.f_31 * X2 * X + 3.0 * g.f_22 * X2 * Y + 3.0 * g.f_13 * X * Y2 + g.f_04 * Y2 * Y);
   const double g20 = g.f_40 + g.f_22, g11 = g.f_31 + g.f_13, g02 = g.f_22 + g.f_04;

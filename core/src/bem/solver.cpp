@@ -3,10 +3,10 @@
 #include <sys/mman.h>
 
 #include <algorithm>
-#include <cstdint>
 #include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <numbers>
 #include <numeric>
@@ -21,8 +21,8 @@
 extern "C" {
 void zgemm_(const char* transa, const char* transb, const int* m, const int* n, const int* k,
             const std::complex<double>* alpha, const std::complex<double>* a, const int* lda,
-            const std::complex<double>* b, const int* ldb, const std::complex<double>* beta,
-            std::complex<double>* c, const int* ldc, std::size_t la, std::size_t lb);
+            const std::complex<double>* b, const int* ldb, const std::complex<double>* beta, std::complex<double>* c,
+            const int* ldc, std::size_t la, std::size_t lb);
 }
 
 namespace hydra {
@@ -148,8 +148,8 @@ double character(int symmetry_class, int reflection) {
 // row and column become the identity's).
 struct SymmetryPlan {
   Symmetry planes;
-  std::vector<int> reflections;  // the group: masks g within the planes, identity first; also the classes
-  std::array<std::vector<int>, 4> images;   // hull fundamentals, then lid fundamentals
+  std::vector<int> reflections;               // the group: masks g within the planes, identity first; also the classes
+  std::array<std::vector<int>, 4> images;     // hull fundamentals, then lid fundamentals
   int hull_size = 0;                          // the hulls' fundamental panels (the first of images[g])
   std::vector<double> weight;                 // 1 / |Stab_j|
   std::array<std::vector<bool>, 4> distinct;  // distinct[g][j]: images[g][j] differs from images[h][j], h < g
@@ -303,8 +303,11 @@ struct WaveTile {
   int rows = 0, cols = 0;
 
   explicit WaveTile(bool gradient)
-      : single(kTile, kTile), dipole(kTile, kTile), gradient_x(gradient ? kTile : 0, gradient ? kTile : 0),
-        gradient_y(gradient_x.rows(), gradient_x.cols()), gradient_z(gradient_x.rows(), gradient_x.cols()) {}
+      : single(kTile, kTile),
+        dipole(kTile, kTile),
+        gradient_x(gradient ? kTile : 0, gradient ? kTile : 0),
+        gradient_y(gradient_x.rows(), gradient_x.cols()),
+        gradient_z(gradient_x.rows(), gradient_x.cols()) {}
 
   void start(int r, int c) {
     rows = r, cols = c;
@@ -508,7 +511,9 @@ void FirstOrderSolver::wave_tiles(int a, const TileRange& t, const std::vector<V
     }
   const std::span<const int> panels(fundamental);
   const std::span<const Vec3> x(points);
-  const auto range = [](int from, int to) { return std::pair{static_cast<std::size_t>(from), static_cast<std::size_t>(to - from)}; };
+  const auto range = [](int from, int to) {
+    return std::pair{static_cast<std::size_t>(from), static_cast<std::size_t>(to - from)};
+  };
   const auto [i_first, i_count] = range(t.i0, t.i1);
   const auto [j_first, j_count] = range(t.j0, t.j1);
   WaveBlock lower_views = lower.views();
@@ -535,8 +540,10 @@ ClassMatrices FirstOrderSolver::assemble(double omega, int F) const {
   ClassMatrices M{class_matrices(m, one_term, F, F), class_matrices(m, one_term, F, Fh),
                   class_matrices(velocities ? m : 0, one_term, F, F)};
   const auto accumulate = [one_term](std::complex<double>& entry, const std::complex<double>& term) {
-    if (one_term) entry = term;
-    else entry += term;
+    if (one_term)
+      entry = term;
+    else
+      entry += term;
   };
   // Adds reflection a's part of fundamental panel j's influence at x_i.
   const auto add = [&](int i, int j, int a, const PanelInfluence& w) {
@@ -547,9 +554,9 @@ ClassMatrices FirstOrderSolver::assemble(double omega, int F) const {
     std::complex<double> source = 0.0;
     // Source system: dphi/dn on the hull's rows, 4 pi sigma + K psi on the lid's.
     if (velocities)
-      source = hull_row ? plan.normal_gradient[a](i, j) +
-                              normal_component(w.gradient, reflect(normal(fundamental[i]), g))
-                        : K * single;
+      source = hull_row
+                   ? plan.normal_gradient[a](i, j) + normal_component(w.gradient, reflect(normal(fundamental[i]), g))
+                   : K * single;
     for (int c = 0; c < m; ++c) {
       const double chi = character(plan.reflections[c], g) * plan.weight[j];
       if (hull_column) accumulate(M.single[c](i, j), chi * single);
@@ -604,8 +611,8 @@ FirstOrderSolution FirstOrderSolver::solve(double omega, const std::vector<doubl
 // potential on the hull panels, sources on hull and lid panels). The
 // right-hand sides are -S q: radiation (generalised normals) and diffraction
 // (-dphi_I/dn); the lid rows' condition of the source system is homogeneous.
-FirstOrderSolution FirstOrderSolver::solve_classes(double omega, const std::vector<double>& headings,
-                                                   ClassMatrices& M, SolveTimings timings) const {
+FirstOrderSolution FirstOrderSolver::solve_classes(double omega, const std::vector<double>& headings, ClassMatrices& M,
+                                                   SolveTimings timings) const {
   const auto& plan = *plan_;
   const int Fh = plan.hull_size, F = static_cast<int>(M.lhs.front().rows()), m = plan.order();
   const bool velocities = options_.velocities;

@@ -22,7 +22,7 @@ namespace hydra {
 
 struct SolverBody {
   std::string name;
-  Mesh mesh;               // full body, normals into the fluid
+  Mesh mesh;  // full body, normals into the fluid
   Vec3 reference_point = Vec3::Zero();
   bool fixed = false;
   // Interior free-surface lid (panels on z = 0 inside the waterline,

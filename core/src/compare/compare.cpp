@@ -40,9 +40,7 @@ bool same_omega(double a, double b, double tolerance) {
   return std::abs(a - b) <= tolerance * std::abs(b);
 }
 
-bool same_heading(double a, double b, double tolerance) {
-  return std::abs(std::remainder(a - b, 360.0)) <= tolerance;
-}
+bool same_heading(double a, double b, double tolerance) { return std::abs(std::remainder(a - b, 360.0)) <= tolerance; }
 
 struct Accumulator {
   int points = 0;
@@ -102,8 +100,8 @@ class Comparison {
       const double diagonal = j > 0 && i != j ? std::sqrt(peak(q, i, i) * peak(q, j, j)) : 0.0;
       const double scale = diagonal > 0.0 ? diagonal : largest.at({q, unit_class(i, j)});
       if (a.points == 0 || a.peak <= 0.0 || a.peak <= significance * scale) continue;
-      out.push_back(ComparisonRow{q, i, j, a.points, a.max_absolute, a.peak, a.max_absolute / a.peak, a.omega,
-                                  a.heading});
+      out.push_back(
+          ComparisonRow{q, i, j, a.points, a.max_absolute, a.peak, a.max_absolute / a.peak, a.omega, a.heading});
     }
     std::stable_sort(out.begin(), out.end(), [](const ComparisonRow& x, const ComparisonRow& y) {
       return std::tuple(quantity_rank(x.quantity), x.quantity, x.i, x.j) <
@@ -129,17 +127,17 @@ std::string omega_range(const std::vector<const FrequencyResults*>& fs) {
 // the peaks (Comparison::reference).
 void add_reference_peaks(Comparison& c, const RunResults& reference, const std::vector<const FrequencyResults*>& ff) {
   for (const FrequencyResults* f : ff) {
-    for (auto [name, member] : {std::pair{"added_mass", &FrequencyResults::added_mass},
-                                std::pair{"damping", &FrequencyResults::damping}}) {
+    for (auto [name, member] :
+         {std::pair{"added_mass", &FrequencyResults::added_mass}, std::pair{"damping", &FrequencyResults::damping}}) {
       const Eigen::MatrixXd& b = f->*member;
       for (Eigen::Index i = 0; i < b.rows(); ++i)
         for (Eigen::Index j = 0; j < b.cols(); ++j)
           c.reference(name, static_cast<int>(i + 1), static_cast<int>(j + 1), b(i, j));
     }
-    for (auto [name, member] : {std::pair{"excitation", &FrequencyResults::excitation},
-                                std::pair{"froude_krylov", &FrequencyResults::froude_krylov},
-                                std::pair{"diffraction", &FrequencyResults::diffraction},
-                                std::pair{"rao", &FrequencyResults::rao}}) {
+    for (auto [name, member] :
+         {std::pair{"excitation", &FrequencyResults::excitation},
+          std::pair{"froude_krylov", &FrequencyResults::froude_krylov},
+          std::pair{"diffraction", &FrequencyResults::diffraction}, std::pair{"rao", &FrequencyResults::rao}}) {
       const Eigen::MatrixXcd& b = f->*member;
       for (Eigen::Index h = 0; h < b.cols(); ++h)
         for (Eigen::Index i = 0; i < b.rows(); ++i) c.reference(name, static_cast<int>(i + 1), 0, b(i, h));
@@ -280,8 +278,8 @@ std::vector<ComparisonRow> compare_results(const RunResults& result, const RunRe
     ++matched;
     const FrequencyResults& R = **r;
     const double omega = f->omega;
-    for (auto [name, member] : {std::pair{"added_mass", &FrequencyResults::added_mass},
-                                std::pair{"damping", &FrequencyResults::damping}}) {
+    for (auto [name, member] :
+         {std::pair{"added_mass", &FrequencyResults::added_mass}, std::pair{"damping", &FrequencyResults::damping}}) {
       const Eigen::MatrixXd &a = R.*member, &b = f->*member;
       const Eigen::Index n = std::min(a.rows(), b.rows());
       if (a.size() == 0 || b.size() == 0) continue;
@@ -289,10 +287,10 @@ std::vector<ComparisonRow> compare_results(const RunResults& result, const RunRe
         for (Eigen::Index j = 0; j < n; ++j)
           c.add(name, static_cast<int>(i + 1), static_cast<int>(j + 1), omega, 0.0, a(i, j), b(i, j));
     }
-    for (auto [name, member] : {std::pair{"excitation", &FrequencyResults::excitation},
-                                std::pair{"froude_krylov", &FrequencyResults::froude_krylov},
-                                std::pair{"diffraction", &FrequencyResults::diffraction},
-                                std::pair{"rao", &FrequencyResults::rao}}) {
+    for (auto [name, member] :
+         {std::pair{"excitation", &FrequencyResults::excitation},
+          std::pair{"froude_krylov", &FrequencyResults::froude_krylov},
+          std::pair{"diffraction", &FrequencyResults::diffraction}, std::pair{"rao", &FrequencyResults::rao}}) {
       const Eigen::MatrixXcd &a = R.*member, &b = f->*member;
       if (a.size() == 0 || b.size() == 0) continue;
       const Eigen::Index n = std::min(a.rows(), b.rows());

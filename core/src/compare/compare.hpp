@@ -20,16 +20,16 @@ struct ComparisonRow {
   std::string quantity;  // added_mass, damping, excitation, froude_krylov, diffraction, rao,
                          // drift_<method>, restoring
   int i = 0, j = 0;
-  int points = 0;                 // values compared
-  double max_absolute = 0.0;      // SI
-  double reference_peak = 0.0;    // largest reference magnitude over all its frequencies and headings
-  double max_relative = 0.0;      // max_absolute / reference_peak
-  double omega = 0.0;             // where the largest difference is (rad/s; 0 and infinity: the limits)
-  double heading_deg = 0.0;       // idem (0 for quantities without heading)
+  int points = 0;               // values compared
+  double max_absolute = 0.0;    // SI
+  double reference_peak = 0.0;  // largest reference magnitude over all its frequencies and headings
+  double max_relative = 0.0;    // max_absolute / reference_peak
+  double omega = 0.0;           // where the largest difference is (rad/s; 0 and infinity: the limits)
+  double heading_deg = 0.0;     // idem (0 for quantities without heading)
 };
 
 struct ComparisonOptions {
-  double omega_tolerance = 1e-4;      // relative: periods are printed with 6-7 significant digits
+  double omega_tolerance = 1e-4;  // relative: periods are printed with 6-7 significant digits
   double heading_tolerance_deg = 1e-3;
   // An entry (i, j) or dof is compared when its reference peak is above this
   // fraction of the largest reference peak of the same quantity and kind:

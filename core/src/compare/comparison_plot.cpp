@@ -38,8 +38,8 @@ std::string symbol_and_unit(const ComparisonRow& row) {
 std::string omega_text(double omega) { return std::isinf(omega) ? "infinity" : fmt::format("{:.4g}", omega); }
 
 // Points on a frequency axis: finite, nonzero omega; moduli of complex values.
-Series curve(const std::string& label, const std::vector<double>& omega,
-             const std::vector<std::complex<double>>& value, bool complex, Series::Style style) {
+Series curve(const std::string& label, const std::vector<double>& omega, const std::vector<std::complex<double>>& value,
+             bool complex, Series::Style style) {
   Series s{label, {}, {}, style};
   for (std::size_t k = 0; k < omega.size(); ++k) {
     if (!std::isfinite(omega[k]) || omega[k] == 0.0) continue;
@@ -54,8 +54,8 @@ Series curve(const std::string& label, const std::vector<double>& omega,
 Plot comparison_plot(const ComparisonRow& row, const ComparisonSeries& series) {
   const bool matrix = row.j > 0;
   const bool headed = row.quantity != "added_mass" && row.quantity != "damping";
-  std::string title = matrix ? fmt::format("{}, dofs {}, {} ({}, {})", row.quantity, row.i, row.j, wamit_dof_name(row.i),
-                                           wamit_dof_name(row.j))
+  std::string title = matrix ? fmt::format("{}, dofs {}, {} ({}, {})", row.quantity, row.i, row.j,
+                                           wamit_dof_name(row.i), wamit_dof_name(row.j))
                              : fmt::format("{}, dof {} ({})", row.quantity, row.i, wamit_dof_name(row.i));
   if (headed) title += fmt::format(", beta = {:g} deg", series.heading_deg);
   const std::string symbol = symbol_and_unit(row);

@@ -11,14 +11,14 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <Eigen/Eigenvalues>
 #include <yaml-cpp/yaml.h>
+#include <Eigen/Eigenvalues>
 
 #include "config/defaults.hpp"
 #include "config/schema.hpp"
 #include "hydra/io/text.hpp"
-#include "plugin/registry.hpp"
 #include "hydra/util/suggest.hpp"
+#include "plugin/registry.hpp"
 
 namespace fs = std::filesystem;
 
@@ -87,8 +87,8 @@ class Node {
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
       Node k(it->first, file_, path_, overrides_);
       if (auto o = override_location(path_.empty() ? key : path_ + "." + key))
-        throw InputError(*o, (path_.empty() ? "" : path_ + ": ") + "unknown key '" + key + "'" +
-                                 suggestion_suffix(key, allowed));
+        throw InputError(
+            *o, (path_.empty() ? "" : path_ + ": ") + "unknown key '" + key + "'" + suggestion_suffix(key, allowed));
       k.fail("unknown key '" + key + "'" + suggestion_suffix(key, allowed));
     }
   }
@@ -178,11 +178,11 @@ class Node {
     if (v < min || v > max) {
       // A minimum of the smallest positive double stands for "> 0".
       const bool positive = min == std::numeric_limits<double>::min();
-      std::string range = positive && std::isfinite(max)          ? fmt::format("in (0, {}]", max)
-                          : positive                              ? std::string("> 0")
+      std::string range = positive && std::isfinite(max)             ? fmt::format("in (0, {}]", max)
+                          : positive                                 ? std::string("> 0")
                           : std::isfinite(min) && std::isfinite(max) ? fmt::format("in [{}, {}]", min, max)
-                          : std::isfinite(min)                     ? fmt::format(">= {}", min)
-                                                                   : fmt::format("<= {}", max);
+                          : std::isfinite(min)                       ? fmt::format(">= {}", min)
+                                                                     : fmt::format("<= {}", max);
       fail(fmt::format("{} is out of range: expected a value {}", v, range));
     }
   }
@@ -244,7 +244,8 @@ ParamValue param_value(const Node& n, const ParamSpec& spec) {
       check_exclusive_min(n, spec, static_cast<double>(v));
       return v;
     }
-    case ParamType::boolean: return n.boolean();
+    case ParamType::boolean:
+      return n.boolean();
     case ParamType::real_list: {
       auto v = n.reals(0, lo, hi);
       for (std::size_t i = 0; i < v.size(); ++i) check_exclusive_min(n.at(i), spec, v[i]);
@@ -261,8 +262,8 @@ ParamValue param_value(const Node& n, const ParamSpec& spec) {
 }
 
 // Validates the keys of `n` other than `reserved` against `specs`.
-ParamSet validate_params(const Node& n, const std::vector<ParamSpec>& specs,
-                         const std::vector<std::string>& reserved, const std::string& owner) {
+ParamSet validate_params(const Node& n, const std::vector<ParamSpec>& specs, const std::vector<std::string>& reserved,
+                         const std::string& owner) {
   std::vector<std::string> allowed = reserved;
   for (const auto& s : specs) allowed.push_back(s.name);
   n.allow_keys(allowed);
@@ -301,8 +302,8 @@ PluginChoice plugin_choice(const Node& n, PluginKind kind, const PluginRegistry&
   c.params = ParamSet::defaults(p->descriptor.params);
   for (const auto& spec : p->descriptor.params)
     if (!spec.default_value)
-      n.fail("missing required parameter '" + spec.name + "' of plugin '" + c.plugin +
-             "': write {plugin: " + c.plugin + ", " + spec.name + ": ...} (`hydra describe` documents it)");
+      n.fail("missing required parameter '" + spec.name + "' of plugin '" + c.plugin + "': write {plugin: " + c.plugin +
+             ", " + spec.name + ": ...} (`hydra describe` documents it)");
   return c;
 }
 
@@ -315,8 +316,7 @@ std::vector<PluginChoice> plugin_choices(const Node& n, PluginKind kind, const P
   }
   std::set<std::string> seen;
   for (const auto& c : out)
-    if (!seen.insert(c.plugin).second)
-      throw InputError(c.where, "plugin '" + c.plugin + "' is listed twice");
+    if (!seen.insert(c.plugin).second) throw InputError(c.where, "plugin '" + c.plugin + "' is listed twice");
   return out;
 }
 
@@ -394,13 +394,14 @@ MassProperties mass_properties(const Node& n) {
     mp.inertia = mp.mass * Vec3(k[0] * k[0], k[1] * k[1], k[2] * k[2]).asDiagonal();
   } else if (inertia) {
     mp.inertia = inertia->matrix<3>();
-    if (!mp.inertia.isApprox(mp.inertia.transpose(), 1e-12))
-      inertia->fail("the inertia matrix must be symmetric");
+    if (!mp.inertia.isApprox(mp.inertia.transpose(), 1e-12)) inertia->fail("the inertia matrix must be symmetric");
     const double smallest = mp.inertia.selfadjointView<Eigen::Lower>().eigenvalues().minCoeff();
     if (smallest < 0.0)
-      inertia->fail(fmt::format("the inertia matrix must be positive semi-definite, its smallest principal moment "
-                                "is {:.6g} kg m^2; give the inertia about the CoG (kg m^2, I_xx, I_yy, I_zz > 0 "
-                                "on the diagonal) or 'radii_of_gyration'", smallest));
+      inertia->fail(
+          fmt::format("the inertia matrix must be positive semi-definite, its smallest principal moment "
+                      "is {:.6g} kg m^2; give the inertia about the CoG (kg m^2, I_xx, I_yy, I_zz > 0 "
+                      "on the diagonal) or 'radii_of_gyration'",
+                      smallest));
   } else {
     n.fail("missing 'radii_of_gyration' [kxx, kyy, kzz] or 'inertia' [[...],[...],[...]] (about the CoG)");
   }
@@ -432,15 +433,19 @@ Symmetry symmetry_planes(const Node& n) {
 void lid_choice(const Node& n, const fs::path& base, const PluginRegistry& registry, BodyConfig& b) {
   b.lid_where = n.where();
   if (n.is_map()) {
-    if (n.get("generator")) n.fail("a lid mesh is read from a file: lid: {file: ..., format: ...}; lid: true for the automatic one");
+    if (n.get("generator"))
+      n.fail("a lid mesh is read from a file: lid: {file: ..., format: ...}; lid: true for the automatic one");
     b.lid = true;
     b.lid_mesh = mesh_choice(n, base, registry);
     return;
   }
   const std::string s = n.is_scalar() ? n.scalar() : "";
-  if (s == "true" || s == "True" || s == "yes") b.lid = true;
-  else if (s == "false" || s == "False" || s == "no") b.lid = false;
-  else n.fail("expected lid: true (automatic, from the waterline), false, or {file: ..., format: ...}");
+  if (s == "true" || s == "True" || s == "yes")
+    b.lid = true;
+  else if (s == "false" || s == "False" || s == "no")
+    b.lid = false;
+  else
+    n.fail("expected lid: true (automatic, from the waterline), false, or {file: ..., format: ...}");
 }
 
 BodyConfig body(const Node& n, std::size_t index, const fs::path& base, const PluginRegistry& registry) {
@@ -505,8 +510,8 @@ void require_distinct(const Node& list, const std::vector<double>& omegas) {
   for (std::size_t i = 1; i < omegas.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (omegas[i] == omegas[j])
-        list.at(i).fail(fmt::format("{} is the frequency of entry [{}] too; list each frequency once",
-                                    list.at(i).scalar(), j));
+        list.at(i).fail(
+            fmt::format("{} is the frequency of entry [{}] too; list each frequency once", list.at(i).scalar(), j));
 }
 
 std::vector<double> frequencies(const Node& n) {
@@ -519,7 +524,8 @@ std::vector<double> frequencies(const Node& n) {
     w = frequency_values(*omega, key(s, "omega"));
   } else {
     // WAMIT's convention: period 0 is infinite frequency, infinite period zero frequency.
-    for (double T : frequency_values(*period, key(s, "period"))) w.push_back(T == 0.0 ? kInf : T == kInf ? 0.0 : 2.0 * std::numbers::pi / T);
+    for (double T : frequency_values(*period, key(s, "period")))
+      w.push_back(T == 0.0 ? kInf : T == kInf ? 0.0 : 2.0 * std::numbers::pi / T);
   }
   require_distinct(omega ? *omega : *period, w);
   return w;
@@ -610,9 +616,11 @@ OutputConfig outputs(const std::optional<Node>& n, const Node& root, const std::
         o.format_params.push_back(ParamSet::defaults(registry.result_format(format).descriptor.params));
         o.format_where.push_back(n ? n->where() : SourceLocation{root.file()});
       } catch (const InputError&) {
-        const std::string why = fmt::format("no I/O plugin provides the default output format '{}' ({}; `hydra "
-                                            "plugins` lists those found); install its plugin, or list the formats to "
-                                            "write in outputs.formats", format, run_defaults().formats_where.str());
+        const std::string why = fmt::format(
+            "no I/O plugin provides the default output format '{}' ({}; `hydra "
+            "plugins` lists those found); install its plugin, or list the formats to "
+            "write in outputs.formats",
+            format, run_defaults().formats_where.str());
         if (n) n->fail(why);
         throw InputError(SourceLocation{root.file()}, "outputs: " + why);
       }
@@ -659,10 +667,13 @@ ParallelConfig parallel(const std::optional<Node>& n) {
   }
   if (auto f = n->get("frequencies")) {
     const std::string s = f->scalar();
-    if (s == "true" || s == "True" || s == "yes") p.frequencies = ConcurrentFrequencies::yes;
-    else if (s == "false" || s == "False" || s == "no") p.frequencies = ConcurrentFrequencies::no;
+    if (s == "true" || s == "True" || s == "yes")
+      p.frequencies = ConcurrentFrequencies::yes;
+    else if (s == "false" || s == "False" || s == "no")
+      p.frequencies = ConcurrentFrequencies::no;
     else if (s != "automatic")
-      f->fail("'" + s + "' is not allowed: expected automatic (by problem size and memory), true (several "
+      f->fail("'" + s +
+              "' is not allowed: expected automatic (by problem size and memory), true (several "
               "frequencies at once, one thread each) or false (one at a time on all threads)");
   }
   return p;
@@ -673,8 +684,7 @@ YAML::Node parse_yaml(const fs::path& file, const std::string& text) {
   try {
     return YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1},
-                     "YAML syntax error: " + e.msg);
+    throw InputError(SourceLocation{file.string(), e.mark.line + 1, e.mark.column + 1}, "YAML syntax error: " + e.msg);
   }
 }
 
@@ -712,7 +722,10 @@ std::string apply_override(YAML::Node& root, const fs::path& file, const std::st
       fail("'" + spelled + "' is not a mapping, it has no key '" + keys[i] + "'");
     spelled += index ? "[" + keys[i] + "]" : (spelled.empty() ? "" : ".") + keys[i];
     if (i + 1 == keys.size()) {
-      if (index) parent[std::stoul(keys[i])] = value; else parent[keys[i]] = value;
+      if (index)
+        parent[std::stoul(keys[i])] = value;
+      else
+        parent[keys[i]] = value;
     } else {
       chain.push_back(index ? parent[std::stoul(keys[i])] : parent[keys[i]]);
     }

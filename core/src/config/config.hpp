@@ -29,7 +29,7 @@ struct MeshChoice {
   std::string format;          // mesh format name (from `format` or the extension)
   std::string generator;
   ParamSet generator_params;
-  std::string plugin;          // the I/O plugin that reads or generates it
+  std::string plugin;  // the I/O plugin that reads or generates it
   SourceLocation where;
 };
 
@@ -37,8 +37,8 @@ struct BodyConfig {
   std::string name;
   MeshChoice mesh;
   bool fixed = false;
-  std::optional<MassProperties> mass;     // required unless fixed
-  std::optional<Vec3> reference_point;    // default: the CoG (origin for a fixed body without mass)
+  std::optional<MassProperties> mass;   // required unless fixed
+  std::optional<Vec3> reference_point;  // default: the CoG (origin for a fixed body without mass)
   Mat6 external_stiffness = Mat6::Zero();
   Mat6 external_damping = Mat6::Zero();
   // Vertical symmetry planes of the (full) mesh, `symmetry: [x, y]` or
@@ -83,14 +83,14 @@ struct RunConfig {
   std::string name;
   Environment environment;
   std::vector<BodyConfig> bodies;
-  std::vector<double> omegas;           // rad/s; 0 and +infinity are the limiting frequencies
-  std::vector<double> headings_deg;     // WAMIT convention, degrees
+  std::vector<double> omegas;        // rad/s; 0 and +infinity are the limiting frequencies
+  std::vector<double> headings_deg;  // WAMIT convention, degrees
   std::vector<PluginChoice> greens;
   std::vector<PluginChoice> drifts;
   OutputConfig outputs;
   ParallelConfig parallel;
   std::vector<std::filesystem::path> plugin_paths;
-  LinearSolveOptions linear_solver;     // `solver`: how the boundary-integral systems are solved
+  LinearSolveOptions linear_solver;  // `solver`: how the boundary-integral systems are solved
 
   bool hydrostatics_only() const { return omegas.empty(); }
 };

@@ -5,9 +5,9 @@
 #include <exception>
 #include <mutex>
 
-#include <boost/dll/runtime_symbol_info.hpp>
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
+#include <boost/dll/runtime_symbol_info.hpp>
 
 #include "hydra/util/suggest.hpp"
 
@@ -64,7 +64,8 @@ RunDefaults read_defaults(const fs::path& file) {
   for (auto it = root.begin(); it != root.end(); ++it) {
     const std::string k = it->first.IsScalar() ? it->first.Scalar() : "";
     if (k != "green" && k != "outputs" && k != "compare")
-      throw InputError(at(file, it->first), "unknown key '" + k + "'" + suggestion_suffix(k, {"green", "outputs", "compare"}));
+      throw InputError(at(file, it->first),
+                       "unknown key '" + k + "'" + suggestion_suffix(k, {"green", "outputs", "compare"}));
   }
   RunDefaults d;
   d.file = file;
@@ -97,7 +98,8 @@ const RunDefaults& run_defaults() {
         return;
       }
       const fs::path dir = boost::dll::program_location().parent_path();
-      const std::vector<fs::path> candidates = {dir / "defaults.yaml", dir / ".." / "share" / "hydra" / "defaults.yaml"};
+      const std::vector<fs::path> candidates = {dir / "defaults.yaml",
+                                                dir / ".." / "share" / "hydra" / "defaults.yaml"};
       for (const auto& c : candidates)
         if (fs::is_regular_file(c)) {
           defaults = read_defaults(c.lexically_normal());

@@ -48,8 +48,7 @@ std::string default_cell(const KeySpec& k) {
   return code_or_blank(default_text(k));
 }
 
-const char* const kTableHead =
-    "| key | type | unit | default | range/choices | meaning |\n|---|---|---|---|---|---|\n";
+const char* const kTableHead = "| key | type | unit | default | range/choices | meaning |\n|---|---|---|---|---|---|\n";
 
 std::string markdown_row(const KeySpec& k) {
   return fmt::format("| `{}` | {} | {} | {} | {} | {} |\n", k.param.name, cell(type_text(k)), cell(k.param.unit),
@@ -76,8 +75,8 @@ ordered_json key_json(const KeySpec& k, const std::string& location) {
   j["unit"] = p.unit;
   j["required"] = k.required;
   j["default"] = p.default_value && k.default_text.empty() ? value_json(*p.default_value)
-                 : k.default_text.empty()                   ? ordered_json(nullptr)
-                                                            : ordered_json(k.default_text);
+                 : k.default_text.empty()                  ? ordered_json(nullptr)
+                                                           : ordered_json(k.default_text);
   j["min"] = p.min ? ordered_json(*p.min) : ordered_json(nullptr);
   j["max"] = p.max ? ordered_json(*p.max) : ordered_json(nullptr);
   j["min_exclusive"] = p.min_exclusive;
@@ -97,10 +96,10 @@ std::vector<KeySpec> as_keys(const std::vector<ParamSpec>& params) {
 
 // What a plugin entry is, where the config names it, and its parameters.
 struct EntryView {
-  std::string role;       // "generator", "result writer", ...
-  std::string provides;   // the name it is found by in its role
-  std::string location;   // where its parameters are given ("" for none)
-  std::string detail;     // extensions, summary, ...
+  std::string role;      // "generator", "result writer", ...
+  std::string provides;  // the name it is found by in its role
+  std::string location;  // where its parameters are given ("" for none)
+  std::string detail;    // extensions, summary, ...
   std::vector<ParamSpec> params;
 };
 
@@ -202,8 +201,8 @@ std::string describe_section(const SectionSpec& s, DescribeFormat format) {
 std::string describe_plugin(const std::vector<const LoadedPlugin*>& entries, DescribeFormat format) {
   const PluginDescriptor& d = entries.front()->descriptor;
   if (format == DescribeFormat::markdown) {
-    std::string out = fmt::format("# Plugin `{}`\n\n{} plugin, version {}: {}\n", d.name, to_string(d.kind),
-                                  d.version, d.summary);
+    std::string out =
+        fmt::format("# Plugin `{}`\n\n{} plugin, version {}: {}\n", d.name, to_string(d.kind), d.version, d.summary);
     for (const LoadedPlugin* e : entries) out += entry_markdown(entry_view(e->descriptor));
     return out;
   }
@@ -219,9 +218,9 @@ std::string describe_plugin(const std::vector<const LoadedPlugin*>& entries, Des
     for (const LoadedPlugin* e : entries) j["entries"].push_back(entry_json(entry_view(e->descriptor)));
     return j.dump(2) + "\n";
   }
-  std::string out =
-      fmt::format("name:        {}\nkind:        {}\nversion:     {}\nabi:         {}\nlibrary:     {}\nsummary:     {}\n",
-                  d.name, to_string(d.kind), d.version, d.abi_version, entries.front()->library.string(), d.summary);
+  std::string out = fmt::format(
+      "name:        {}\nkind:        {}\nversion:     {}\nabi:         {}\nlibrary:     {}\nsummary:     {}\n", d.name,
+      to_string(d.kind), d.version, d.abi_version, entries.front()->library.string(), d.summary);
   for (const LoadedPlugin* e : entries) out += entry_text(e->descriptor, entry_view(e->descriptor));
   return out;
 }
@@ -232,10 +231,9 @@ std::string describe(const PluginRegistry& registry, const std::string& name, De
     if (p.descriptor.name == name) entries.push_back(&p);
   if (!entries.empty()) return describe_plugin(entries, format);
   if (const SectionSpec* s = find_section(name)) return describe_section(*s, format);
-  throw InputError("'" + name + "' is neither a plugin nor a config section" +
-                   suggestion_suffix(name, describable_names(registry)) +
-                   " (`hydra plugins` lists the plugins; sections: " + fmt::format("{}", fmt::join(section_names(), ", ")) +
-                   ")");
+  throw InputError(
+      "'" + name + "' is neither a plugin nor a config section" + suggestion_suffix(name, describable_names(registry)) +
+      " (`hydra plugins` lists the plugins; sections: " + fmt::format("{}", fmt::join(section_names(), ", ")) + ")");
 }
 
 }  // namespace hydra

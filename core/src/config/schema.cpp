@@ -39,7 +39,9 @@ constexpr ParamType kReal = ParamType::real, kInteger = ParamType::integer, kBoo
                     kString = ParamType::string, kList = ParamType::real_list;
 
 SectionSpec top_level() {
-  return {"config", "", "the top level of a run configuration",
+  return {"config",
+          "",
+          "the top level of a run configuration",
           {Key("name", kString, "name of the run, used in the default output directory").fallback("the file's stem"),
            Key("environment", kString, "water and gravity (`hydra describe environment`)")
                .forms("mapping")
@@ -59,22 +61,27 @@ SectionSpec top_level() {
            Key("green", kString, "Green-function plugin(s); a list runs each and compares them")
                .forms("plugin or list")
                .fallback("by depth (defaults.yaml: `deep_water`, `finite_depth`)"),
-           Key("drift", kString, "mean drift methods (`near_field`, `far_field`, `middle_field`), compared in "
-                                 "`drift_comparison.csv`; empty or absent: no drift")
+           Key("drift", kString,
+               "mean drift methods (`near_field`, `far_field`, `middle_field`), compared in "
+               "`drift_comparison.csv`; empty or absent: no drift")
                .forms("plugin or list")
                .fallback("none"),
-           Key("outputs", kString, "where and in which formats results are written").forms("mapping").fallback(
-               "`out/<name>`, defaults.yaml's formats"),
+           Key("outputs", kString, "where and in which formats results are written")
+               .forms("mapping")
+               .fallback("`out/<name>`, defaults.yaml's formats"),
            Key("plugins", kString, "`paths: [DIR, ...]`, extra plugin directories").forms("mapping").fallback("none"),
-           Key("solver", kString, "how the boundary-integral systems are solved").forms("mapping").fallback(
-               "`{method: automatic, tolerance: 1e-10}`"),
+           Key("solver", kString, "how the boundary-integral systems are solved")
+               .forms("mapping")
+               .fallback("`{method: automatic, tolerance: 1e-10}`"),
            Key("parallel", kString, "threads, and whether several frequencies are solved at once")
                .forms("mapping")
                .fallback("`{threads: automatic, frequencies: automatic}`")}};
 }
 
 SectionSpec environment() {
-  return {"environment", "environment", "water and gravity",
+  return {"environment",
+          "environment",
+          "water and gravity",
           {Key("rho", kReal, "water density").unit("kg/m^3").value(1000.0).above(0).max(1e5),
            Key("g", kReal, "gravitational acceleration").unit("m/s^2").value(9.81).above(0).max(1e3),
            Key("depth", kReal, "water depth; `infinite` (or `inf`): deep water")
@@ -85,7 +92,9 @@ SectionSpec environment() {
 }
 
 SectionSpec bodies() {
-  return {"bodies", "bodies[i]", "one body: its mesh, mass and what is added to its equations",
+  return {"bodies",
+          "bodies[i]",
+          "one body: its mesh, mass and what is added to its equations",
           {Key("name", kString, "the body's name, unique").fallback("`body1`, `body2`, ..."),
            Key("mesh", kString, "the hull (`hydra describe bodies.mesh`)")
                .forms("`{file: PATH, format: NAME}` or `{generator: NAME, PARAM: VALUE, ...}`")
@@ -105,41 +114,52 @@ SectionSpec bodies() {
            Key("symmetry", kString, "vertical symmetry planes of the full mesh: x the plane x = 0, y the plane y = 0")
                .forms("`[x, y]` or `{x_plane: BOOL, y_plane: BOOL}`")
                .fallback("none (a half mesh's file planes)"),
-           Key("lid", kBoolean, "interior free-surface lid for irregular-frequency removal: `true` builds it from "
-                                "the waterline, a mapping reads it")
+           Key("lid", kBoolean,
+               "interior free-surface lid for irregular-frequency removal: `true` builds it from "
+               "the waterline, a mapping reads it")
                .forms("boolean or `{file: PATH, format: NAME}`")
                .value(false)}};
 }
 
 SectionSpec mesh() {
-  return {"bodies.mesh", "bodies[i].mesh", "exactly one of `file` or `generator`",
-          {Key("file", kString, "mesh file, relative to the config file"),
-           Key("format", kString, "mesh format (`hydra plugins`); with `file` only").fallback("by the file's extension"),
-           Key("generator", kString, "mesh generator, given its parameters beside it (`hydra describe primitives`)")}};
+  return {
+      "bodies.mesh",
+      "bodies[i].mesh",
+      "exactly one of `file` or `generator`",
+      {Key("file", kString, "mesh file, relative to the config file"),
+       Key("format", kString, "mesh format (`hydra plugins`); with `file` only").fallback("by the file's extension"),
+       Key("generator", kString, "mesh generator, given its parameters beside it (`hydra describe primitives`)")}};
 }
 
 SectionSpec mass() {
-  return {"bodies.mass", "bodies[i].mass", "mass properties, about the CoG in body axes",
+  return {"bodies.mass",
+          "bodies[i].mass",
+          "mass properties, about the CoG in body axes",
           {Key("mass", kReal, "the body's mass").unit("kg").above(0).required(),
            Key("cog", kList, "centre of gravity").unit("m").forms("[x, y, z]").required(),
            Key("radii_of_gyration", kList, "radii of gyration about the CoG; or `inertia`, not both")
                .unit("m")
                .forms("[kxx, kyy, kzz]")
                .min(0),
-           Key("inertia", kList, "inertia matrix about the CoG, symmetric positive semi-definite; or "
-                                 "`radii_of_gyration`")
+           Key("inertia", kList,
+               "inertia matrix about the CoG, symmetric positive semi-definite; or "
+               "`radii_of_gyration`")
                .unit("kg m^2")
                .forms("3x3 matrix")}};
 }
 
 SectionSpec symmetry() {
-  return {"bodies.symmetry", "bodies[i].symmetry", "the mapping form of `symmetry` (or a list `[x, y]`)",
+  return {"bodies.symmetry",
+          "bodies[i].symmetry",
+          "the mapping form of `symmetry` (or a list `[x, y]`)",
           {Key("x_plane", kBoolean, "the mesh is symmetric about the plane x = 0").value(false),
            Key("y_plane", kBoolean, "the mesh is symmetric about the plane y = 0").value(false)}};
 }
 
 SectionSpec frequencies() {
-  return {"frequencies", "frequencies", "exactly one of `omega` or `period`",
+  return {"frequencies",
+          "frequencies",
+          "exactly one of `omega` or `period`",
           {Key("omega", kReal, "wave frequencies; `0` and `infinite` are the limiting frequencies")
                .unit("rad/s")
                .forms("list or `{from, to, count}` (`hydra describe frequencies.range`)")
@@ -157,15 +177,20 @@ SectionSpec range(std::string name, std::string location, std::string summary, c
   from.unit(unit).required();
   to.unit(unit).required();
   if (min) from.min(*min), to.min(*min);
-  return {std::move(name), std::move(location), std::move(summary),
+  return {std::move(name),
+          std::move(location),
+          std::move(summary),
           {from, to, Key("count", kInteger, "number of values; 1 only when from = to").min(1).max(100000).required()}};
 }
 
 SectionSpec linear_solver() {
-  return {"solver", "solver", "how the boundary-integral systems are solved",
-          {Key("method", kString, "`lu`: dense complex LU; `mixed`: LU in single precision refined in double; "
-                                  "`gmres`: restarted GMRES, block-Jacobi preconditioner; `automatic`: the fastest "
-                                  "for each system's size")
+  return {"solver",
+          "solver",
+          "how the boundary-integral systems are solved",
+          {Key("method", kString,
+               "`lu`: dense complex LU; `mixed`: LU in single precision refined in double; "
+               "`gmres`: restarted GMRES, block-Jacobi preconditioner; `automatic`: the fastest "
+               "for each system's size")
                .value(std::string("automatic"))
                .choices({"automatic", "lu", "mixed", "gmres"}),
            Key("tolerance", kReal, "relative residual every right-hand side must reach (`mixed`, `gmres`)")
@@ -179,25 +204,32 @@ SectionSpec linear_solver() {
 }
 
 SectionSpec parallel() {
-  return {"parallel", "parallel", "how a frequency sweep uses the threads",
-          {Key("threads", kInteger, "threads of the run (assembly, LU, drift); `automatic`: `OMP_NUM_THREADS` when "
-                                    "set, else the cores the process may run on")
+  return {"parallel",
+          "parallel",
+          "how a frequency sweep uses the threads",
+          {Key("threads", kInteger,
+               "threads of the run (assembly, LU, drift); `automatic`: `OMP_NUM_THREADS` when "
+               "set, else the cores the process may run on")
                .forms("`automatic` or an integer")
                .fallback("`automatic`")
                .min(1)
                .max(4096),
-           Key("frequencies", kString, "`false`: one frequency at a time on all threads; `true`: up to `threads` at "
-                                       "once, one thread each; `automatic`: by problem size and memory")
+           Key("frequencies", kString,
+               "`false`: one frequency at a time on all threads; `true`: up to `threads` at "
+               "once, one thread each; `automatic`: by problem size and memory")
                .value(std::string("automatic"))
                .choices({"automatic", "true", "false"})}};
 }
 
 SectionSpec outputs() {
-  return {"outputs", "outputs", "where and in which formats results are written",
+  return {"outputs",
+          "outputs",
+          "where and in which formats results are written",
           {Key("directory", kString, "output directory, relative to the working directory; created if missing")
                .fallback("`out/<name>`"),
-           Key("formats", kString, "result writers (`hydra plugins`); `{plugin: NAME, PARAM: VALUE, ...}` gives one "
-                                   "its parameters")
+           Key("formats", kString,
+               "result writers (`hydra plugins`); `{plugin: NAME, PARAM: VALUE, ...}` gives one "
+               "its parameters")
                .forms("format, `{plugin: NAME, ...}` or a list of them")
                .fallback("defaults.yaml's (`[csv, json]`)"),
            Key("kochin_directions", kInteger, "> 0: also write `kochin.csv` at this many equally spaced directions")
@@ -207,9 +239,12 @@ SectionSpec outputs() {
 }
 
 SectionSpec plugins() {
-  return {"plugins", "plugins", "where else plugins are found",
-          {Key("paths", kString, "extra plugin directories, relative to the config file, searched after "
-                                 "HYDRA_PLUGIN_PATH")
+  return {"plugins",
+          "plugins",
+          "where else plugins are found",
+          {Key("paths", kString,
+               "extra plugin directories, relative to the config file, searched after "
+               "HYDRA_PLUGIN_PATH")
                .forms("list of directories")
                .fallback("none")}};
 }
@@ -222,8 +257,8 @@ std::vector<SectionSpec> all_sections() {
           mass(),
           symmetry(),
           frequencies(),
-          range("frequencies.range", "frequencies.omega | frequencies.period", "a range of frequencies or periods",
-                "", 0.0),
+          range("frequencies.range", "frequencies.omega | frequencies.period", "a range of frequencies or periods", "",
+                0.0),
           range("headings", "headings", "a range of headings (or one number, or a list)", "deg", std::nullopt),
           linear_solver(),
           parallel(),

@@ -101,8 +101,7 @@ template <int N>
 // M one-dimensional series sum_k c[m]_k T_k(t) sharing one basis; the vector basis and
 // dot products have a shorter critical path than M Clenshaw recurrences.
 template <int N, int M>
-[[gnu::always_inline]] inline std::array<double, M> chebyshev_sum(const std::array<const double*, M>& c,
-                                                                   double t) {
+[[gnu::always_inline]] inline std::array<double, M> chebyshev_sum(const std::array<const double*, M>& c, double t) {
   const ChebyshevBasis<N> b = chebyshev_basis<N, false>(t);
   std::array<double, M> out;
   for (int m = 0; m < M; ++m) {
@@ -217,8 +216,6 @@ Bessel01 bessel01(double x) {
           h.p0 * h.sin_chi0 + h.q0 * h.cos_chi0, -h.p1 * h.cos_chi0 + h.q1 * h.sin_chi0};
 }
 
-
-
 namespace {
 
 // The three table evaluators below are each compiled twice (HYDRA_KERNEL_CLONES,
@@ -247,8 +244,7 @@ HYDRA_KERNEL_CLONES WaveTermValue near_origin(double X, double Y, double rho) {
 
   const SmallArg j = j01_taylor(X);  // X < kPolarRadius = 3
   const double e = std::exp(-Y), L = std::log(rho + Y);
-  return {s.f - e * j.j0 * L,
-          nu * (T_rho - mu * T_mu_over_rho) + e * (j.j1 * L - j.j0 * nu / (rho + Y)),
+  return {s.f - e * j.j0 * L, nu * (T_rho - mu * T_mu_over_rho) + e * (j.j1 * L - j.j0 * nu / (rho + Y)),
           mu * T_rho + nu * nu * T_mu_over_rho + e * j.j0 * (L - inv_rho)};
 }
 
@@ -306,8 +302,17 @@ struct FarFieldTables {
     auto b = [](int n) { return (n + 1.0) / (n + 2.0); };
     for (int k = 0; k < kMaxPairs; ++k) {
       const int n = 2 * k;
-      pair[k] = {a(n), b(n), a(n + 1) * a(n), b(n + 1), a(n + 1) * b(n), 2.0 * n + 3, 2.0 * n + 5,
-                 n + 1.0, n + 2.0, (n + 1.0) * (n + 2.0), (n + 2.0) * (n + 3.0)};
+      pair[k] = {a(n),
+                 b(n),
+                 a(n + 1) * a(n),
+                 b(n + 1),
+                 a(n + 1) * b(n),
+                 2.0 * n + 3,
+                 2.0 * n + 5,
+                 n + 1.0,
+                 n + 2.0,
+                 (n + 1.0) * (n + 2.0),
+                 (n + 2.0) * (n + 3.0)};
     }
     for (int r = 0; r < kTermTable; ++r) {
       int N = 1;
@@ -336,7 +341,7 @@ HYDRA_KERNEL_CLONES WaveTermValue far_field(double X, double Y, double rho) {
     const double d2 = d0 + q.k3 * p1;
     const double d3 = d1 + q.k5 * p2;
     f -= c0 * p0 + c1 * p1;
-    fx += c0 * d1 + c1 * d2;             // times nu s below
+    fx += c0 * d1 + c1 * d2;                // times nu s below
     fy += c0 * q.n1 * p1 + c1 * q.n2 * p2;  // times s below
     p0 = p2, p1 = p3, d0 = d2, d1 = d3;
     c0 *= q.c0 * s2, c1 *= q.c1 * s2;

@@ -46,7 +46,7 @@ extern const Box boxes[];
 // Coefficients c_ij of T_i(u) T_j(v) stored [box][j * kBoxDeg + i] (u: X or X^2, v: Y):
 // the kernel vectorises over i.
 extern const double box_coef[][kBoxDeg * kBoxDeg];
-extern const int16_t box_index[kCells * kCells];    // [iy * kCells + ix] -> box, -1 if unused
+extern const int16_t box_index[kCells * kCells];  // [iy * kCells + ix] -> box, -1 if unused
 
 // ---- Polar patches around the singular point X = Y = 0 ----
 inline constexpr double kPolarRadius = 3.0;

@@ -11,14 +11,16 @@ GreenKernel::~GreenKernel() = default;
 double GreenKernel::centroid_weight(int, const Vec3&, const WaveFrequency&) const { return 0.0; }
 
 KernelPoint GreenKernel::centroid_point(int panel, const Vec3&, const WaveFrequency&) const {
-  throw Error(fmt::format("green kernel: centroid_point() asked for panel {}, but this kernel integrates no panel by "
-                          "its centroid alone (centroid_weight() is 0)",
-                          panel));
+  throw Error(
+      fmt::format("green kernel: centroid_point() asked for panel {}, but this kernel integrates no panel by "
+                  "its centroid alone (centroid_weight() is 0)",
+                  panel));
 }
 
 void GreenKernel::waterline_block(const WaterlineRequest&, const WaveFrequency&, WaveBlock&) const {
-  throw Error("green kernel: waterline integrals belong to the forward-speed problem, and this Green function has "
-              "none (KernelProperties::forward_speed is false)");
+  throw Error(
+      "green kernel: waterline integrals belong to the forward-speed problem, and this Green function has "
+      "none (KernelProperties::forward_speed is false)");
 }
 
 PanelInfluence GreenKernel::rankine_influence(int panel, const Vec3& x) const {
@@ -41,9 +43,10 @@ PanelInfluence GreenKernel::wave_influence(int panel, const Vec3& x, const WaveF
 
 void refuse_forward_speed(const WaveFrequency& frequency, const char* who) {
   if (frequency.speed != 0.0)
-    throw Error(fmt::format("{}: asked at forward speed {} m/s; this Green function is the source at rest (no "
-                            "KernelProperties::forward_speed)",
-                            who, frequency.speed));
+    throw Error(
+        fmt::format("{}: asked at forward speed {} m/s; this Green function is the source at rest (no "
+                    "KernelProperties::forward_speed)",
+                    who, frequency.speed));
 }
 
 }  // namespace hydra

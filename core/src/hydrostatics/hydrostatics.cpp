@@ -13,10 +13,10 @@ namespace {
 // with their own area vectors, so the sums are exact for the triangulated
 // surface.
 struct SurfaceMoments {
-  Vec3 x_n = Vec3::Zero();      // ∫ x n_x, ∫ y n_y, ∫ z n_z          (volume estimates)
+  Vec3 x_n = Vec3::Zero();        // ∫ x n_x, ∫ y n_y, ∫ z n_z          (volume estimates)
   Vec3 half_sq_n = Vec3::Zero();  // ∫ x²/2 n_x, ∫ y²/2 n_y, ∫ z²/2 n_z  (V times centre of buoyancy)
-  double nz = 0.0;              // ∫ n_z                 (= -A_wp)
-  double x_nz = 0.0, y_nz = 0.0;    // ∫ x n_z, ∫ y n_z      (= -first moments of the waterplane)
+  double nz = 0.0;                // ∫ n_z                 (= -A_wp)
+  double x_nz = 0.0, y_nz = 0.0;  // ∫ x n_z, ∫ y n_z      (= -first moments of the waterplane)
   double xx_nz = 0.0, yy_nz = 0.0, xy_nz = 0.0;  // second moments (negated)
 };
 
@@ -86,10 +86,9 @@ Hydrostatics compute_hydrostatics(const Mesh& mesh, const MassProperties& mass, 
   h.waterplane_area = -m.nz;
   // Waterplane integrals from the divergence theorem on the closed body.
   const double Sx = -m.x_nz, Sy = -m.y_nz, Ixx = -m.yy_nz, Iyy = -m.xx_nz, Ixy = -m.xy_nz;
-  h.waterplane_centroid = h.waterplane_area > 0.0
-                              ? Vec3(reference_point.x() + Sx / h.waterplane_area,
-                                     reference_point.y() + Sy / h.waterplane_area, 0.0)
-                              : Vec3::Zero();
+  h.waterplane_centroid = h.waterplane_area > 0.0 ? Vec3(reference_point.x() + Sx / h.waterplane_area,
+                                                         reference_point.y() + Sy / h.waterplane_area, 0.0)
+                                                  : Vec3::Zero();
   const Vec3 b = h.cob - reference_point;
   const Vec3 G = mass.cog - reference_point;
   const double rg = rho * g, V = h.volume, mg = mass.mass * g;

@@ -14,9 +14,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-bool is_separator(char c) {
-  return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\v' || c == '\f';
-}
+bool is_separator(char c) { return c == ' ' || c == '\t' || c == ',' || c == '\r' || c == '\v' || c == '\f'; }
 
 // The token without the leading '+' that std::from_chars refuses; "" (not a
 // number) if a second sign follows.
@@ -46,8 +44,7 @@ std::vector<Token> tokenize(std::string_view line) {
     while (i < line.size() && is_separator(line[i])) ++i;
     const std::size_t start = i;
     while (i < line.size() && !is_separator(line[i])) ++i;
-    if (i > start)
-      tokens.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
+    if (i > start) tokens.push_back({std::string(line.substr(start, i - start)), static_cast<int>(start) + 1});
   }
   return tokens;
 }
@@ -94,8 +91,7 @@ std::string read_file(const fs::path& file, const std::string& what) {
   const SourceLocation where{file.string()};
   std::error_code ec;
   const fs::file_status status = fs::status(file, ec);
-  if (!fs::exists(status))
-    throw InputError(where, what + " not found; check the path and the working directory");
+  if (!fs::exists(status)) throw InputError(where, what + " not found; check the path and the working directory");
   if (fs::is_directory(status))
     throw InputError(where, "is a directory, not a " + what + "; give the path of the file");
   std::ifstream in(file, std::ios::binary);

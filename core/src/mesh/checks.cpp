@@ -51,7 +51,9 @@ struct SurfaceEnds {
   double sea_bed_tolerance = 0.0;
 
   bool allow(const Edge& e) const {
-    const auto on = [](double u, double v, double c, double tol) { return std::abs(u - c) <= tol && std::abs(v - c) <= tol; };
+    const auto on = [](double u, double v, double c, double tol) {
+      return std::abs(u - c) <= tol && std::abs(v - c) <= tol;
+    };
     return on(e.a.z(), e.b.z(), 0.0, tolerance) || (x_plane && on(e.a.x(), e.b.x(), 0.0, tolerance)) ||
            (y_plane && on(e.a.y(), e.b.y(), 0.0, tolerance)) ||
            (std::isfinite(sea_bed) && on(e.a.z(), e.b.z(), sea_bed, sea_bed_tolerance));
@@ -87,7 +89,8 @@ std::vector<Edge> unshared_edges(const Mesh& mesh, double tolerance) {
   for (std::size_t p = 0; p < panels.size(); ++p)
     for (int k = 0; k < 4; ++k) {
       const Vec3& v = panels[p].vertices[k < panels[p].vertex_count ? k : 0];
-      corners.push_back({{v.x() == 0.0 ? 0.0 : v.x(), v.y() == 0.0 ? 0.0 : v.y(), v.z() == 0.0 ? 0.0 : v.z()}, 4 * p + k});
+      corners.push_back(
+          {{v.x() == 0.0 ? 0.0 : v.x(), v.y() == 0.0 ? 0.0 : v.y(), v.z() == 0.0 ? 0.0 : v.z()}, 4 * p + k});
     }
   std::sort(corners.begin(), corners.end());
   std::vector<std::size_t> vertex_of(corners.size());
@@ -184,7 +187,8 @@ class PanelGrid {
     const auto& panels = mesh.panels();
     for (std::size_t i = 0; i < panels.size(); ++i) {
       Vec3 lo = panels[i].vertices[0], hi = lo;
-      for (int k = 1; k < panels[i].vertex_count; ++k) lo = lo.cwiseMin(panels[i].vertices[k]), hi = hi.cwiseMax(panels[i].vertices[k]);
+      for (int k = 1; k < panels[i].vertex_count; ++k)
+        lo = lo.cwiseMin(panels[i].vertices[k]), hi = hi.cwiseMax(panels[i].vertices[k]);
       for_cells(lo, hi, [&](const std::array<long long, 3>& c) { cells_[c].push_back(i); });
     }
   }
@@ -254,7 +258,8 @@ std::vector<OpenEdge> open_edges(const Mesh& mesh, const SurfaceEnds& ends) {
   for (const Edge& e : candidates) {
     const double tight = 0.01 * (e.b - e.a).norm() + ends.tolerance;
     bool along_others = true;
-    for (double t : {0.25, 0.5, 0.75}) along_others = along_others && gap(e.a + t * (e.b - e.a), e.panel, tight) <= tight;
+    for (double t : {0.25, 0.5, 0.75})
+      along_others = along_others && gap(e.a + t * (e.b - e.a), e.panel, tight) <= tight;
     if (!along_others) out.push_back({e, gap(0.5 * (e.a + e.b), e.panel, longest)});
   }
   return out;
@@ -296,12 +301,15 @@ std::string open_integrals(const Mesh& mesh, const SurfaceEnds& ends, const std:
   for (int axis = 0; axis < 2; ++axis) {
     if (axis == 0 ? ends.x_plane : ends.y_plane) continue;
     if (std::abs(area[axis]) > kOpenDefect * projected[axis])
-      return fmt::format("its panels' areas projected on {0} = 0 do not cancel: the integral of n_{0} is {1:.6g} m^2 "
-                         "of {2:.6g} m^2{3}", axis == 0 ? "x" : "y", area[axis], projected[axis],
-                         " (a half mesh must say so: ISX or ISY)");
+      return fmt::format(
+          "its panels' areas projected on {0} = 0 do not cancel: the integral of n_{0} is {1:.6g} m^2 "
+          "of {2:.6g} m^2{3}",
+          axis == 0 ? "x" : "y", area[axis], projected[axis], " (a half mesh must say so: ISX or ISY)");
   }
-  spdlog::debug("{}: open edges where the surface goes on (volumes within {:.2g}%): taken for the gaps of panels "
-                "that do not conform", mesh.source(), 100.0 * spread);
+  spdlog::debug(
+      "{}: open edges where the surface goes on (volumes within {:.2g}%): taken for the gaps of panels "
+      "that do not conform",
+      mesh.source(), 100.0 * spread);
   return "";
 }
 
@@ -326,8 +334,8 @@ void check_closed(const Mesh& mesh, const MeshCheckOptions& options, double tole
   }
   const std::string why = open_integrals(mesh, ends, bed, options.sea_bed_depth);
   if (why.empty()) return;
-  const OpenEdge& widest = *std::max_element(open.begin(), open.end(),
-                                             [](const OpenEdge& a, const OpenEdge& b) { return a.gap < b.gap; });
+  const OpenEdge& widest =
+      *std::max_element(open.begin(), open.end(), [](const OpenEdge& a, const OpenEdge& b) { return a.gap < b.gap; });
   const Edge& e = widest.edge;
   double top = -std::numeric_limits<double>::infinity();
   for (const auto& p : mesh.panels())
@@ -344,8 +352,9 @@ void check_closed(const Mesh& mesh, const MeshCheckOptions& options, double tole
                   "shares: the wetted surface is open below the free surface ({}{}); a wetted surface may end "
                   "only {}: close it, or mesh the whole wetted surface up to z = 0",
                   panel_name(e.panel), e.a.x(), e.a.y(), e.a.z(), e.b.x(), e.b.y(), e.b.z(),
-                  top < -tolerance ? fmt::format("the mesh has no waterline, its highest vertex is at z = {:.6g} m; ", top)
-                                   : std::string(),
+                  top < -tolerance
+                      ? fmt::format("the mesh has no waterline, its highest vertex is at z = {:.6g} m; ", top)
+                      : std::string(),
                   why, planes));
 }
 
@@ -359,11 +368,11 @@ void check_coordinates(const Mesh& mesh, const MeshCheckOptions& options) {
         throw InputError(where_of(mesh, panels[i]),
                          panel_name(i) + " has a non-finite (NaN or infinite) vertex coordinate; fix the mesh file");
       else if (panels[i].vertices[k].cwiseAbs().maxCoeff() > options.max_coordinate)
-        throw InputError(where_of(mesh, panels[i]),
-                         fmt::format("{} has a vertex coordinate of {:.6g} m, beyond {:.6g} m from the origin; "
-                                     "give the mesh in metres about the body (check its units and ULEN)",
-                                     panel_name(i), panels[i].vertices[k].cwiseAbs().maxCoeff(),
-                                     options.max_coordinate));
+        throw InputError(
+            where_of(mesh, panels[i]),
+            fmt::format("{} has a vertex coordinate of {:.6g} m, beyond {:.6g} m from the origin; "
+                        "give the mesh in metres about the body (check its units and ULEN)",
+                        panel_name(i), panels[i].vertices[k].cwiseAbs().maxCoeff(), options.max_coordinate));
 }
 
 std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& options) {
@@ -375,9 +384,9 @@ std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& op
   const double tol = options.relative_tolerance * length;
   for (std::size_t i = 0; i < panels.size(); ++i) {
     if (panels[i].area <= tol * tol)
-      throw InputError(where_of(mesh, panels[i]),
-                       fmt::format("{} has zero area ({:.3g} m^2); remove it or fix its vertices",
-                                   panel_name(i), panels[i].area));
+      throw InputError(
+          where_of(mesh, panels[i]),
+          fmt::format("{} has zero area ({:.3g} m^2); remove it or fix its vertices", panel_name(i), panels[i].area));
     for (int k = 0; k < panels[i].vertex_count; ++k)
       if (panels[i].vertices[k].z() > tol)
         throw InputError(where_of(mesh, panels[i]),
@@ -389,9 +398,8 @@ std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& op
   // one surface) make the boundary-integral system singular.
   std::vector<std::size_t> order(panels.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return panels[a].centroid.x() < panels[b].centroid.x();
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return panels[a].centroid.x() < panels[b].centroid.x(); });
   const double same = 1e-3 * options.relative_tolerance * length;  // far below any panel's size
   std::size_t first = 0, second = 0;
   bool duplicate = false;
@@ -404,11 +412,12 @@ std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& op
       if (!duplicate || j < second) first = i, second = j, duplicate = true;
     }
   if (duplicate)
-    throw InputError(where_of(mesh, panels[second]),
-                     fmt::format("{} duplicates {} (line {}): both have their centroid at ({:.6g}, {:.6g}, {:.6g}); "
-                                 "remove one of them", panel_name(second), panel_name(first),
-                                 panels[first].source_line, panels[second].centroid.x(),
-                                 panels[second].centroid.y(), panels[second].centroid.z()));
+    throw InputError(
+        where_of(mesh, panels[second]),
+        fmt::format("{} duplicates {} (line {}): both have their centroid at ({:.6g}, {:.6g}, {:.6g}); "
+                    "remove one of them",
+                    panel_name(second), panel_name(first), panels[first].source_line, panels[second].centroid.x(),
+                    panels[second].centroid.y(), panels[second].centroid.z()));
 
   if (options.closed_surface) check_closed(mesh, options, tol);
 
@@ -417,7 +426,8 @@ std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& op
     throw InputError(SourceLocation{source},
                      fmt::format("the normals point into the body (enclosed volume {:.6g} m^3 is negative); "
                                  "order each panel's vertices anticlockwise seen from the fluid "
-                                 "(reverse the vertex order)", volume));
+                                 "(reverse the vertex order)",
+                                 volume));
 
   std::vector<std::string> warnings;
   std::size_t non_planar = 0, worst = 0;
@@ -428,10 +438,10 @@ std::vector<std::string> check_mesh(const Mesh& mesh, const MeshCheckOptions& op
     if (ratio > worst_ratio) worst_ratio = ratio, worst = i;
   }
   if (non_planar > 0)
-    warnings.push_back(fmt::format(
-        "{}: {} panels are not planar (worst: {}, line {}, off-plane distance {:.3g} x its size); "
-        "results assume flat panels", source, non_planar, panel_name(worst), panels[worst].source_line,
-        worst_ratio));
+    warnings.push_back(
+        fmt::format("{}: {} panels are not planar (worst: {}, line {}, off-plane distance {:.3g} x its size); "
+                    "results assume flat panels",
+                    source, non_planar, panel_name(worst), panels[worst].source_line, worst_ratio));
   return warnings;
 }
 

@@ -10,9 +10,9 @@
 namespace hydra {
 
 struct MeshCheckOptions {
-  double relative_tolerance = 1e-6;   // of the characteristic length, for z > 0 and zero area
-  double planarity_warning = 1e-3;    // relative non-planarity that earns a warning
-  double max_coordinate = 1e6;        // [m]: farther vertices are a unit mistake, not a body
+  double relative_tolerance = 1e-6;  // of the characteristic length, for z > 0 and zero area
+  double planarity_warning = 1e-3;   // relative non-planarity that earns a warning
+  double max_coordinate = 1e6;       // [m]: farther vertices are a unit mistake, not a body
   // A body's wetted surface (a run's hull, not a lid) must be closed: it may
   // end only at the waterline z = 0, on a plane the stored panels are half
   // of (Mesh::stored_symmetry) and on the sea bed z = -sea_bed_depth (a

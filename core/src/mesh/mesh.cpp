@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Geometry>
 #include <fmt/format.h>
+#include <Eigen/Geometry>
 
 namespace hydra {
 
@@ -47,8 +47,7 @@ Panel make_panel(const std::array<Vec3, 4>& vertices, int vertex_count, int sour
   const auto& v = p.vertices;
   // Hess & Smith (1964): the normal of a quadrilateral is the cross product of
   // its diagonals, whose half-length is the area of the projected panel.
-  Vec3 n = vertex_count == 3 ? Vec3((v[1] - v[0]).cross(v[2] - v[0]))
-                             : Vec3((v[2] - v[0]).cross(v[3] - v[1]));
+  Vec3 n = vertex_count == 3 ? Vec3((v[1] - v[0]).cross(v[2] - v[0])) : Vec3((v[2] - v[0]).cross(v[3] - v[1]));
   const double twice_area = n.norm();
   p.area = 0.5 * twice_area;
   p.normal = twice_area > 0.0 ? Vec3(n / twice_area) : Vec3::Zero();
@@ -70,8 +69,7 @@ Panel make_panel(const std::array<Vec3, 4>& vertices, int vertex_count, int sour
   return p;
 }
 
-Mesh Mesh::from_quads(const std::vector<std::array<Vec3, 4>>& quads,
-                      const std::vector<int>& source_lines) {
+Mesh Mesh::from_quads(const std::vector<std::array<Vec3, 4>>& quads, const std::vector<int>& source_lines) {
   Mesh mesh;
   mesh.panels_.reserve(quads.size());
   for (std::size_t i = 0; i < quads.size(); ++i) {
@@ -175,7 +173,8 @@ std::vector<WaterlineSegment> Mesh::waterline(double tolerance) const {
 namespace {
 
 std::string panel_name(const Panel& p, std::size_t index) {
-  return p.source_line > 0 ? fmt::format("panel {} (line {})", index + 1, p.source_line) : fmt::format("panel {}", index + 1);
+  return p.source_line > 0 ? fmt::format("panel {} (line {})", index + 1, p.source_line)
+                           : fmt::format("panel {}", index + 1);
 }
 
 std::string plane_names(int reflection) {
@@ -241,17 +240,20 @@ std::string match_symmetry_images(const Mesh& mesh, const Symmetry& planes, doub
       for (; found < 0 && k != by_x.end() && panels[*k].centroid.x() <= x + tolerance; ++k)
         if (!taken[*k] && is_mirror(p, panels[*k], g, tolerance)) found = *k;
       if (found < 0)
-        return fmt::format("{} has no mirror image in {} (centroid and vertices within {:.3g} m, same normal "
-                           "and area)", panel_name(p, static_cast<std::size_t>(out.images[0][o])), plane_names(g),
-                           tolerance);
+        return fmt::format(
+            "{} has no mirror image in {} (centroid and vertices within {:.3g} m, same normal "
+            "and area)",
+            panel_name(p, static_cast<std::size_t>(out.images[0][o])), plane_names(g), tolerance);
       taken[static_cast<std::size_t>(found)] = true;
       out.images[g].push_back(found);
     }
   }
   for (std::size_t i = 0; i < panels.size(); ++i)
     if (!taken[i])
-      return fmt::format("{} is not the mirror image of a panel on the other side (the mesh is not symmetric "
-                         "about {})", panel_name(panels[i], i), plane_names(mask));
+      return fmt::format(
+          "{} is not the mirror image of a panel on the other side (the mesh is not symmetric "
+          "about {})",
+          panel_name(panels[i], i), plane_names(mask));
   return "";
 }
 

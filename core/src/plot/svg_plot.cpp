@@ -89,13 +89,16 @@ std::vector<std::string> lines_of(const std::string& text) {
 void draw_axes(std::string& svg, const Plot& p, const Frame& f, const Axis& ax, const Axis& ay, int width) {
   svg += "<g class=\"grid\" stroke=\"#dddddd\" stroke-width=\"1\">\n";
   for (double t : ax.ticks)
-    svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\"/>\n", f.x(ax, t), f.top, f.bottom);
+    svg += fmt::format("<line x1=\"{0:.2f}\" y1=\"{1:.2f}\" x2=\"{0:.2f}\" y2=\"{2:.2f}\"/>\n", f.x(ax, t), f.top,
+                       f.bottom);
   for (double t : ay.ticks)
-    svg += fmt::format("<line x1=\"{1:.2f}\" y1=\"{0:.2f}\" x2=\"{2:.2f}\" y2=\"{0:.2f}\"/>\n", f.y(ay, t), f.left, f.right);
+    svg += fmt::format("<line x1=\"{1:.2f}\" y1=\"{0:.2f}\" x2=\"{2:.2f}\" y2=\"{0:.2f}\"/>\n", f.y(ay, t), f.left,
+                       f.right);
   svg += "</g>\n";
-  svg += fmt::format("<rect class=\"frame\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" "
-                     "stroke=\"#000000\"/>\n",
-                     f.left, f.top, f.right - f.left, f.bottom - f.top);
+  svg += fmt::format(
+      "<rect class=\"frame\" x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"none\" "
+      "stroke=\"#000000\"/>\n",
+      f.left, f.top, f.right - f.left, f.bottom - f.top);
   svg += "<g class=\"x-ticks\" text-anchor=\"middle\">\n";
   for (double t : ax.ticks)
     svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", f.x(ax, t), f.bottom + 16, tick_label(t));
@@ -105,14 +108,15 @@ void draw_axes(std::string& svg, const Plot& p, const Frame& f, const Axis& ax, 
   svg += "</g>\n";
   svg += fmt::format("<text class=\"x-label\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\">{}</text>\n",
                      0.5 * (f.left + f.right), f.bottom + 36, xml_escape(p.x_label));
-  svg += fmt::format("<text class=\"y-label\" transform=\"translate(16 {:.2f}) rotate(-90)\" "
-                     "text-anchor=\"middle\">{}</text>\n",
-                     0.5 * (f.top + f.bottom), xml_escape(p.y_label));
+  svg += fmt::format(
+      "<text class=\"y-label\" transform=\"translate(16 {:.2f}) rotate(-90)\" "
+      "text-anchor=\"middle\">{}</text>\n",
+      0.5 * (f.top + f.bottom), xml_escape(p.y_label));
   const auto title = lines_of(p.title);
   for (std::size_t k = 0; k < title.size(); ++k)
-    svg += fmt::format("<text class=\"title\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" font-size=\"{}\">{}</text>\n",
-                       0.5 * width, 18 + kTitleLine * static_cast<double>(k), k == 0 ? 14 : 12,
-                       xml_escape(title[k]));
+    svg += fmt::format(
+        "<text class=\"title\" x=\"{:.2f}\" y=\"{:.2f}\" text-anchor=\"middle\" font-size=\"{}\">{}</text>\n",
+        0.5 * width, 18 + kTitleLine * static_cast<double>(k), k == 0 ? 14 : 12, xml_escape(title[k]));
 }
 
 // A line: one sub-path per run of usable points. A run of one point is a
@@ -139,9 +143,10 @@ void draw_line(std::string& svg, const Series& s, std::size_t k, const Frame& f,
   end_run();
   if (d.empty()) return;
   d.pop_back();
-  svg += fmt::format("<path class=\"series\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\" "
-                     "stroke-linejoin=\"round\" stroke-linecap=\"round\"{}/>\n",
-                     d, colour(k), s.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "");
+  svg += fmt::format(
+      "<path class=\"series\" d=\"{}\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.8\" "
+      "stroke-linejoin=\"round\" stroke-linecap=\"round\"{}/>\n",
+      d, colour(k), s.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "");
 }
 
 // Hollow circles: a solid line of another series stays visible through them.
@@ -160,20 +165,22 @@ void draw_legend(std::string& svg, const Plot& p, const Frame& f) {
   for (const auto& s : p.series) chars = std::max(chars, s.label.size());
   const double w = 40 + kCharWidth * static_cast<double>(chars), h = 8 + 18 * static_cast<double>(p.series.size());
   const double x = f.right - 8 - w, y = f.top + 8;
-  svg += fmt::format("<g class=\"legend\">\n<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
-                     "fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#999999\"/>\n",
-                     x, y, w, h);
+  svg += fmt::format(
+      "<g class=\"legend\">\n<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" "
+      "fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#999999\"/>\n",
+      x, y, w, h);
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const Series& s = p.series[k];
     const double yk = y + 13 + 18 * static_cast<double>(k);
     if (s.style == Series::Style::markers)
-      svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n",
-                         x + 18, yk, colour(k));
+      svg += fmt::format(
+          "<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.5\"/>\n", x + 18,
+          yk, colour(k));
     else
-      svg += fmt::format("<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
-                         "stroke-width=\"1.8\"{}/>\n",
-                         x + 6, yk, x + 30, yk, colour(k),
-                         s.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "");
+      svg += fmt::format(
+          "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
+          "stroke-width=\"1.8\"{}/>\n",
+          x + 6, yk, x + 30, yk, colour(k), s.style == Series::Style::dashed ? " stroke-dasharray=\"6 4\"" : "");
     svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\">{}</text>\n", x + 36, yk + 4, xml_escape(s.label));
   }
   svg += "</g>\n";
@@ -209,11 +216,21 @@ std::string xml_escape(std::string_view text) {
   out.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
       default:
         // Control characters other than tab and newlines are not allowed in XML 1.0 at all.
         out += (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\n' && c != '\r') ? ' ' : c;

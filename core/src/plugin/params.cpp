@@ -26,9 +26,7 @@ double ParamSet::real(const std::string& name) const {
   if (const long long* i = std::get_if<long long>(&v)) return static_cast<double>(*i);
   return typed<double>(v, name, "real");
 }
-long long ParamSet::integer(const std::string& name) const {
-  return typed<long long>(get(name), name, "integer");
-}
+long long ParamSet::integer(const std::string& name) const { return typed<long long>(get(name), name, "integer"); }
 bool ParamSet::boolean(const std::string& name) const { return typed<bool>(get(name), name, "boolean"); }
 const std::string& ParamSet::string(const std::string& name) const {
   return typed<std::string>(get(name), name, "string");

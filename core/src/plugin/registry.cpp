@@ -7,9 +7,9 @@
 #include <sstream>
 #include <variant>
 
+#include <fmt/format.h>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
-#include <fmt/format.h>
 
 #include "hydra/error.hpp"
 #include "hydra/plugin/build_fingerprint.hpp"
@@ -48,7 +48,7 @@ std::vector<std::string> plugin_names(const std::vector<LoadedPlugin>& plugins,
 
 // The first difference between a plugin's build and core's, named with both values.
 std::optional<std::string> build_mismatch(const BuildFingerprint& plugin, const BuildFingerprint& core) {
-  const auto text = [](const char (&s)[32]) { return std::string(s, strnlen(s, sizeof s)); };
+  const auto text = [](const char(&s)[32]) { return std::string(s, strnlen(s, sizeof s)); };
   const auto differs = [](const std::string& what, const std::string& p, const std::string& c) {
     return "plugin was built with " + what + " " + p + " but this hydra with " + c;
   };
@@ -80,8 +80,7 @@ void PluginRegistry::add_search_path(const fs::path& directory) {
   std::error_code ec;
   fs::path p = fs::weakly_canonical(directory, ec);
   if (ec) p = directory;
-  if (std::find(search_paths_.begin(), search_paths_.end(), p) == search_paths_.end())
-    search_paths_.push_back(p);
+  if (std::find(search_paths_.begin(), search_paths_.end(), p) == search_paths_.end()) search_paths_.push_back(p);
 }
 
 #ifndef HYDRA_INSTALLED_PLUGIN_DIR_FROM_EXE
@@ -124,8 +123,9 @@ void PluginRegistry::load_library(const fs::path& file) {
   auto lib = std::make_shared<boost::dll::shared_library>();
   boost::dll::fs::error_code ec;
   lib->load(path, ec, boost::dll::load_mode::rtld_now | boost::dll::load_mode::rtld_local);
-  if (ec) throw_plugin_error(path, "cannot load plugin library (" + ec.message() +
-                                       "); rebuild it or remove it from the plugin path");
+  if (ec)
+    throw_plugin_error(
+        path, "cannot load plugin library (" + ec.message() + "); rebuild it or remove it from the plugin path");
   // The ABI version is read before any C++ type crosses the boundary.
   if (!lib->has(HYDRA_PLUGIN_ABI_SYMBOL)) throw_missing_symbol(path, HYDRA_PLUGIN_ABI_SYMBOL);
   const int abi = lib->get<int()>(HYDRA_PLUGIN_ABI_SYMBOL)();
@@ -138,13 +138,15 @@ void PluginRegistry::load_library(const fs::path& file) {
   // Then the build (a plain struct), before the entries' C++ types.
   static constexpr BuildFingerprint core_build = build_fingerprint();
   if (const auto what = build_mismatch(*lib->get<const BuildFingerprint*()>(HYDRA_PLUGIN_BUILD_SYMBOL)(), core_build))
-    throw_plugin_error(path, *what + "; rebuild the plugin with the compiler, Eigen and flags this hydra was built with");
+    throw_plugin_error(path,
+                       *what + "; rebuild the plugin with the compiler, Eigen and flags this hydra was built with");
 
   std::vector<LoadedPlugin> entries;
   for (const PluginEntry& e : *lib->get<const std::vector<PluginEntry>*()>(HYDRA_PLUGIN_ENTRIES_SYMBOL)())
     entries.push_back(LoadedPlugin{e.descriptor, path, lib, e.create});
   if (entries.empty())
-    throw_plugin_error(path, "the plugin declares no entries; list its classes in HYDRA_PLUGIN as hydra::entry<T>(...)");
+    throw_plugin_error(path,
+                       "the plugin declares no entries; list its classes in HYDRA_PLUGIN as hydra::entry<T>(...)");
   check_new(entries);
   loaded_files_.push_back(path);
   for (auto& e : entries) {
@@ -192,9 +194,8 @@ const LoadedPlugin& PluginRegistry::get(const std::string& name, PluginKind kind
     if (p.descriptor.name == name && p.descriptor.kind == kind) return p;
   const std::vector<std::string> of_kind = plugin_names(plugins_, kind);
   if (const LoadedPlugin* p = find(name))
-    throw InputError("plugin '" + name + "' is a " + to_string(p->descriptor.kind) +
-                     " plugin, not a " + to_string(kind) + " plugin" +
-                     suggestion_suffix(name, of_kind));
+    throw InputError("plugin '" + name + "' is a " + to_string(p->descriptor.kind) + " plugin, not a " +
+                     to_string(kind) + " plugin" + suggestion_suffix(name, of_kind));
   throw InputError("unknown " + std::string(to_string(kind)) + " plugin '" + name + "'" +
                    suggestion_suffix(name, of_kind) +
                    " (`hydra plugins` lists them; HYDRA_PLUGIN_PATH adds directories)");
@@ -212,12 +213,18 @@ namespace {
 // What a role's entries are called in a lookup's error.
 std::string noun(PluginRole role) {
   switch (role) {
-    case PluginRole::mesh_reader: return "mesh format";
-    case PluginRole::mesh_writer: return "writable mesh format";
-    case PluginRole::mesh_generator: return "mesh generator";
-    case PluginRole::result_writer: return "output format";
-    case PluginRole::result_reader: return "readable result format";
-    default: return to_string(role);
+    case PluginRole::mesh_reader:
+      return "mesh format";
+    case PluginRole::mesh_writer:
+      return "writable mesh format";
+    case PluginRole::mesh_generator:
+      return "mesh generator";
+    case PluginRole::result_writer:
+      return "output format";
+    case PluginRole::result_reader:
+      return "readable result format";
+    default:
+      return to_string(role);
   }
 }
 
@@ -244,8 +251,8 @@ void PluginRegistry::throw_not_provided(PluginRole role, const std::string& what
   for (const auto& p : plugins_)
     if (p.descriptor.role != role && matches(p))
       elsewhere.push_back(fmt::format("a {} of plugin '{}'", to_string(p.descriptor.role), p.descriptor.name));
-  std::string message = fmt::format("no {} provides {} '{}'", kind_of(role) == PluginKind::io ? "I/O plugin" : "plugin",
-                                    what, name);
+  std::string message =
+      fmt::format("no {} provides {} '{}'", kind_of(role) == PluginKind::io ? "I/O plugin" : "plugin", what, name);
   if (!elsewhere.empty()) message += fmt::format(" (there is {})", fmt::join(elsewhere, " and "));
   throw InputError(message + suggestion_suffix(name, known));
 }
@@ -255,8 +262,8 @@ const LoadedPlugin& PluginRegistry::entry(PluginRole role, const std::string& na
   std::vector<std::string> known;
   for (const auto& p : plugins_)
     if (p.descriptor.role == role) known.push_back(entry_name(p.descriptor));
-  throw_not_provided(role, "the " + noun(role), name,
-                     [&](const LoadedPlugin& p) { return entry_name(p.descriptor) == name; }, known);
+  throw_not_provided(
+      role, "the " + noun(role), name, [&](const LoadedPlugin& p) { return entry_name(p.descriptor) == name; }, known);
 }
 
 const LoadedPlugin& PluginRegistry::by_extension(PluginRole role, const std::string& extension) const {
@@ -269,8 +276,9 @@ const LoadedPlugin& PluginRegistry::by_extension(PluginRole role, const std::str
     if (contains(extensions, ext)) return p;
     known.insert(known.end(), extensions.begin(), extensions.end());
   }
-  throw_not_provided(role, "a " + noun(role) + " for the extension", ext,
-                     [&](const LoadedPlugin& p) { return contains(extensions_of(p.descriptor), ext); }, known);
+  throw_not_provided(
+      role, "a " + noun(role) + " for the extension", ext,
+      [&](const LoadedPlugin& p) { return contains(extensions_of(p.descriptor), ext); }, known);
 }
 
 const LoadedPlugin& PluginRegistry::mesh_format(const std::string& format) const {
@@ -311,10 +319,10 @@ std::shared_ptr<Plugin> PluginRegistry::create(const LoadedPlugin& plugin, const
 }
 
 void PluginRegistry::throw_wrong_role(const LoadedPlugin& plugin, PluginRole asked) {
-  throw InputError(SourceLocation{plugin.library.string()},
-                   fmt::format("plugin '{}' is a {} '{}': it does not implement the {} interface",
-                               plugin.descriptor.name, to_string(plugin.descriptor.role),
-                               entry_name(plugin.descriptor), to_string(asked)));
+  throw InputError(
+      SourceLocation{plugin.library.string()},
+      fmt::format("plugin '{}' is a {} '{}': it does not implement the {} interface", plugin.descriptor.name,
+                  to_string(plugin.descriptor.role), entry_name(plugin.descriptor), to_string(asked)));
 }
 
 void PluginRegistry::throw_wrong_interface(const LoadedPlugin& plugin) {

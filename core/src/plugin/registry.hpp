@@ -46,7 +46,8 @@ class PluginRegistry {
 
   // Adds a directory to search (ignored if already present). Call before load_all().
   void add_search_path(const std::filesystem::path& directory);
-  // The default search path: the executable's directory, ../lib/hydra/plugins from it if it exists, then HYDRA_PLUGIN_PATH.
+  // The default search path: the executable's directory, ../lib/hydra/plugins from it if it exists, then
+  // HYDRA_PLUGIN_PATH.
   void add_default_search_paths();
   const std::vector<std::filesystem::path>& search_paths() const { return search_paths_; }
 

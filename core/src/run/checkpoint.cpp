@@ -10,14 +10,14 @@
 #include <thread>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include "hydra/error.hpp"
 #include "hydra/io/text.hpp"
-#include "plugin/registry.hpp"
 #include "hydra/util/kernel_clones.hpp"
 #include "hydra/version.hpp"
+#include "plugin/registry.hpp"
 
 extern "C" char* openblas_get_corename(void);
 
@@ -60,13 +60,16 @@ json matrix(const Eigen::MatrixXd& m) {
 // Column-major, real and imaginary parts apart.
 json matrix(const Eigen::MatrixXcd& m) {
   const Eigen::MatrixXd re = m.real(), im = m.imag();
-  return {{"rows", m.rows()}, {"cols", m.cols()}, {"re", numbers(re.data(), re.size())},
+  return {{"rows", m.rows()},
+          {"cols", m.cols()},
+          {"re", numbers(re.data(), re.size())},
           {"im", numbers(im.data(), im.size())}};
 }
 
 Eigen::MatrixXd values(const json& j, const char* key, Eigen::Index rows, Eigen::Index cols) {
   const json& a = j.at(key);
-  if (static_cast<Eigen::Index>(a.size()) != rows * cols) throw std::invalid_argument(std::string(key) + ": wrong size");
+  if (static_cast<Eigen::Index>(a.size()) != rows * cols)
+    throw std::invalid_argument(std::string(key) + ": wrong size");
   Eigen::MatrixXd m(rows, cols);
   for (Eigen::Index i = 0; i < m.size(); ++i) m.data()[i] = to_number(a[static_cast<std::size_t>(i)]);
   return m;
@@ -106,13 +109,15 @@ json processor() {
 }
 
 void warn_if_other_processor(json& old_inputs, json& new_inputs, const fs::path& run) {
-  const json old_processor = old_inputs.value("processor", json()), new_processor = new_inputs.value("processor", json());
+  const json old_processor = old_inputs.value("processor", json()),
+             new_processor = new_inputs.value("processor", json());
   old_inputs.erase("processor");
   new_inputs.erase("processor");
   if (old_processor != new_processor)
-    spdlog::warn("{}: the finished frequencies were solved on another processor ({}; this one: {}): the files will "
-                 "differ from an uninterrupted run's by rounding", run.string(), old_processor.dump(),
-                 new_processor.dump());
+    spdlog::warn(
+        "{}: the finished frequencies were solved on another processor ({}; this one: {}): the files will "
+        "differ from an uninterrupted run's by rounding",
+        run.string(), old_processor.dump(), new_processor.dump());
 }
 
 // The first top-level key whose value differs between two fingerprints.
@@ -167,27 +172,37 @@ std::string run_fingerprint(const PreparedRun& run) {
   json b = json::array();
   for (const PreparedBody& body : run.bodies) {
     const BodyDynamics dynamics = body.dynamics();
-    b.push_back({{"name", body.name}, {"mesh", mesh_digest(body.hull)}, {"lid", mesh_digest(body.lid)},
-                 {"fixed", body.fixed}, {"reference_point", flat(body.hydrostatics.reference_point)},
-                 {"mass", body.mass.mass}, {"cog", flat(body.mass.cog)}, {"inertia", flat(body.mass.inertia)},
-                 {"mass_matrix", flat(dynamics.mass)}, {"restoring", flat(dynamics.restoring)},
+    b.push_back({{"name", body.name},
+                 {"mesh", mesh_digest(body.hull)},
+                 {"lid", mesh_digest(body.lid)},
+                 {"fixed", body.fixed},
+                 {"reference_point", flat(body.hydrostatics.reference_point)},
+                 {"mass", body.mass.mass},
+                 {"cog", flat(body.mass.cog)},
+                 {"inertia", flat(body.mass.inertia)},
+                 {"mass_matrix", flat(dynamics.mass)},
+                 {"restoring", flat(dynamics.restoring)},
                  {"external_stiffness", flat(dynamics.external_stiffness)},
                  {"external_damping", flat(dynamics.external_damping)}});
   }
   const Environment& env = config.environment;
   const LinearSolveOptions& ls = config.linear_solver;
-  return json{
-      {"hydra_version", kVersion},
-      {"environment", {{"rho", env.rho}, {"g", env.g}, {"depth", env.deep() ? "infinite" : fmt::format("{}", env.depth)}}},
-      {"bodies", b},
-      {"headings_deg", config.headings_deg},
-      {"greens", plugin_inputs(run.greens)},
-      {"drift", plugin_inputs(run.drifts)},
-      {"solver", {{"method", static_cast<int>(ls.method)}, {"tolerance", ls.tolerance},
-                  {"max_iterations", ls.max_iterations}, {"preconditioner", static_cast<int>(ls.preconditioner)},
-                  {"restart", ls.restart}, {"block_size", ls.block_size}}},
-      {"kochin_directions", config.outputs.kochin_directions},
-      {"processor", processor()}}
+  return json{{"hydra_version", kVersion},
+              {"environment",
+               {{"rho", env.rho}, {"g", env.g}, {"depth", env.deep() ? "infinite" : fmt::format("{}", env.depth)}}},
+              {"bodies", b},
+              {"headings_deg", config.headings_deg},
+              {"greens", plugin_inputs(run.greens)},
+              {"drift", plugin_inputs(run.drifts)},
+              {"solver",
+               {{"method", static_cast<int>(ls.method)},
+                {"tolerance", ls.tolerance},
+                {"max_iterations", ls.max_iterations},
+                {"preconditioner", static_cast<int>(ls.preconditioner)},
+                {"restart", ls.restart},
+                {"block_size", ls.block_size}}},
+              {"kochin_directions", config.outputs.kochin_directions},
+              {"processor", processor()}}
       .dump();
 }
 
@@ -201,15 +216,26 @@ std::string to_json(const FrequencyRecord& r) {
   const FrequencyResults& f = r.frequency;
   json drift = json::array();
   for (const DriftResult& d : r.drift)
-    drift.push_back({{"method", d.method}, {"heading_deg", number(d.heading_deg)}, {"body", d.body},
-                     {"dof", d.dof}, {"term", d.term}, {"value", number(d.value)}});
-  json j = {{"format", kRecordFormat}, {"version", kRecordVersion}, {"green", f.green}, {"omega", number(f.omega)},
-            {"added_mass", matrix(f.added_mass)}, {"damping", matrix(f.damping)},
-            {"froude_krylov", matrix(f.froude_krylov)}, {"diffraction", matrix(f.diffraction)},
-            {"excitation", matrix(f.excitation)}, {"rao", matrix(f.rao)}, {"kochin", matrix(f.kochin)},
+    drift.push_back({{"method", d.method},
+                     {"heading_deg", number(d.heading_deg)},
+                     {"body", d.body},
+                     {"dof", d.dof},
+                     {"term", d.term},
+                     {"value", number(d.value)}});
+  json j = {{"format", kRecordFormat},
+            {"version", kRecordVersion},
+            {"green", f.green},
+            {"omega", number(f.omega)},
+            {"added_mass", matrix(f.added_mass)},
+            {"damping", matrix(f.damping)},
+            {"froude_krylov", matrix(f.froude_krylov)},
+            {"diffraction", matrix(f.diffraction)},
+            {"excitation", matrix(f.excitation)},
+            {"rao", matrix(f.rao)},
+            {"kochin", matrix(f.kochin)},
             {"drift", drift},
-            {"timing", {{"assembly", r.timing.assembly}, {"factorization", r.timing.factorization},
-                        {"solve", r.timing.solve}}}};
+            {"timing",
+             {{"assembly", r.timing.assembly}, {"factorization", r.timing.factorization}, {"solve", r.timing.solve}}}};
   if (r.pressures)
     j["panel_pressures"] = {{"radiation", matrix(r.pressures->radiation)},
                             {"diffraction", matrix(r.pressures->diffraction)}};
@@ -241,14 +267,15 @@ FrequencyRecord frequency_record_from_json(const std::string& text, const std::s
                 t.at("solve").get<double>()};
     if (j.contains("panel_pressures")) {
       const json& p = j.at("panel_pressures");
-      r.pressures = PanelPressures{f.green, f.omega, complex_matrix(p.at("radiation")),
-                                   complex_matrix(p.at("diffraction"))};
+      r.pressures =
+          PanelPressures{f.green, f.omega, complex_matrix(p.at("radiation")), complex_matrix(p.at("diffraction"))};
     }
     return r;
   } catch (const std::exception& e) {  // json's parse_error, out_of_range, type_error; ours
     throw InputError(SourceLocation{source},
                      fmt::format("not a readable checkpoint record ({}); delete the file to solve that frequency "
-                                 "again", e.what()));
+                                 "again",
+                                 e.what()));
   }
 }
 

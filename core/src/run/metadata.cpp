@@ -66,7 +66,8 @@ void log_drift_comparison(const RunResults& results) {
   spdlog::info("mean drift, largest difference over frequency and heading between methods:");
   for (const auto& c : rows)
     spdlog::info("  {} {} {:<5} {:>12} vs {:<12}: {:10.4g} (absolute), {:6.2f}% of the peak", c.green,
-                 results.bodies[c.body].name, dof_name(c.dof), c.method_a, c.method_b, c.max_absolute, 100.0 * c.max_relative);
+                 results.bodies[c.body].name, dof_name(c.dof), c.method_a, c.method_b, c.max_absolute,
+                 100.0 * c.max_relative);
 }
 
 void log_green_comparison(const RunResults& results) {

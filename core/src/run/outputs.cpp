@@ -18,9 +18,9 @@ void write_outputs(const RunResults& results, const PreparedRun& run) {
   fs::remove_all(staging, ec);  // left by a run killed while writing
   fs::create_directories(staging, ec);
   if (ec)
-    throw InputError(SourceLocation{dir.string()},
-                     fmt::format("cannot create the output directory ({}); choose a writable outputs.directory",
-                                 ec.message()));
+    throw InputError(
+        SourceLocation{dir.string()},
+        fmt::format("cannot create the output directory ({}); choose a writable outputs.directory", ec.message()));
   for (const auto& writer : run.writers) writer.object->write(results, staging);
   std::vector<fs::path> written;  // listed first: renaming while listing may skip files
   for (const auto& e : fs::recursive_directory_iterator(staging))

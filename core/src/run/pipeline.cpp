@@ -55,8 +55,10 @@ void log_symmetry(const std::vector<SolverBody>& bodies, const Symmetry& used) {
   for (const auto& b : bodies) {
     const Symmetry s = b.mesh.symmetry();
     if ((s.x_plane && !used.x_plane) || (s.y_plane && !used.y_plane))
-      spdlog::info("body '{}' is symmetric about {}, but not every body is: the full problem is solved for "
-                   "that plane", b.name, symmetry_name(s));
+      spdlog::info(
+          "body '{}' is symmetric about {}, but not every body is: the full problem is solved for "
+          "that plane",
+          b.name, symmetry_name(s));
   }
 }
 
@@ -70,7 +72,8 @@ std::unique_ptr<Checkpoint> solve_frequencies(const PreparedRun& run, bool resum
   for (std::size_t b = 0; b < run.bodies.size(); ++b) {
     bodies.push_back(run.bodies[b].solver_body());
     if (config.bodies[b].lid)
-      spdlog::info("body '{}': lid of {} panels (irregular-frequency removal)", bodies.back().name, bodies.back().lid.size());
+      spdlog::info("body '{}': lid of {} panels (irregular-frequency removal)", bodies.back().name,
+                   bodies.back().lid.size());
   }
   auto checkpoint = std::make_unique<Checkpoint>(config.outputs.directory, run_fingerprint(run), resume);
   std::vector<double> headings;
@@ -96,12 +99,12 @@ std::unique_ptr<Checkpoint> solve_frequencies(const PreparedRun& run, bool resum
     SweepRecords solved(pending[g].size());  // none solved if interrupted before this Green function
     if (!pending[g].empty() && !interrupt_signal()) {
       const FirstOrderSolver solver(bodies, config.environment, run.greens[g].object, options);
-      spdlog::info("{}: {} panels, frequency-independent influence in {:.2f} s", green,
-                   solver.geometry().panel_count(), solver.rankine_assembly_seconds());
+      spdlog::info("{}: {} panels, frequency-independent influence in {:.2f} s", green, solver.geometry().panel_count(),
+                   solver.rankine_assembly_seconds());
       results.metadata.rankine_assembly.emplace_back(green, solver.rankine_assembly_seconds());
       log_symmetry(bodies, solver.symmetry());
-      const Postprocessing post{green, config.headings_deg, tables, run.drifts, config.outputs.kochin_directions,
-                                run.panel_fields};
+      const Postprocessing post{
+          green, config.headings_deg, tables, run.drifts, config.outputs.kochin_directions, run.panel_fields};
       solved = sweep(Sweep{solver, headings, post, *checkpoint}, pending[g], config.parallel, config.omegas.size(),
                      threads, run.size, progress);
     }

@@ -70,18 +70,26 @@ Eigen::MatrixXcd total_kochin(const FirstOrderSolution& solution, const Eigen::M
 void check_finite(const FrequencyRecord& r) {
   const FrequencyResults& f = r.frequency;
   const std::pair<const char*, bool> finite[] = {
-      {"added mass", f.added_mass.allFinite()}, {"damping", f.damping.allFinite()},
-      {"Froude-Krylov force", f.froude_krylov.allFinite()}, {"diffraction force", f.diffraction.allFinite()},
-      {"motions (RAO)", f.rao.allFinite()}, {"Kochin function", f.kochin.allFinite()},
-      {"panel pressures", !r.pressures || (r.pressures->radiation.allFinite() && r.pressures->diffraction.allFinite())}};
+      {"added mass", f.added_mass.allFinite()},
+      {"damping", f.damping.allFinite()},
+      {"Froude-Krylov force", f.froude_krylov.allFinite()},
+      {"diffraction force", f.diffraction.allFinite()},
+      {"motions (RAO)", f.rao.allFinite()},
+      {"Kochin function", f.kochin.allFinite()},
+      {"panel pressures",
+       !r.pressures || (r.pressures->radiation.allFinite() && r.pressures->diffraction.allFinite())}};
   for (const auto& [quantity, ok] : finite)
     if (!ok)
-      throw Error(fmt::format("the {} is not finite (NaN or infinity): a singular system or a Green function "
-                              "outside its range; check the mesh, or leave this frequency out", quantity));
+      throw Error(
+          fmt::format("the {} is not finite (NaN or infinity): a singular system or a Green function "
+                      "outside its range; check the mesh, or leave this frequency out",
+                      quantity));
   for (const DriftResult& d : r.drift)
     if (!std::isfinite(d.value))
-      throw Error(fmt::format("{}: the mean drift ({} of body {}, heading {} deg) is not finite (NaN or infinity); "
-                              "leave this frequency or the method out", d.method, d.term, d.body, d.heading_deg));
+      throw Error(
+          fmt::format("{}: the mean drift ({} of body {}, heading {} deg) is not finite (NaN or infinity); "
+                      "leave this frequency or the method out",
+                      d.method, d.term, d.body, d.heading_deg));
 }
 
 // A drift method that refuses its input (InputError: its control surface

@@ -78,13 +78,16 @@ LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, con
   if (surface.size() > 0) {
     const int line = surface.panels()[0].source_line;
     if (!body.lid || !body.lid_mesh.file.empty())
-      throw InputError(SourceLocation{mesh.source(), line},
-                       fmt::format("body '{}': {} panels lie on the free surface z = 0, an interior lid as WAMIT IRR = 1 "
-                                   "meshes have; set 'lid: true' (without a lid file) to use them as the body's lid, "
-                                   "or remove them from the mesh", body.name, surface.size()));
+      throw InputError(
+          SourceLocation{mesh.source(), line},
+          fmt::format("body '{}': {} panels lie on the free surface z = 0, an interior lid as WAMIT IRR = 1 "
+                      "meshes have; set 'lid: true' (without a lid file) to use them as the body's lid, "
+                      "or remove them from the mesh",
+                      body.name, surface.size()));
     if (mesh.size() == 0)
-      throw InputError(SourceLocation{mesh.source(), line},
-                       fmt::format("body '{}': every panel lies on z = 0; the mesh must describe the wetted hull", body.name));
+      throw InputError(
+          SourceLocation{mesh.source(), line},
+          fmt::format("body '{}': every panel lies on z = 0; the mesh must describe the wetted hull", body.name));
     spdlog::info("body '{}': the {} panels of {} on z = 0 are its lid (WAMIT IRR = 1 layout)", body.name,
                  surface.size(), mesh.source());
     out.file_lid = surface.reflected();
@@ -122,8 +125,8 @@ SymmetryImages lid_symmetry(const BodyConfig& body, const Mesh& lid, const Mesh&
   if (!defect.empty())
     throw InputError(SourceLocation{lid.source()},
                      fmt::format("body '{}': the lid is not symmetric about {} like the hull: {}; give a symmetric lid "
-                                 "(a half or quarter lid with ISX/ISY is reflected)", body.name,
-                                 symmetry_name(hull.symmetry()), defect));
+                                 "(a half or quarter lid with ISX/ISY is reflected)",
+                                 body.name, symmetry_name(hull.symmetry()), defect));
   return images;
 }
 
@@ -214,17 +217,21 @@ void check_equilibrium(const BodyConfig& body, const Hydrostatics& h, const Envi
   if (body.fixed || !body.mass) return;
   const double displaced = env.rho * h.volume;
   if (std::abs(body.mass->mass - displaced) > 0.01 * displaced)
-    spdlog::warn("body '{}': mass {:.6g} kg differs from the displaced mass rho V = {:.6g} kg by {:.2f}%: "
-                 "the body is not in hydrostatic equilibrium", body.name, body.mass->mass, displaced,
-                 100.0 * (body.mass->mass - displaced) / displaced);
+    spdlog::warn(
+        "body '{}': mass {:.6g} kg differs from the displaced mass rho V = {:.6g} kg by {:.2f}%: "
+        "the body is not in hydrostatic equilibrium",
+        body.name, body.mass->mass, displaced, 100.0 * (body.mass->mass - displaced) / displaced);
   const double lever = std::hypot(body.mass->cog.x() - h.cob.x(), body.mass->cog.y() - h.cob.y());
   if (lever > 1e-3 * std::sqrt(h.waterplane_area))
-    spdlog::warn("body '{}': CoG and centre of buoyancy are {:.3g} m apart horizontally: the body is not in "
-                 "equilibrium (static heel or trim)", body.name, lever);
+    spdlog::warn(
+        "body '{}': CoG and centre of buoyancy are {:.3g} m apart horizontally: the body is not in "
+        "equilibrium (static heel or trim)",
+        body.name, lever);
   if (h.volume_spread() > 1e-3)
-    spdlog::warn("body '{}': the three volume estimates differ by {:.2f}% ({:.6g}, {:.6g}, {:.6g} m^3): the "
-                 "mesh may be open at the waterline or have inconsistently oriented panels", body.name,
-                 100.0 * h.volume_spread(), h.volume_estimates.x(), h.volume_estimates.y(), h.volume_estimates.z());
+    spdlog::warn(
+        "body '{}': the three volume estimates differ by {:.2f}% ({:.6g}, {:.6g}, {:.6g} m^3): the "
+        "mesh may be open at the waterline or have inconsistently oriented panels",
+        body.name, 100.0 * h.volume_spread(), h.volume_estimates.x(), h.volume_estimates.y(), h.volume_estimates.z());
 }
 
 Hydrostatics body_hydrostatics(const BodyConfig& body, const Mesh& mesh, const Environment& env) {
@@ -272,12 +279,13 @@ void check_memory(const PreparedRun& run, int hull_panels, int lid_panels) {
   if (lid_panels > 0) ways.push_back("leave out the lid");
   std::string advice = ways[0];
   for (std::size_t i = 1; i < ways.size(); ++i) advice += (i + 1 == ways.size() ? " or " : ", ") + ways[i];
-  throw InputError(body.mesh_where,
-                   fmt::format("body '{}': the dense matrices of {} panels{} need {} ({} frequency-independent, {} per "
-                               "frequency solved), but {} of memory are available: about {} panels fit; {}",
-                               body.name, hull_panels, lid_panels > 0 ? fmt::format(" and {} lid panels", lid_panels) : "",
-                               bytes_text(need), bytes_text(run.size.rankine_bytes), bytes_text(run.size.bytes),
-                               bytes_text(available), two_digits(hull_panels * std::sqrt(available / need)), advice));
+  throw InputError(
+      body.mesh_where,
+      fmt::format("body '{}': the dense matrices of {} panels{} need {} ({} frequency-independent, {} per "
+                  "frequency solved), but {} of memory are available: about {} panels fit; {}",
+                  body.name, hull_panels, lid_panels > 0 ? fmt::format(" and {} lid panels", lid_panels) : "",
+                  bytes_text(need), bytes_text(run.size.rankine_bytes), bytes_text(run.size.bytes),
+                  bytes_text(available), two_digits(hull_panels * std::sqrt(available / need)), advice));
 }
 
 // ---- plugins ----------------------------------------------------------------------

@@ -60,13 +60,13 @@ struct PreparedRun {
   explicit PreparedRun(const RunConfig& c) : config(c) {}
   const RunConfig& config;
   std::vector<PreparedBody> bodies;
-  Symmetry symmetry;  // the planes every body has: those the solver uses
+  Symmetry symmetry;                            // the planes every body has: those the solver uses
   std::vector<Instance<GreenFunction>> greens;  // validated; none for hydrostatics only
   std::vector<Instance<DriftMethod>> drifts;    // none for hydrostatics only
-  std::vector<Instance<ResultWriter>> writers;      // one per outputs.formats entry, in its order
-  bool panel_fields = false;  // a writer reads RunResults::panel_fields (panel pressures)
-  bool velocities = false;    // a drift method needs the fluid velocities (source formulation)
-  FrequencySize size;         // of one frequency (memory.hpp); zero for hydrostatics only
+  std::vector<Instance<ResultWriter>> writers;  // one per outputs.formats entry, in its order
+  bool panel_fields = false;                    // a writer reads RunResults::panel_fields (panel pressures)
+  bool velocities = false;                      // a drift method needs the fluid velocities (source formulation)
+  FrequencySize size;                           // of one frequency (memory.hpp); zero for hydrostatics only
 };
 
 // Makes and checks, in this order, before any work: the Green functions

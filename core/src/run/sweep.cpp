@@ -171,17 +171,22 @@ std::string frequencies_mode_name(ConcurrentFrequencies mode) {
 void log_concurrency(const std::string& green, int workers, int threads, std::size_t frequencies,
                      const FrequencySize& size, ConcurrentFrequencies mode, double available) {
   if (workers > 1) {
-    spdlog::info("{}: {} frequencies at a time, 1 thread each ({} unknowns per system, {:.0f} MB each of {:.0f} MB "
-                 "available; parallel.frequencies: {})", green, workers, size.unknowns, size.bytes / 1e6,
-                 available / 1e6, frequencies_mode_name(mode));
+    spdlog::info(
+        "{}: {} frequencies at a time, 1 thread each ({} unknowns per system, {:.0f} MB each of {:.0f} MB "
+        "available; parallel.frequencies: {})",
+        green, workers, size.unknowns, size.bytes / 1e6, available / 1e6, frequencies_mode_name(mode));
     return;
   }
-  spdlog::info("{}: one frequency at a time on {} thread{}, OpenBLAS on {} ({} unknowns per system; parallel.frequencies: "
-               "{})", green, threads, threads == 1 ? "" : "s", serial_blas_threads(threads, size.unknowns),
-               size.unknowns, frequencies_mode_name(mode));
+  spdlog::info(
+      "{}: one frequency at a time on {} thread{}, OpenBLAS on {} ({} unknowns per system; parallel.frequencies: "
+      "{})",
+      green, threads, threads == 1 ? "" : "s", serial_blas_threads(threads, size.unknowns), size.unknowns,
+      frequencies_mode_name(mode));
   if (mode == ConcurrentFrequencies::yes && threads > 1 && frequencies > 1)
-    spdlog::warn("{}: parallel.frequencies is true, but {} MB per frequency leave room for only one in {:.0f}% of "
-                 "the {:.0f} MB available", green, size.bytes / 1e6, 100 * kConcurrentMemoryFraction, available / 1e6);
+    spdlog::warn(
+        "{}: parallel.frequencies is true, but {} MB per frequency leave room for only one in {:.0f}% of "
+        "the {:.0f} MB available",
+        green, size.bytes / 1e6, 100 * kConcurrentMemoryFraction, available / 1e6);
 }
 
 }  // namespace
@@ -189,8 +194,8 @@ void log_concurrency(const std::string& green, int workers, int threads, std::si
 SweepRecords sweep(const Sweep& s, const std::vector<PendingFrequency>& pending, const ParallelConfig& parallel,
                    std::size_t frequencies, int threads, const FrequencySize& size, Progress& progress) {
   const double available = available_memory_bytes();
-  const int workers = concurrent_frequencies(parallel.frequencies, threads, frequencies, size.unknowns, size.bytes,
-                                             available);
+  const int workers =
+      concurrent_frequencies(parallel.frequencies, threads, frequencies, size.unknowns, size.bytes, available);
   log_concurrency(s.post.green, workers, threads, frequencies, size, parallel.frequencies, available);
   const ThreadCounts blas(threads, serial_blas_threads(threads, size.unknowns));
   return workers > 1 ? sweep_concurrently(s, pending, std::min(workers, static_cast<int>(pending.size())), progress)

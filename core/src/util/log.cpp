@@ -20,8 +20,10 @@ Sink& current_sink() {
 void emit(Level level, const std::string& message) {
   std::lock_guard<std::mutex> lock(sink_mutex());
   if (current_sink()) return current_sink()(level, message);
-  if (level == Level::warning) spdlog::warn("{}", message);
-  else spdlog::info("{}", message);
+  if (level == Level::warning)
+    spdlog::warn("{}", message);
+  else
+    spdlog::info("{}", message);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 #pragma once
 // Shared by the sources of hydra::testing (not installed).
-#include "plugin/registry.hpp"
 #include "hydra/testing/plugins.hpp"
+#include "plugin/registry.hpp"
 
 namespace hydra::testing {
 

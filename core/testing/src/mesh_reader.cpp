@@ -26,7 +26,9 @@ std::shared_ptr<Interface> format_entry(const PluginDirectories& dirs, const std
 }  // namespace
 
 MeshReader::MeshReader(const std::string& plugin, std::string format, const PluginDirectories& dirs)
-    : plugin_(plugin), format_(std::move(format)), dirs_(dirs),
+    : plugin_(plugin),
+      format_(std::move(format)),
+      dirs_(dirs),
       reader_(format_entry<hydra::MeshReader>(dirs_, plugin_, format_)) {}
 
 void MeshReader::write(const Mesh& mesh, const std::filesystem::path& file, const std::string& format) const {

@@ -45,7 +45,8 @@ Mesh box_mesh(double L, double B, double T, int n, double y_min_fraction) {
         quads.push_back(q);
       }
   };
-  face(0, lo.x()); face(0, hi.x());
+  face(0, lo.x());
+  face(0, hi.x());
   if (y_min_fraction == 0.0) face(1, lo.y());  // a half box (y >= 0) has no face at y = 0
   face(1, hi.y());
   face(2, lo.z());

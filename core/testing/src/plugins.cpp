@@ -6,8 +6,8 @@
 
 #include <boost/dll/runtime_symbol_info.hpp>
 
-#include "plugin/registry.hpp"
 #include "internal.hpp"
+#include "plugin/registry.hpp"
 
 #ifndef HYDRA_TESTING_PLUGIN_DIR_FROM_LIB
 #define HYDRA_TESTING_PLUGIN_DIR_FROM_LIB "hydra/plugins"

@@ -45,8 +45,7 @@ template <class Fn>
 LD integrate(Fn f, LD a, LD b) {
   LD sum = 0;
   const int pieces = 4;  // pre-split: the integrands are smooth but have large dynamic range
-  for (int k = 0; k < pieces; ++k)
-    sum += gauss_kronrod(f, a + (b - a) * k / pieces, a + (b - a) * (k + 1) / pieces);
+  for (int k = 0; k < pieces; ++k) sum += gauss_kronrod(f, a + (b - a) * k / pieces, a + (b - a) * (k + 1) / pieces);
   return sum;
 }
 
@@ -57,9 +56,7 @@ inline LD struve_minus_y0_integral(LD X) {
 }
 
 // F(X, 0) = -(pi/2)[H0(X) + Y0(X)],  X > 0.
-inline LD surface_value(LD X) {
-  return -kPi * boost::math::cyl_neumann(0, X) - struve_minus_y0_integral(X);
-}
+inline LD surface_value(LD X) { return -kPi * boost::math::cyl_neumann(0, X) - struve_minus_y0_integral(X); }
 
 // int_0^Y e^{t-Y} / sqrt(X^2+t^2) dt,  X > 0.
 inline LD depth_integral(LD X, LD Y) {

@@ -209,17 +209,25 @@ class FarFieldDrift final : public hydra::DriftMethod {
  private:
   static void check_applicable(const hydra::FirstOrderSolution& s) {
     if (s.body_count() != 1)
-      throw hydra::Error("far_field: the far field gives the total drift on all bodies together, not each body's; "
-                         "use it with a single body, or use the near_field drift method for several bodies");
+      throw hydra::Error(
+          "far_field: the far field gives the total drift on all bodies together, not each body's; "
+          "use it with a single body, or use the near_field drift method for several bodies");
     if (s.limiting_frequency())
-      throw hydra::Error("far_field: no waves at omega = 0 or infinity (no diffraction solution); "
-                         "the mean drift is computed at finite frequencies only");
+      throw hydra::Error(
+          "far_field: no waves at omega = 0 or infinity (no diffraction solution); "
+          "the mean drift is computed at finite frequencies only");
   }
   int directions_;
 };
 
 const hydra::ParamSpec kDirections{
-    "directions", hydra::ParamType::integer, "", 0LL, 0.0, 100000.0, {},
+    "directions",
+    hydra::ParamType::integer,
+    "",
+    0LL,
+    0.0,
+    100000.0,
+    {},
     "number of wave directions of the periodic trapezoidal rule over theta in [0, 2 pi); 0: automatic, "
     "4 K r_max + 80 (r_max the body's horizontal extent from the origin), doubled until resolved"};
 

@@ -56,8 +56,14 @@ double omega_for(double ka, double a = 1.0) { return std::sqrt(ka / a * kG); }
 // |d_m - d_{m+1}| is the same for H^(1) and H^(2) = conj(H^(1)) (d -> conj d).
 double havelock(double ka, double a = 1.0) {
   auto d = [ka](int m) {
-    auto jp = [ka](int n) { return n == 0 ? -std::cyl_bessel_j(1.0, ka) : 0.5 * (std::cyl_bessel_j(n - 1.0, ka) - std::cyl_bessel_j(n + 1.0, ka)); };
-    auto yp = [ka](int n) { return n == 0 ? -std::cyl_neumann(1.0, ka) : 0.5 * (std::cyl_neumann(n - 1.0, ka) - std::cyl_neumann(n + 1.0, ka)); };
+    auto jp = [ka](int n) {
+      return n == 0 ? -std::cyl_bessel_j(1.0, ka)
+                    : 0.5 * (std::cyl_bessel_j(n - 1.0, ka) - std::cyl_bessel_j(n + 1.0, ka));
+    };
+    auto yp = [ka](int n) {
+      return n == 0 ? -std::cyl_neumann(1.0, ka)
+                    : 0.5 * (std::cyl_neumann(n - 1.0, ka) - std::cyl_neumann(n + 1.0, ka));
+    };
     return jp(m) / std::complex<double>(jp(m), -yp(m));
   };
   double sum = 0.0;
@@ -185,8 +191,9 @@ TEST(FarField, InterferenceTermAccountsForAbsorbedPower) {
     const auto s = solver.solve(omega, {beta});
     Mat6 damper = Mat6::Zero();
     damper(2, 2) = s.damping()(2, 2);  // matched to the radiation damping: absorbs a large share
-    const Eigen::MatrixXcd rao = solve_motions(omega, {BodyDynamics{hs.mass_matrix, hs.restoring, Mat6::Zero(), damper, false}},
-                                               s.added_mass(), s.damping(), s.excitation());
+    const Eigen::MatrixXcd rao =
+        solve_motions(omega, {BodyDynamics{hs.mass_matrix, hs.restoring, Mat6::Zero(), damper, false}}, s.added_mass(),
+                      s.damping(), s.excitation());
     const double absorbed = 0.5 * damper(2, 2) * omega * omega * std::norm(rao(2, 0));
     const Drift d = drift(s, rao, 0);
     const EnergyForm e = energy_form(s, rao, 0);
@@ -258,7 +265,8 @@ TEST(FarField, YawMomentOfAnOffsetCylinderIsTheMomentOfItsForce) {
 // scattered wave is O((ka)^2) for a fixed body, its power O((ka)^4)). Fixed
 // hemisphere a = 1 at ka = 0.05: |Fx| < 1e-3 rho g a.
 TEST(FarField, DriftVanishesInLongWaves) {
-  const FirstOrderFixture solver({body("hemi", generate_mesh("hemisphere", {{"panels", 512LL}}))}, water(), green_function("deep_water"));
+  const FirstOrderFixture solver({body("hemi", generate_mesh("hemisphere", {{"panels", 512LL}}))}, water(),
+                                 green_function("deep_water"));
   const auto s = solver.solve(omega_for(0.05), {0.0});
   const Drift d = drift(s, fixed(s), 0);
   std::printf("ka 0.05: Fx/(rho g a) %.2e\n", d.fx / (kRho * kG));
@@ -270,7 +278,7 @@ TEST(FarField, DriftVanishesInLongWaves) {
 TEST(FarField, RefusesSeveralBodies) {
   const Mesh m = generate_mesh("hemisphere", {{"panels", 128LL}});
   const FirstOrderFixture solver({body("a", m), body("b", m.translated(Vec3(5, 0, 0)), Vec3(5, 0, 0))}, water(),
-                                green_function("deep_water"));
+                                 green_function("deep_water"));
   const auto s = solver.solve(2.0, {0.0});
   try {
     drift(s, fixed(s), 0);
@@ -286,7 +294,8 @@ TEST(FarField, RefusesSeveralBodies) {
 // gives the deep-water drift to 1e-9. (The physics in intermediate depth is
 // checked against MacCamy-Fuchs with the finite_depth Green function.)
 TEST(FarField, FiniteDepthFormulasTendToDeepWater) {
-  const FirstOrderFixture solver({body("a", generate_mesh("hemisphere", {{"panels", 128LL}}))}, water(), green_function("deep_water"));
+  const FirstOrderFixture solver({body("a", generate_mesh("hemisphere", {{"panels", 128LL}}))}, water(),
+                                 green_function("deep_water"));
   const double omega = 2.0, K = omega * omega / kG;
   const auto deep = solver.solve(omega, {0.3});
   Environment depth = water();

@@ -155,7 +155,7 @@ struct SurfacePoint {
 struct ControlSurface {
   Vec3 centre = Vec3::Zero();  // on z = 0
   double radius = 0.0, depth = 0.0;
-  bool on_sea_bed = false;  // the body stands on the sea bed: no disc, surge, sway, yaw only
+  bool on_sea_bed = false;                    // the body stands on the sea bed: no disc, surge, sway, yaw only
   std::vector<SurfacePoint> wall_and_bottom;  // S_C: wall (normal radial) and disc (normal -e_z)
   std::vector<SurfacePoint> waterline;        // Gamma_C: circle just below z = 0
 };
@@ -172,7 +172,8 @@ BodyExtent body_extent(const hydra::BemGeometry& geo, int body) {
   for (int p = 0; p < geo.panel_count(); ++p) {
     if (geo.body_of_panel[p] != body) continue;
     const auto& panel = geo.panels[p];
-    for (int v = 0; v < panel.vertex_count; ++v) lo = lo.cwiseMin(panel.vertices[v]), hi = hi.cwiseMax(panel.vertices[v]);
+    for (int v = 0; v < panel.vertex_count; ++v)
+      lo = lo.cwiseMin(panel.vertices[v]), hi = hi.cwiseMax(panel.vertices[v]);
   }
   BodyExtent e;
   e.centre = Vec3(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
@@ -212,7 +213,8 @@ ControlSurface build_surface(const Vec3& centre, double R, double d, double h, i
     for (int i = 0; bottom_disc && i < nr; ++i)
       for (double g : kGauss2) {
         const double r = R * (i + 0.5 * (1 + g)) / nr;
-        s.wall_and_bottom.push_back({centre + r * radial + Vec3(0, 0, -d), 0.5 * (R / nr) * r * dtheta, Vec3(0, 0, -1)});
+        s.wall_and_bottom.push_back(
+            {centre + r * radial + Vec3(0, 0, -d), 0.5 * (R / nr) * r * dtheta, Vec3(0, 0, -1)});
       }
     // Phi on z = 0 from just below it: the field point must be in the fluid;
     // the offset changes Phi by a relative k * 1e-6 R, far below the quadrature error.
@@ -308,7 +310,8 @@ std::vector<SurfacePoint> waterplane(const hydra::BemGeometry& geo, int body, co
     if (geo.body_of_panel[seg.panel] != body) continue;
     const Vec3 s(seg.start.x(), seg.start.y(), 0), e(seg.end.x(), seg.end.y(), 0), c(centre.x(), centre.y(), 0);
     const double area = 0.5 * (0.5 * (s + e) - c).dot(seg.normal) * seg.length();
-    for (const Vec3& x : std::array<Vec3, 3>{0.5 * (c + s), 0.5 * (s + e), 0.5 * (e + c)}) out.push_back({x, area / 3, Vec3(0, 0, 1)});
+    for (const Vec3& x : std::array<Vec3, 3>{0.5 * (c + s), 0.5 * (s + e), 0.5 * (e + c)})
+      out.push_back({x, area / 3, Vec3(0, 0, 1)});
   }
   return out;
 }
@@ -329,8 +332,9 @@ Vec3 submerged_first_moment(const hydra::BemGeometry& geo, int body, const Vec3&
     for (int i = 1; i + 1 < geo.panels[p].vertex_count; ++i) {
       Vec3 area = 0.5 * (v[i] - v[0]).cross(v[i + 1] - v[0]);
       if (area.dot(geo.panels[p].normal) < 0) area = -area;  // n out of the body
-      const Vec3 mean = (integrand(0.5 * (v[0] + v[i])) + integrand(0.5 * (v[i] + v[i + 1])) +
-                         integrand(0.5 * (v[i + 1] + v[0]))) / 3;
+      const Vec3 mean =
+          (integrand(0.5 * (v[0] + v[i])) + integrand(0.5 * (v[i] + v[i + 1])) + integrand(0.5 * (v[i + 1] + v[0]))) /
+          3;
       m += mean * area.z();
     }
   }
@@ -361,14 +365,16 @@ void check_surface(const hydra::BemGeometry& geo, int body, const Vec3& centre, 
       const bool inside = r <= (1 - kClearance) * radius && (on_sea_bed || x.z() >= -depth + kClearance * radius);
       const bool near = r < (1 + kClearance) * radius && x.z() > -depth - kClearance * radius;
       if (geo.body_of_panel[p] == body && !inside)
-        throw hydra::InputError(name + "the control surface (radius " + metres(radius) + ", depth " +
-                                metres(depth) + ") does not enclose the body with a clearance of 5% of the radius; increase 'radius'/'depth' or set "
-                                "them to 0 (automatic)");
+        throw hydra::InputError(
+            name + "the control surface (radius " + metres(radius) + ", depth " + metres(depth) +
+            ") does not enclose the body with a clearance of 5% of the radius; increase 'radius'/'depth' or set "
+            "them to 0 (automatic)");
       if (geo.body_of_panel[p] != body && near)
         throw hydra::InputError(name + "its control surface (radius " + metres(radius) + " about (" +
                                 metres(centre.x()) + ", " + metres(centre.y()) + ")) contains or touches body '" +
                                 geo.body_names[geo.body_of_panel[p]] +
-                                "' (which must clear it by 5% of the radius); reduce 'radius' so that each control surface contains only its own body");
+                                "' (which must clear it by 5% of the radius); reduce 'radius' so that each control "
+                                "surface contains only its own body");
     }
   }
 }
@@ -400,7 +406,6 @@ class MiddleField final : public hydra::DriftMethod {
     Vec6 wrench = Vec6::Zero();  // Fx, Fy, Fz, Mx, My, Mz about the reference point
     bool vertical = true;        // Fz, Mx, My valid (star-shaped waterline)
   };
-
 
   // Control surface of body b at wavenumber k (see the parameter docs for the
   // automatic sizes); `h` the quadrature interval.
@@ -440,7 +445,8 @@ class MiddleField final : public hydra::DriftMethod {
     for (const auto& q : wl) {  // eq. (3) with X = xi + alpha x r at the waterline
       const std::size_t i = row++;
       const Cd vn = flow.velocity[0](i, 0) * q.normal.x() + flow.velocity[1](i, 0) * q.normal.y();
-      const Cd eta = Cd(0, -omega / sol.environment().g) * (flow.potential(i, 0) - 0.25 * q.length * vn);  // at the midpoint
+      const Cd eta =
+          Cd(0, -omega / sol.environment().g) * (flow.potential(i, 0) - 0.25 * q.length * vn);  // at the midpoint
       const CVec3 X = m.displacement(q.mid - ref);
       const Cd zeta_r = eta - X.z(), x_n = X.x() * q.normal.x() + X.y() * q.normal.y();
       const double excess = 0.25 * q.slope * std::norm(zeta_r) - 0.5 * (x_n * std::conj(eta)).real();
@@ -476,7 +482,8 @@ class MiddleField final : public hydra::DriftMethod {
     const bool vertical = !free_surface.empty() && !s.on_sea_bed;
     if (vertical) hull_waterline = body_waterline(geo, b, -1e-6 * s.radius);
     std::vector<Vec3> points;
-    for (const auto* set : std::array<const std::vector<SurfacePoint>*, 3>{&s.wall_and_bottom, &s.waterline, &free_surface})
+    for (const auto* set :
+         std::array<const std::vector<SurfacePoint>*, 3>{&s.wall_and_bottom, &s.waterline, &free_surface})
       for (const auto& q : *set) points.push_back(q.x);
     for (const auto& q : hull_waterline) points.push_back(q.field);
     const hydra::FlowValues flow = sol.total_flow(sol.field_flow(points), points, in.rao, heading);
@@ -512,15 +519,40 @@ std::vector<hydra::ParamSpec> params() {
   using hydra::ParamSpec;
   using hydra::ParamType;
   return {
-      ParamSpec{"radius", ParamType::real, "m", 0.0, 0.0, {}, {},
+      ParamSpec{"radius",
+                ParamType::real,
+                "m",
+                0.0,
+                0.0,
+                {},
+                {},
                 "control cylinder radius about the body's horizontal centre; 0: 1.5 x the body's largest horizontal "
                 "distance from it"},
-      ParamSpec{"depth", ParamType::real, "m", 0.0, 0.0, {}, {},
+      ParamSpec{"depth",
+                ParamType::real,
+                "m",
+                0.0,
+                0.0,
+                {},
+                {},
                 "depth of the bottom disc closing the cylinder; 0: body draft + (radius - body half-extent); "
                 "capped at the water depth"},
-      ParamSpec{"panels_per_wavelength", ParamType::real, "", 10.0, 2.0, 1000.0, {},
-                "quadrature intervals per wavelength on the control and free surfaces (also at most one per radial gap)"},
-      ParamSpec{"min_circumference", ParamType::integer, "", 64LL, 8.0, 100000.0, {},
+      ParamSpec{
+          "panels_per_wavelength",
+          ParamType::real,
+          "",
+          10.0,
+          2.0,
+          1000.0,
+          {},
+          "quadrature intervals per wavelength on the control and free surfaces (also at most one per radial gap)"},
+      ParamSpec{"min_circumference",
+                ParamType::integer,
+                "",
+                64LL,
+                8.0,
+                100000.0,
+                {},
                 "least number of quadrature points round the control cylinder"},
   };
 }

@@ -33,8 +33,12 @@ std::shared_ptr<DriftMethod> method(const std::vector<std::pair<std::string, Par
 // With H = J - iY (e^{+i omega t}) d_m is the conjugate of the H^(1) value:
 // the moduli of the differences are the same.
 double havelock(double ka, double a) {
-  auto dj = [](int m, double x) { return m == 0 ? -std::cyl_bessel_j(1, x) : 0.5 * (std::cyl_bessel_j(m - 1, x) - std::cyl_bessel_j(m + 1, x)); };
-  auto dy = [](int m, double x) { return m == 0 ? -std::cyl_neumann(1, x) : 0.5 * (std::cyl_neumann(m - 1, x) - std::cyl_neumann(m + 1, x)); };
+  auto dj = [](int m, double x) {
+    return m == 0 ? -std::cyl_bessel_j(1, x) : 0.5 * (std::cyl_bessel_j(m - 1, x) - std::cyl_bessel_j(m + 1, x));
+  };
+  auto dy = [](int m, double x) {
+    return m == 0 ? -std::cyl_neumann(1, x) : 0.5 * (std::cyl_neumann(m - 1, x) - std::cyl_neumann(m + 1, x));
+  };
   auto d = [&](int m) { return std::complex<double>(dj(m, ka), 0) / std::complex<double>(dj(m, ka), -dy(m, ka)); };
   double sum = 0;
   for (int m = 0; m < static_cast<int>(ka) + 25; ++m) sum += std::norm(d(m) - d(m + 1));
@@ -164,12 +168,13 @@ TEST(MiddleField, SymmetricCylinderHasNoSwayOrYaw) {
 // round-off: the test checks the lever arm about the reference point.)
 TEST(MiddleField, OffCentreCylinderMomentIsLeverArmOfForce) {
   const double x0 = 3.0, y0 = -2.0, heading = 30.0 * std::numbers::pi / 180;
-  const Mesh m = generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 2.0}, {"panels", 900LL}}).translated(Vec3(x0, y0, 0));
+  const Mesh m =
+      generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 2.0}, {"panels", 900LL}}).translated(Vec3(x0, y0, 0));
   const FixedCase c = fixed_case(m, Vec3::Zero(), omega_of(1.0, 1.0), {heading});
   const auto f = totals(method()->compute(c.input(), 0));
   const double lever = x0 * f.at(1) - y0 * f.at(0), scale = std::hypot(x0, y0) * std::hypot(f.at(0), f.at(1));
-  std::printf("off-centre: Fx %.5e Fy %.5e Mz %.5e x0 Fy - y0 Fx %.5e (diff/scale %.2e)\n", f.at(0), f.at(1),
-              f.at(5), lever, std::abs(f.at(5) - lever) / scale);
+  std::printf("off-centre: Fx %.5e Fy %.5e Mz %.5e x0 Fy - y0 Fx %.5e (diff/scale %.2e)\n", f.at(0), f.at(1), f.at(5),
+              lever, std::abs(f.at(5) - lever) / scale);
   EXPECT_NEAR(f.at(5), lever, 0.01 * scale);
   // The force itself points along the waves (axisymmetric body): Fy/Fx = tan(heading).
   EXPECT_NEAR(f.at(1), std::tan(heading) * f.at(0), 0.01 * std::hypot(f.at(0), f.at(1)));
@@ -188,7 +193,8 @@ TEST(MiddleField, FreeHemisphereInLongWavesHasNoDrift) {
   mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * a * a * a;
   mp.cog = Vec3(0, 0, -0.2 * a);  // below the metacentre (the sphere centre): stable in roll and pitch
   mp.inertia = Mat3::Identity() * 0.4 * mp.mass * a * a;
-  const FirstOrderFixture solver({body("hemi", mesh, mp.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+  const FirstOrderFixture solver({body("hemi", mesh, mp.cog)}, water(), green_function("deep_water"),
+                                 FirstOrderOptions{true});
   const FirstOrderSolution sol = solver.solve(omega_of(ka, a), {0.0});
   const Hydrostatics hs = compute_hydrostatics(mesh, mp, kRho, kG, mp.cog);
   BodyDynamics dyn;
@@ -210,7 +216,7 @@ TEST(MiddleField, FreeHemisphereInLongWavesHasNoDrift) {
 TEST(MiddleField, RefusesControlSurfaceThatCutsAnotherBody) {
   const Mesh m = generate_mesh("hemisphere", {{"panels", 200LL}});
   const FirstOrderFixture solver({body("a", m), body("b", m.translated(Vec3(3.0, 0, 0)), Vec3(3.0, 0, 0))}, water(),
-                                green_function("deep_water"), FirstOrderOptions{true});
+                                 green_function("deep_water"), FirstOrderOptions{true});
   const FirstOrderSolution sol = solver.solve(1.0, {0.0});
   const Eigen::MatrixXcd rao = Eigen::MatrixXcd::Zero(12, 1);
   const std::vector<MassProperties> mass(2);
@@ -227,9 +233,7 @@ namespace {
 // One instance: near_field keeps the panel flow of the last solution it saw
 // (one influence evaluation), which both headings of a case then share.
 std::shared_ptr<DriftMethod> near_field() {
-  static const std::shared_ptr<DriftMethod> instance = [] {
-    return drift_method("near_field");
-  }();
+  static const std::shared_ptr<DriftMethod> instance = [] { return drift_method("near_field"); }();
   return instance;
 }
 
@@ -241,8 +245,9 @@ const FixedCase& vertical_case(const std::string& shape, long long panels, doubl
   static std::map<std::tuple<std::string, long long, double>, std::unique_ptr<FixedCase>> cache;
   auto& c = cache[{shape, panels, ka}];
   if (!c) {
-    const Mesh mesh = shape == "cylinder" ? generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}})
-                                          : generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", panels}});
+    const Mesh mesh = shape == "cylinder"
+                          ? generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 1.0}, {"panels", panels}})
+                          : generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", panels}});
     c = std::make_unique<FixedCase>(fixed_case(mesh, Vec3::Zero(), omega_of(ka, 1.0), {0.0, kDeg30}));
   }
   return *c;
@@ -373,8 +378,8 @@ TEST(MiddleField, SymmetricCylinderHasNoRollAtHeadingZero) {
   const FixedCase& c = vertical_case("cylinder", 1500, 1.0);
   const Pair p = both(c, 0);
   const auto f30 = totals(method()->compute(c.input(), 1));
-  std::printf("heading 0: Fx %.5e Mx %.3e My %.5e (near %.5e) Fz %.5e (30 deg: %.5e)\n", p.middle.at(0),
-              p.middle.at(3), p.middle.at(4), p.near.at(4), p.middle.at(2), f30.at(2));
+  std::printf("heading 0: Fx %.5e Mx %.3e My %.5e (near %.5e) Fz %.5e (30 deg: %.5e)\n", p.middle.at(0), p.middle.at(3),
+              p.middle.at(4), p.near.at(4), p.middle.at(2), f30.at(2));
   EXPECT_LT(std::abs(p.middle.at(3)), 1e-6 * p.middle.at(0) * 1.0);
   EXPECT_NEAR(p.middle.at(4), p.near.at(4), 0.04 * p.middle.at(0) * 1.0);
   EXPECT_NEAR(f30.at(2), p.middle.at(2), 1e-4 * std::abs(p.middle.at(2)));
@@ -402,7 +407,8 @@ TEST(MiddleField, TranslatingHemisphereVerticalAgreesWithNearField) {
     mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * a * a * a;
     mp.cog = Vec3(0, 0, -0.2 * a);
     mp.inertia = Mat3::Identity() * 0.4 * mp.mass * a * a;
-    const FirstOrderFixture solver({body("hemi", mesh, Vec3::Zero())}, water(), green_function("deep_water"), FirstOrderOptions{true});
+    const FirstOrderFixture solver({body("hemi", mesh, Vec3::Zero())}, water(), green_function("deep_water"),
+                                   FirstOrderOptions{true});
     const FirstOrderSolution sol = solver.solve(omega_of(ka, a), {0.0});
     const Hydrostatics hs = compute_hydrostatics(mesh, mp, kRho, kG, Vec3::Zero());
     BodyDynamics dyn;
@@ -418,9 +424,10 @@ TEST(MiddleField, TranslatingHemisphereVerticalAgreesWithNearField) {
       if (surge) rao(0, 0) = free_rao(0, 0);
       const DriftInput in{sol, rao, mass, hydro};
       const auto m = totals(method()->compute(in, 0)), n = totals(near_field()->compute(in, 0));
-      std::printf("translating hemisphere, %lld panels (surge %d) |xi1| %.3f |xi3| %.3f: Fz %.5f near %.5f Fx %.5f near %.5f\n",
-                  panels, surge, std::abs(rao(0, 0)), std::abs(rao(2, 0)), m.at(2) / (kRho * kG), n.at(2) / (kRho * kG),
-                  m.at(0) / (kRho * kG), n.at(0) / (kRho * kG));
+      std::printf(
+          "translating hemisphere, %lld panels (surge %d) |xi1| %.3f |xi3| %.3f: Fz %.5f near %.5f Fx %.5f near %.5f\n",
+          panels, surge, std::abs(rao(0, 0)), std::abs(rao(2, 0)), m.at(2) / (kRho * kG), n.at(2) / (kRho * kG),
+          m.at(0) / (kRho * kG), n.at(0) / (kRho * kG));
       const double d = std::abs(m.at(2) - n.at(2));
       difference[std::make_pair(panels, surge)] = d;
       if (panels == 1500) {
@@ -429,7 +436,8 @@ TEST(MiddleField, TranslatingHemisphereVerticalAgreesWithNearField) {
     }
   }
   for (bool surge : {false, true}) {
-    const double coarse = difference.at(std::make_pair(600LL, surge)), fine = difference.at(std::make_pair(1500LL, surge));
+    const double coarse = difference.at(std::make_pair(600LL, surge)),
+                 fine = difference.at(std::make_pair(1500LL, surge));
     EXPECT_LT(fine, 0.76 * coarse) << "surge " << surge;
   }
 }
@@ -440,7 +448,8 @@ namespace {
 // solution, the body's mass matrix and hydrostatic restoring about `reference`.
 FixedCase floating_case(const Mesh& mesh, const MassProperties& mp, const Vec3& reference, double omega,
                         const std::vector<double>& headings) {
-  const FirstOrderFixture solver({body("free", mesh, reference)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+  const FirstOrderFixture solver({body("free", mesh, reference)}, water(), green_function("deep_water"),
+                                 FirstOrderOptions{true});
   FirstOrderSolution sol = solver.solve(omega, headings);
   const Hydrostatics hs = compute_hydrostatics(mesh, mp, kRho, kG, reference);
   BodyDynamics dyn;
@@ -465,8 +474,8 @@ const FixedCase& floating_hemisphere(long long panels, double ka) {
   auto& c = cache[{panels, ka}];
   if (!c) {
     const MassProperties mp = hemisphere_mass();
-    c = std::make_unique<FixedCase>(floating_case(generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", panels}}), mp,
-                                                  mp.cog, omega_of(ka, 1.0), {0.0}));
+    c = std::make_unique<FixedCase>(floating_case(generate_mesh("hemisphere", {{"radius", 1.0}, {"panels", panels}}),
+                                                  mp, mp.cog, omega_of(ka, 1.0), {0.0}));
   }
   return *c;
 }
@@ -497,9 +506,10 @@ namespace {
 
 void print_floating(const char* name, int panels, double k, const FixedCase& c, const Pair& p) {
   const double s = kRho * kG;
-  std::printf("%s %d panels k %.2f |xi1| %.3f |xi3| %.3f |alpha2| %.3f: Fz %.5f (near %.5f) My %.5f (near %.5f) |Fh| %.5f\n",
-              name, panels, k, std::abs(c.rao(0, 0)), std::abs(c.rao(2, 0)), std::abs(c.rao(4, 0)), p.middle.at(2) / s,
-              p.near.at(2) / s, p.middle.at(4) / s, p.near.at(4) / s, p.horizontal() / s);
+  std::printf(
+      "%s %d panels k %.2f |xi1| %.3f |xi3| %.3f |alpha2| %.3f: Fz %.5f (near %.5f) My %.5f (near %.5f) |Fh| %.5f\n",
+      name, panels, k, std::abs(c.rao(0, 0)), std::abs(c.rao(2, 0)), std::abs(c.rao(4, 0)), p.middle.at(2) / s,
+      p.near.at(2) / s, p.middle.at(4) / s, p.near.at(4) / s, p.horizontal() / s);
 }
 
 int panels_of(const FixedCase& c) { return c.solution.geometry().panel_count(); }
@@ -573,8 +583,9 @@ const FixedCase& floating_ellipsoid(int nu, int nt, double k) {
     MassProperties mp;
     mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * kEllA * kEllB * kEllC;
     mp.cog = Vec3(0, 0, -0.15);
-    mp.inertia = mp.mass / 5 *
-                 Vec3(kEllB * kEllB + kEllC * kEllC, kEllA * kEllA + kEllC * kEllC, kEllA * kEllA + kEllB * kEllB).asDiagonal();
+    mp.inertia =
+        mp.mass / 5 *
+        Vec3(kEllB * kEllB + kEllC * kEllC, kEllA * kEllA + kEllC * kEllC, kEllA * kEllA + kEllB * kEllB).asDiagonal();
     c = std::make_unique<FixedCase>(
         floating_case(half_ellipsoid(kEllA, kEllB, kEllC, nu, nt), mp, mp.cog, std::sqrt(kG * k), {0.0}));
   }
@@ -612,7 +623,8 @@ TEST(MiddleField, FloatingEllipsoidPitchAgreesWithNearField) {
   for (std::size_t i = 0; i < ks.size(); ++i)
     for (int dof : {2, 4}) {
       const double tolerance = dof == 2 ? 0.06 * scale : 0.02 * std::max(std::abs(fine[i].near.at(4)), scale * kEllA);
-      const double d1 = coarse[i].middle.at(dof) - coarse[i].near.at(dof), d2 = fine[i].middle.at(dof) - fine[i].near.at(dof);
+      const double d1 = coarse[i].middle.at(dof) - coarse[i].near.at(dof),
+                   d2 = fine[i].middle.at(dof) - fine[i].near.at(dof);
       std::printf("k %.1f dof %d: difference %.5f -> %.5f (ratio %.2f), tolerance %.5f [rho g]\n", ks[i], dof,
                   d1 / (kRho * kG), d2 / (kRho * kG), d2 / d1, tolerance / (kRho * kG));
       EXPECT_LT(std::abs(d2), tolerance) << "k " << ks[i] << " dof " << dof;
@@ -641,7 +653,8 @@ TEST(MiddleField, FloatingEllipsoidPitchConvergesWithNearField) {
   }
   for (std::size_t i = 0; i < ks.size(); ++i)
     for (int dof : {2, 4}) {
-      const double d1 = coarse[i].middle.at(dof) - coarse[i].near.at(dof), d2 = fine[i].middle.at(dof) - fine[i].near.at(dof);
+      const double d1 = coarse[i].middle.at(dof) - coarse[i].near.at(dof),
+                   d2 = fine[i].middle.at(dof) - fine[i].near.at(dof);
       const double extrapolated = (d2 - r * d1) / (1 - r);
       const double s = dof == 2 ? scale : std::max(std::abs(fine[i].near.at(4)), scale * kEllA);
       std::printf("k %.1f dof %d: difference %.5f -> %.5f, extrapolated %.5f (%.2f%% of S)\n", ks[i], dof,
@@ -670,10 +683,12 @@ TEST(MiddleField, FloatingVerticalIndependentOfControlSurfaceRadius) {
     double r1, r2, a, scale;  // scale: 0 for max(|Fz|, |F_h|) of this case
   };
   const auto ellipsoid_largest = totals(method()->compute(floating_ellipsoid(64, 20, 2.5).input(), 0));
-  const double ellipsoid_scale = std::max(std::abs(ellipsoid_largest.at(2)), std::hypot(ellipsoid_largest.at(0), ellipsoid_largest.at(1)));
-  const std::vector<Case> cases = {{"hemisphere ka 1", &floating_hemisphere(1500, 1.0), 2.0, 3.0, 1.0, 0.0},
-                                   {"hemisphere ka 1.5", &floating_hemisphere(1500, 1.5), 2.0, 3.0, 1.0, 0.0},
-                                   {"ellipsoid k 1.2", &floating_ellipsoid(64, 20, 1.2), 4.0, 6.0, kEllA, ellipsoid_scale}};
+  const double ellipsoid_scale =
+      std::max(std::abs(ellipsoid_largest.at(2)), std::hypot(ellipsoid_largest.at(0), ellipsoid_largest.at(1)));
+  const std::vector<Case> cases = {
+      {"hemisphere ka 1", &floating_hemisphere(1500, 1.0), 2.0, 3.0, 1.0, 0.0},
+      {"hemisphere ka 1.5", &floating_hemisphere(1500, 1.5), 2.0, 3.0, 1.0, 0.0},
+      {"ellipsoid k 1.2", &floating_ellipsoid(64, 20, 1.2), 4.0, 6.0, kEllA, ellipsoid_scale}};
   for (const auto& c : cases) {
     const auto f1 = totals(method({{"radius", c.r1}})->compute(c.c->input(), 0));
     const auto f2 = totals(method({{"radius", c.r2}})->compute(c.c->input(), 0));
@@ -704,10 +719,12 @@ TEST(MiddleField, FloatingEllipsoidAtRollResonanceAgreesWithNearField) {
   MassProperties mp;
   mp.mass = kRho * 2.0 / 3.0 * std::numbers::pi * kEllA * kEllB * kEllC;
   mp.cog = Vec3(0, 0, -0.15);
-  mp.inertia = mp.mass / 5 *
-               Vec3(kEllB * kEllB + kEllC * kEllC, kEllA * kEllA + kEllC * kEllC, kEllA * kEllA + kEllB * kEllB).asDiagonal();
+  mp.inertia =
+      mp.mass / 5 *
+      Vec3(kEllB * kEllB + kEllC * kEllC, kEllA * kEllA + kEllC * kEllC, kEllA * kEllA + kEllB * kEllB).asDiagonal();
   const double beta = 110.0 * std::numbers::pi / 180;
-  const FixedCase c = floating_case(half_ellipsoid(kEllA, kEllB, kEllC, 64, 20), mp, mp.cog, std::sqrt(kG * 1.2), {beta});
+  const FixedCase c =
+      floating_case(half_ellipsoid(kEllA, kEllB, kEllC, 64, 20), mp, mp.cog, std::sqrt(kG * 1.2), {beta});
   ASSERT_GT(std::abs(c.rao(3, 0)), 5.0) << "the ellipsoid must be at its roll resonance";
   const Pair p = both(c, 0);
   print_floating("oblique ellipsoid", panels_of(c), 1.2, c, p);

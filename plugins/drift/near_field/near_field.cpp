@@ -92,9 +92,9 @@ enum Term {
   kRotationExternal,
   kTermCount
 };
-const std::array<const char*, kTermCount> kTermNames = {"waterline",          "velocity_squared",
-                                                      "motion_pressure_gradient", "rotation_inertia",
-                                                      "second_order_rotation",    "rotation_external"};
+const std::array<const char*, kTermCount> kTermNames = {
+    "waterline",        "velocity_squared",      "motion_pressure_gradient",
+    "rotation_inertia", "second_order_rotation", "rotation_external"};
 
 // Complex amplitudes: hydra/bem/harmonic.hpp (complex_cross, never Eigen's
 // cross(), which conjugates for complex scalars; that bug once gave a rotating
@@ -319,7 +319,8 @@ Vec6 second_order_rotation_term(const BodyContext& c, const hydra::MassPropertie
     const double hx3 = hydra::mean_rotation_h(a, x).z();
     force += rho_g * hx3 * n * dS;
     moment += rho_g * hx3 * x.cross(n) * dS;
-    const Vec3 arm_normal = hydra::mean_rotation_h(a, x).cross(n) + mean_cross(c.motion.displacement(x), complex_cross(a, n.cast<Cd>())) +
+    const Vec3 arm_normal = hydra::mean_rotation_h(a, x).cross(n) +
+                            mean_cross(c.motion.displacement(x), complex_cross(a, n.cast<Cd>())) +
                             x.cross(hydra::mean_rotation_h(a, n));
     moment += rho_g * z * arm_normal * dS;
   }
@@ -352,9 +353,15 @@ class NearField final : public hydra::DriftMethod {
     const hydra::FlowValues total_wl = s.total_flow(s.waterline_flow(panels), midpoints(g), input.rao, heading);
     std::vector<hydra::DriftValue> out;
     for (int b = 0; b < s.body_count(); ++b) {
-      const hydra::MassProperties mass = b < static_cast<int>(input.mass.size()) ? input.mass[b] : hydra::MassProperties{};
-      const BodyContext c{g, b, g.reference_points[b], hydra::rigid_motion(input.rao, b, heading), s.omega(),
-                          s.environment().rho, s.environment().g};
+      const hydra::MassProperties mass =
+          b < static_cast<int>(input.mass.size()) ? input.mass[b] : hydra::MassProperties{};
+      const BodyContext c{g,
+                          b,
+                          g.reference_points[b],
+                          hydra::rigid_motion(input.rao, b, heading),
+                          s.omega(),
+                          s.environment().rho,
+                          s.environment().g};
       std::array<Vec6, kTermCount> terms;
       terms[kWaterline] = waterline_term(c, total_wl, flare_);
       surface_terms(c, total, terms[kVelocitySquared], terms[kMotionPressureGradient]);
@@ -401,7 +408,13 @@ class NearField final : public hydra::DriftMethod {
 };
 
 const hydra::ParamSpec kFlareCorrection{
-    "flare_correction", hydra::ParamType::boolean, "", true, std::nullopt, std::nullopt, {},
+    "flare_correction",
+    hydra::ParamType::boolean,
+    "",
+    true,
+    std::nullopt,
+    std::nullopt,
+    {},
     "add the vertical part n_z/sqrt(1-n_z^2) of the waterline strip on flared hulls"};
 
 }  // namespace

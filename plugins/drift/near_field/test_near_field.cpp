@@ -9,11 +9,11 @@
 #include "bem/motions.hpp"
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
-#include "hydra/util/log.hpp"
 #include "hydra/testing/errors.hpp"
 #include "hydra/testing/first_order.hpp"
 #include "hydra/testing/meshes.hpp"
 #include "hydra/testing/plugins.hpp"
+#include "hydra/util/log.hpp"
 
 using namespace hydra;
 using namespace hydra::testing;
@@ -43,7 +43,6 @@ double havelock_fx(double k, double a) {
   for (int m = 0; m < static_cast<int>(ka) + 25; ++m) sum += std::norm(d(m) - d(m + 1));
   return kRho * kG * sum / k;
 }
-
 
 // Truncated vertical cylinder (radius a, draft T) meshed for drift: n_theta
 // panels around, n_z rows on the side whose heights grow geometrically from
@@ -139,7 +138,6 @@ Floating hemisphere(long long panels) {
   return f;
 }
 
-
 // 1. Shared validation case: fixed cylinder a = 1, T = 6 (e^{-2kT} <= e^{-6}
 // at ka >= 0.5: the bottom sees < 0.3% of the surface motion) against
 // Havelock (1940). Near-field drift converges slowly (Pinkster 1980 ch. 4):
@@ -168,8 +166,9 @@ TEST(NearField, FixedCylinderMatchesHavelock) {
       const DriftTable t = fixed_drift(solver, std::sqrt(ka * kG), 0.0);
       const double ref = havelock_fx(ka, 1.0), e = t.at({"total", 0}) / ref - 1.0;
       errors.back().push_back(e);
-      std::printf("panels %4zu ka %.1f: Fx %.1f, Havelock %.1f N/m^2, error %+.2f%% (waterline %.1f, velocity^2 %.1f)\n",
-                  m.size(), ka, t.at({"total", 0}), ref, 100 * e, t.at({"waterline", 0}), t.at({"velocity_squared", 0}));
+      std::printf(
+          "panels %4zu ka %.1f: Fx %.1f, Havelock %.1f N/m^2, error %+.2f%% (waterline %.1f, velocity^2 %.1f)\n",
+          m.size(), ka, t.at({"total", 0}), ref, 100 * e, t.at({"waterline", 0}), t.at({"velocity_squared", 0}));
     }
     std::printf("  %zu panels: %.1f s for %zu frequencies\n", m.size(), seconds_since(t0), kas.size());
   }
@@ -184,8 +183,8 @@ TEST(NearField, FixedCylinderMatchesHavelock) {
 // y = 0 makes Fy, Mx and Mz zero to round-off (1e-9 of Fx); Fz is the finite
 // mean (suction) force on the bottom and the waterline flare of the mesh.
 TEST(NearField, FixedBodyHasOnlyWaterlineAndVelocityTerms) {
-  const FirstOrderFixture solver({body("cyl", graded_cylinder(1.0, 2.0, 32, 12, 0.08, 3))}, water(), green_function("deep_water"),
-                                FirstOrderOptions{true});
+  const FirstOrderFixture solver({body("cyl", graded_cylinder(1.0, 2.0, 32, 12, 0.08, 3))}, water(),
+                                 green_function("deep_water"), FirstOrderOptions{true});
   const DriftTable t = fixed_drift(solver, std::sqrt(kG), 0.0);
   for (int d = 0; d < 6; ++d)
     for (const char* term : {"motion_pressure_gradient", "rotation_inertia", "second_order_rotation"})
@@ -228,13 +227,15 @@ TEST(NearField, BargeInShortBeamWavesApproachesTotalReflection) {
 // brief's bound, and each term (not only the sum) must be that small too.
 TEST(NearField, FloatingHemisphereDriftVanishesInLongWaves) {
   const Floating f = hemisphere(800);
-  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"),
+                                 FirstOrderOptions{true});
   const double omega = std::sqrt(0.05 * kG);
   const auto sol = solver.solve(omega, {0.0});
   Mat6 springs = Mat6::Zero();
   springs.diagonal() << 0, 1e12, 0, 1e12, 1e12, 1e12;
-  const auto rao = solve_motions(omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, springs, Mat6::Zero(), false}},
-                                 sol.added_mass(), sol.damping(), sol.excitation());
+  const auto rao =
+      solve_motions(omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, springs, Mat6::Zero(), false}},
+                    sol.added_mass(), sol.damping(), sol.excitation());
   const DriftTable t = tabulate(near_field()->compute(DriftInput{sol, rao, {f.mass}, {f.statics}}, 0));
   std::printf("hemisphere ka 0.05: Fx %.2e N/m^2, heave RAO %.4f\n", t.at({"total", 0}), std::abs(rao(2, 0)));
   EXPECT_LT(std::abs(t.at({"total", 0})), 1e-3 * kRho * kG);
@@ -251,14 +252,16 @@ TEST(NearField, FloatingHemisphereDriftVanishesInLongWaves) {
 // at ka = 0.5, 7% at 0.92): 10%.
 TEST(NearField, SurgeHeaveHemisphereMatchesFarField) {
   const Floating f = hemisphere(400);
-  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"),
+                                 FirstOrderOptions{true});
   Mat6 springs = Mat6::Zero();
   springs.diagonal() << 0, 1e12, 0, 1e12, 1e12, 1e12;
   for (double ka : {0.5, 0.92}) {
     const double omega = std::sqrt(ka * kG);
     const auto sol = solver.solve(omega, {0.0});
-    const auto rao = solve_motions(omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, springs, Mat6::Zero(), false}},
-                                   sol.added_mass(), sol.damping(), sol.excitation());
+    const auto rao =
+        solve_motions(omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, springs, Mat6::Zero(), false}},
+                      sol.added_mass(), sol.damping(), sol.excitation());
     const DriftTable t = tabulate(near_field()->compute(DriftInput{sol, rao, {f.mass}, {f.statics}}, 0));
     const double far = maruo_fx(sol, rao, 0);
     std::printf("surge+heave hemisphere ka %.2f: near %.2f, far %.2f N/m^2\n", ka, t.at({"total", 0}), far);
@@ -269,7 +272,8 @@ TEST(NearField, SurgeHeaveHemisphereMatchesFarField) {
 // The far-field constant of maruo_fx (used above) against Havelock: the
 // Kochin route is independent of the near-field terms; 3% on 480 panels.
 TEST(NearField, MaruoReferenceMatchesHavelock) {
-  const FirstOrderFixture solver({body("cyl", graded_cylinder(1.0, 6.0, 32, 12, 0.12, 3))}, water(), green_function("deep_water"));
+  const FirstOrderFixture solver({body("cyl", graded_cylinder(1.0, 6.0, 32, 12, 0.12, 3))}, water(),
+                                 green_function("deep_water"));
   const auto sol = solver.solve(std::sqrt(kG), {0.0});
   EXPECT_NEAR(maruo_fx(sol, Eigen::MatrixXcd::Zero(6, 1), 0), havelock_fx(1.0, 1.0), 0.03 * havelock_fx(1.0, 1.0));
 }
@@ -303,26 +307,29 @@ TEST(NearField, FreelyFloatingHemisphereMatchesFarField) {
   std::vector<std::vector<double>> errors;
   for (long long panels : {400LL, 800LL}) {
     const Floating f = hemisphere(panels);
-    const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+    const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"),
+                                   FirstOrderOptions{true});
     errors.emplace_back();
     for (const Case& c : cases) {
       const double omega = std::sqrt(c.ka * kG);
       const auto sol = solver.solve(omega, {0.0});
-      const auto rao = solve_motions(omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, Mat6::Zero(), Mat6::Zero(), false}},
-                                     sol.added_mass(), sol.damping(), sol.excitation());
+      const auto rao = solve_motions(
+          omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, Mat6::Zero(), Mat6::Zero(), false}},
+          sol.added_mass(), sol.damping(), sol.excitation());
       ASSERT_GT(std::abs(rao(4, 0)), 0.5) << "the hemisphere must pitch";
       const DriftTable t = tabulate(near_field()->compute(DriftInput{sol, rao, {f.mass}, {f.statics}}, 0));
       const double far = maruo_fx(sol, rao, 0), near = t.at({"total", 0});
       double terms = 0.0;
-      for (const char* term : {"waterline", "velocity_squared", "motion_pressure_gradient", "rotation_inertia",
-                               "second_order_rotation"})
+      for (const char* term :
+           {"waterline", "velocity_squared", "motion_pressure_gradient", "rotation_inertia", "second_order_rotation"})
         terms = std::max(terms, std::abs(t.at({term, 0})));
       errors.back().push_back((near - far) / (c.against_terms ? terms : std::abs(far)));
-      std::printf("floating hemisphere %lld panels ka %.1f: pitch %.2f rad/m, near %.2f, far %.2f N/m^2, "
-                  "error %+.2f%% of %s (waterline %.1f, v^2 %.1f, III %.1f, IV %.1f, V %.1f)\n",
-                  panels, c.ka, std::abs(rao(4, 0)), near, far, 100 * errors.back().back(),
-                  c.against_terms ? "S" : "far", t.at({"waterline", 0}), t.at({"velocity_squared", 0}),
-                  t.at({"motion_pressure_gradient", 0}), t.at({"rotation_inertia", 0}), t.at({"second_order_rotation", 0}));
+      std::printf(
+          "floating hemisphere %lld panels ka %.1f: pitch %.2f rad/m, near %.2f, far %.2f N/m^2, "
+          "error %+.2f%% of %s (waterline %.1f, v^2 %.1f, III %.1f, IV %.1f, V %.1f)\n",
+          panels, c.ka, std::abs(rao(4, 0)), near, far, 100 * errors.back().back(), c.against_terms ? "S" : "far",
+          t.at({"waterline", 0}), t.at({"velocity_squared", 0}), t.at({"motion_pressure_gradient", 0}),
+          t.at({"rotation_inertia", 0}), t.at({"second_order_rotation", 0}));
     }
   }
   for (std::size_t i = 0; i < cases.size(); ++i) {
@@ -361,7 +368,8 @@ std::map<int, double> drift_of(const char* name, const DriftInput& input) {
 
 TEST(NearField, MooredHemisphereAgreesWithFarAndMiddleField) {
   const Floating f = hemisphere(800);
-  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+  const FirstOrderFixture solver({body("hemi", f.mesh, f.mass.cog)}, water(), green_function("deep_water"),
+                                 FirstOrderOptions{true});
   const double k = 2e4, zp = -0.5;
   ExternalForces moorings;
   moorings.stiffness(0, 0) = k;
@@ -383,10 +391,11 @@ TEST(NearField, MooredHemisphereAgreesWithFarAndMiddleField) {
     std::printf("  Fz near %.2f middle %.2f, My near %.2f middle %.2f; rotation_external Fz %.2f My %.2f\n",
                 t.at({"total", 2}), middle.at(2), t.at({"total", 4}), middle.at(4), t.at({"rotation_external", 2}),
                 t.at({"rotation_external", 4}));
-    std::printf("moored hemisphere ka %.1f: surge %.3f heave %.3f pitch %.3f, near %.2f, far %.2f N/m^2, "
-                "error %+.2f%%, rotation_external %.2f\n",
-                ka, std::abs(rao(0, 0)), std::abs(rao(2, 0)), std::abs(rao(4, 0)), near, far,
-                100 * (near - far) / std::abs(far), t.at({"rotation_external", 0}));
+    std::printf(
+        "moored hemisphere ka %.1f: surge %.3f heave %.3f pitch %.3f, near %.2f, far %.2f N/m^2, "
+        "error %+.2f%%, rotation_external %.2f\n",
+        ka, std::abs(rao(0, 0)), std::abs(rao(2, 0)), std::abs(rao(4, 0)), near, far,
+        100 * (near - far) / std::abs(far), t.at({"rotation_external", 0}));
     EXPECT_LT(std::abs(near - far), 0.04 * std::abs(far)) << "ka " << ka;
     const double force_scale = std::max(std::abs(t.at({"total", 2})), std::hypot(near, t.at({"total", 1})));
     const double moment_scale = std::max(std::abs(t.at({"total", 4})), force_scale * 1.0);  // a = 1
@@ -415,14 +424,16 @@ TEST(NearField, ReferencePointOnlyShiftsTheMeanPosition) {
   const Vec3 r = f.mass.cog, r2(0.3, 0.0, 0.0);
   const double omega = std::sqrt(0.9 * kG);
   const FirstOrderFixture s1({body("hemi", f.mesh, r)}, water(), green_function("deep_water"), FirstOrderOptions{true});
-  const FirstOrderFixture s2({body("hemi", f.mesh, r2)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+  const FirstOrderFixture s2({body("hemi", f.mesh, r2)}, water(), green_function("deep_water"),
+                             FirstOrderOptions{true});
   const auto sol1 = s1.solve(omega, {0.0}), sol2 = s2.solve(omega, {0.0});
   const Eigen::MatrixXcd rao1 = solve_motions(
       omega, {BodyDynamics{f.statics.mass_matrix, f.statics.restoring, Mat6::Zero(), Mat6::Zero(), false}},
       sol1.added_mass(), sol1.damping(), sol1.excitation());
   const Eigen::Vector3cd xi = rao1.block(0, 0, 3, 1), alpha = rao1.block(3, 0, 3, 1);
   const Eigen::Vector3cd delta = (r2 - r).cast<std::complex<double>>();
-  const Eigen::Vector3cd shift(alpha.y() * delta.z() - alpha.z() * delta.y(), alpha.z() * delta.x() - alpha.x() * delta.z(),
+  const Eigen::Vector3cd shift(alpha.y() * delta.z() - alpha.z() * delta.y(),
+                               alpha.z() * delta.x() - alpha.x() * delta.z(),
                                alpha.x() * delta.y() - alpha.y() * delta.x());  // alpha x (r' - r), bilinear
   Eigen::MatrixXcd rao2 = rao1;
   rao2.block(0, 0, 3, 1) = xi + shift;
@@ -461,7 +472,8 @@ TEST(NearField, WarnsOnceAboutSharpEdges) {
     if (level == log::Level::warning) warnings.push_back(m);
   });
   const Mesh barge = generate_mesh("barge", {{"length", 2.0}, {"beam", 1.0}, {"draft", 0.5}, {"panels", 200LL}});
-  const FirstOrderFixture sharp({body("pontoon", barge)}, water(), green_function("deep_water"), FirstOrderOptions{true});
+  const FirstOrderFixture sharp({body("pontoon", barge)}, water(), green_function("deep_water"),
+                                FirstOrderOptions{true});
   const auto method = near_field();
   for (double omega : {2.0, 3.0}) {
     const auto sol = sharp.solve(omega, {0.0});
@@ -478,8 +490,9 @@ TEST(NearField, WarnsOnceAboutSharpEdges) {
   for (const auto& p : barge.panels())
     for (int k = 0; k < p.vertex_count; ++k) {
       const Vec3 &a = p.vertices[k], &b = p.vertices[(k + 1) % p.vertex_count];
-      const bool bottom_edge = a.z() == -0.5 && b.z() == -0.5 && ((std::abs(a.x()) == 1.0 && std::abs(b.x()) == 1.0) ||
-                                                                 (std::abs(a.y()) == 0.5 && std::abs(b.y()) == 0.5));
+      const bool bottom_edge =
+          a.z() == -0.5 && b.z() == -0.5 &&
+          ((std::abs(a.x()) == 1.0 && std::abs(b.x()) == 1.0) || (std::abs(a.y()) == 0.5 && std::abs(b.y()) == 0.5));
       const bool corner = std::abs(a.x()) == 1.0 && std::abs(b.x()) == 1.0 && std::abs(a.y()) == 0.5 &&
                           std::abs(b.y()) == 0.5 && a.x() == b.x() && a.y() == b.y();
       if (bottom_edge || corner) ++edge_count;
@@ -489,8 +502,8 @@ TEST(NearField, WarnsOnceAboutSharpEdges) {
 
   warnings.clear();
   for (const char* smooth : {"hemisphere", "ellipsoid"}) {
-    const FirstOrderFixture solver({body(smooth, generate_mesh(smooth, {{"panels", 300LL}}))}, water(), green_function("deep_water"),
-                                  FirstOrderOptions{true});
+    const FirstOrderFixture solver({body(smooth, generate_mesh(smooth, {{"panels", 300LL}}))}, water(),
+                                   green_function("deep_water"), FirstOrderOptions{true});
     const auto sol = solver.solve(2.0, {0.0});
     const Eigen::MatrixXcd rao = Eigen::MatrixXcd::Zero(sol.radiation_count(), 1);
     const std::vector<MassProperties> mass(1);

@@ -25,8 +25,8 @@
 #include <fmt/format.h>
 
 #include "hydra/bem/rankine.hpp"
-#include "hydra/greens/green_function.hpp"
 #include "hydra/greens/deep_water_wave_term.hpp"
+#include "hydra/greens/green_function.hpp"
 #include "hydra/greens/panel_integration.hpp"
 
 namespace {
@@ -140,7 +140,8 @@ class DeepWater final : public hydra::GreenFunction {
   // the images remain.
   std::vector<std::string> validate(const hydra::Environment& env, const std::vector<hydra::Panel>& panels,
                                     const std::vector<double>& omegas) const override {
-    if (!(env.depth > 0.0)) return {"deep_water: environment.depth = " + std::to_string(env.depth) + " m is not positive"};
+    if (!(env.depth > 0.0))
+      return {"deep_water: environment.depth = " + std::to_string(env.depth) + " m is not positive"};
     if (env.deep()) return {};
     std::vector<std::string> refusals;
     for (double omega : omegas) {
@@ -165,7 +166,7 @@ class DeepWater final : public hydra::GreenFunction {
   }
 
   std::shared_ptr<const hydra::GreenKernel> bind(const std::vector<hydra::Panel>& panels,
-                                                  const hydra::Environment& env) const override {
+                                                 const hydra::Environment& env) const override {
     return std::make_shared<DeepWaterKernel>(panels, env.g, far_ratio_, near_ratio_, single_point_kd_);
   }
 
@@ -185,11 +186,29 @@ std::vector<hydra::ParamSpec> params() {
   using hydra::ParamSpec;
   using hydra::ParamType;
   return {
-      ParamSpec{"far_ratio", ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0, {},
+      ParamSpec{"far_ratio",
+                ParamType::real,
+                "",
+                hydra::bem::kDefaultFarRatio,
+                2.0,
+                100.0,
+                {},
                 "Rankine terms: exact panel integrals nearer than this many panel diameters, multipole beyond"},
-      ParamSpec{"near_ratio", ParamType::real, "", 3.0, 1.0, 100.0, {},
+      ParamSpec{"near_ratio",
+                ParamType::real,
+                "",
+                3.0,
+                1.0,
+                100.0,
+                {},
                 "wave term: one-point (centroid) quadrature beyond this many panel diameters, Gauss rules nearer"},
-      ParamSpec{"single_point_kd", ParamType::real, "", 0.5, 0.0, 10.0, {},
+      ParamSpec{"single_point_kd",
+                ParamType::real,
+                "",
+                0.5,
+                0.0,
+                10.0,
+                {},
                 "wave term: one-point quadrature only on panels with K D at most this (D: panel diameter)"},
   };
 }

@@ -13,9 +13,9 @@
 
 #include "bem/influence_pairs.hpp"
 #include "hydra/error.hpp"
+#include "hydra/greens/deep_water_wave_term.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "plugin/registry.hpp"
-#include "hydra/greens/deep_water_wave_term.hpp"
 
 using hydra::Vec3;
 
@@ -58,7 +58,8 @@ hydra::PanelInfluence reference(const hydra::Panel& p, const Vec3& x, double K) 
 double relative_error(const hydra::PanelInfluence& a, const hydra::PanelInfluence& b) {
   const double scale = std::abs(b.single_layer) + b.gradient.norm();
   return (std::abs(a.single_layer - b.single_layer) + std::abs(a.double_layer - b.double_layer) +
-          (a.gradient - b.gradient).norm()) / scale;
+          (a.gradient - b.gradient).norm()) /
+         scale;
 }
 
 }  // namespace
@@ -119,8 +120,8 @@ TEST(DeepWater, LimitsAndPointValues) {
   env.depth = -1.0;
   EXPECT_TRUE(refused(env, {}, {}));
   env.depth = std::numeric_limits<double>::infinity();
-  const hydra::Mesh mesh = hydra::Mesh::from_quads(
-      {{Vec3(0, -0.1, -0.25), Vec3(0, 0.1, -0.25), Vec3(0, 0.1, -0.05), Vec3(0, -0.1, -0.05)}});
+  const hydra::Mesh mesh =
+      hydra::Mesh::from_quads({{Vec3(0, -0.1, -0.25), Vec3(0, 0.1, -0.25), Vec3(0, 0.1, -0.05), Vec3(0, -0.1, -0.05)}});
   // In finite depth the body must be small against the depth (h >= 10 size;
   // this panel's size is its 0.25 m draft).
   hydra::Environment bed = env;
@@ -156,8 +157,8 @@ TEST(DeepWater, ValidateReturnsEveryRefusal) {
   auto green = plugin(r);
   hydra::Environment env;
   env.depth = 10.0;
-  const hydra::Mesh wide = hydra::Mesh::from_quads(
-      {{Vec3(-1, -1, -0.5), Vec3(1, -1, -0.5), Vec3(1, 1, -0.5), Vec3(-1, 1, -0.5)}});
+  const hydra::Mesh wide =
+      hydra::Mesh::from_quads({{Vec3(-1, -1, -0.5), Vec3(1, -1, -0.5), Vec3(1, 1, -0.5), Vec3(-1, 1, -0.5)}});
   const auto refusals = green->validate(env, wide.panels(), {0.0, 1.0, 1.5, 5.0});
   ASSERT_EQ(refusals.size(), 4u);
   EXPECT_NE(refusals[0].find("at omega = 0 rad/s"), std::string::npos) << refusals[0];
@@ -175,7 +176,8 @@ hydra::Mesh test_panels() {
   std::vector<std::array<Vec3, 4>> quads;
   for (int k = 0; k < 6; ++k) {
     const double x = 0.3 + 0.3 * k, s = k < 4 ? 0.1 : 0.6, top = -0.02 - 0.15 * k;
-    quads.push_back({Vec3(x, 0.2 - s, top - s), Vec3(x, 0.2 + s, top - s), Vec3(x, 0.2 + s, top), Vec3(x, 0.2 - s, top)});
+    quads.push_back(
+        {Vec3(x, 0.2 - s, top - s), Vec3(x, 0.2 + s, top - s), Vec3(x, 0.2 + s, top), Vec3(x, 0.2 - s, top)});
   }
   quads.push_back({Vec3(3, -0.1, -0.9), Vec3(3, 0.1, -0.9), Vec3(3.2, 0.1, -0.8), Vec3(3.2, -0.1, -0.8)});
   return hydra::Mesh::from_quads(quads);
@@ -263,7 +265,7 @@ TEST(DeepWater, CorePairShortcutEqualsTwoEntries) {
               << "panel " << i << " at " << j << ", omega " << omega << ", reflection " << g;
         }
   EXPECT_EQ(shortcuts + others, 4 * 6 * 7 * 6);
-  EXPECT_GT(shortcuts, 100);  // the far small panels at the finite frequencies
+  EXPECT_GT(shortcuts, 100);         // the far small panels at the finite frequencies
   EXPECT_GT(others, 4 * 2 * 7 * 6);  // at least the limits, which have no centroid rule
 }
 

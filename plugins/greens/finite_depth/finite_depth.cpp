@@ -63,8 +63,12 @@ class FiniteDepthKernel final : public hydra::GreenKernel {
  public:
   FiniteDepthKernel(const std::vector<hydra::Panel>& panels, const hydra::Environment& env, double far_ratio,
                     double near_ratio, double single_point_kd, double series_radius)
-      : far_ratio_(far_ratio), near_ratio_(near_ratio), single_point_kd_(single_point_kd),
-        series_radius_(series_radius), g_(env.g), h_(env.depth) {
+      : far_ratio_(far_ratio),
+        near_ratio_(near_ratio),
+        single_point_kd_(single_point_kd),
+        series_radius_(series_radius),
+        g_(env.g),
+        h_(env.depth) {
     data_.reserve(panels.size());
     for (const auto& p : panels) {
       PanelData d{hydra::greens::make_panel_integration(p), {}};
@@ -168,7 +172,9 @@ class FiniteDepthKernel final : public hydra::GreenKernel {
 class FiniteDepth final : public hydra::GreenFunction {
  public:
   FiniteDepth(double far_ratio, double near_ratio, double single_point_kd, double series_radius)
-      : far_ratio_(far_ratio), near_ratio_(near_ratio), single_point_kd_(single_point_kd),
+      : far_ratio_(far_ratio),
+        near_ratio_(near_ratio),
+        single_point_kd_(single_point_kd),
         series_radius_(series_radius) {}
 
   // A finite depth; no vertex below the sea bed (core refuses those first,
@@ -184,23 +190,24 @@ class FiniteDepth final : public hydra::GreenFunction {
     std::vector<std::string> refusals;
     for (double omega : omegas)
       if (!(omega > 0.0))
-        refusals.push_back("finite_depth: omega = 0 has no finite heave added mass in water of finite depth (it "
-                           "diverges logarithmically as omega -> 0); give omega > 0");
+        refusals.push_back(
+            "finite_depth: omega = 0 has no finite heave added mass in water of finite depth (it "
+            "diverges logarithmically as omega -> 0); give omega > 0");
     const double h = env.depth, tolerance = 1e-9 * h;
     for (std::size_t i = 0; i < panels.size(); ++i)
       for (int k = 0; k < panels[i].vertex_count; ++k)
         if (panels[i].vertices[k].z() < -h - tolerance) {
-          refusals.push_back("finite_depth: panel " + std::to_string(i) + " (input line " +
-                             std::to_string(panels[i].source_line) + ") has a vertex at z = " +
-                             std::to_string(panels[i].vertices[k].z()) + " m, below the sea bed z = -" +
-                             std::to_string(h) + " m; deepen environment.depth or fix the mesh");
+          refusals.push_back(
+              "finite_depth: panel " + std::to_string(i) + " (input line " + std::to_string(panels[i].source_line) +
+              ") has a vertex at z = " + std::to_string(panels[i].vertices[k].z()) + " m, below the sea bed z = -" +
+              std::to_string(h) + " m; deepen environment.depth or fix the mesh");
           return refusals;  // the first such panel: the mesh is the same mistake throughout
         }
     return refusals;
   }
 
   std::shared_ptr<const hydra::GreenKernel> bind(const std::vector<hydra::Panel>& panels,
-                                                  const hydra::Environment& env) const override {
+                                                 const hydra::Environment& env) const override {
     return std::make_shared<FiniteDepthKernel>(panels, env, far_ratio_, near_ratio_, single_point_kd_, series_radius_);
   }
 
@@ -212,23 +219,46 @@ std::vector<hydra::ParamSpec> params() {
   using hydra::ParamSpec;
   using hydra::ParamType;
   return {
-      ParamSpec{"far_ratio", ParamType::real, "", hydra::bem::kDefaultFarRatio, 2.0, 100.0, {},
+      ParamSpec{"far_ratio",
+                ParamType::real,
+                "",
+                hydra::bem::kDefaultFarRatio,
+                2.0,
+                100.0,
+                {},
                 "Rankine terms (source and both images): exact panel integrals nearer than this many panel "
                 "diameters, multipole beyond"},
-      ParamSpec{"near_ratio", ParamType::real, "", 3.0, 1.0, 100.0, {},
+      ParamSpec{"near_ratio",
+                ParamType::real,
+                "",
+                3.0,
+                1.0,
+                100.0,
+                {},
                 "wave part: one-point (centroid) quadrature beyond this many panel diameters, Gauss rules nearer"},
-      ParamSpec{"single_point_kd", ParamType::real, "", 0.5, 0.0, 10.0, {},
+      ParamSpec{"single_point_kd",
+                ParamType::real,
+                "",
+                0.5,
+                0.0,
+                10.0,
+                {},
                 "wave part: one-point quadrature only on panels with kappa D at most this (D: panel diameter, "
                 "kappa = max(k0, k1), k1 ~ pi/depth the first evanescent wavenumber)"},
-      ParamSpec{"series_radius", ParamType::real, "", 1.0, 0.5, 2.0, {},
+      ParamSpec{"series_radius",
+                ParamType::real,
+                "",
+                1.0,
+                0.5,
+                2.0,
+                {},
                 "horizontal distance R, in units of the depth, from which John's eigenfunction series is used "
                 "(nearer: deep-water term plus tabulated remainder)"},
   };
 }
 
 FiniteDepth* create(const hydra::ParamSet& p) {
-  return new FiniteDepth(p.real("far_ratio"), p.real("near_ratio"), p.real("single_point_kd"),
-                         p.real("series_radius"));
+  return new FiniteDepth(p.real("far_ratio"), p.real("near_ratio"), p.real("single_point_kd"), p.real("series_radius"));
 }
 
 }  // namespace

@@ -43,7 +43,10 @@ double propagating_root(double Kh) {
   x = std::clamp(x, lo, hi);
   for (int it = 0; it < 100; ++it) {
     const double t = std::tanh(x), f = x * t - Kh;
-    if (f > 0) hi = x; else lo = x;
+    if (f > 0)
+      hi = x;
+    else
+      lo = x;
     const double df = t + x * (1.0 - t * t);
     double next = x - f / df;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);  // Newton left the bracket: bisect
@@ -123,8 +126,7 @@ FrequencyKernel::FrequencyKernel(double depth, double K, double series_radius)
 
 // The propagating mode's real part (and its R, z, ζ derivatives) of John's
 // series, -C0 Y0(k0R); at K = 0 its regularised limit -(2/h)(ln(R/2h) + γ).
-void FrequencyKernel::add_propagating(double R, double z, double zeta, WavePart& w, double& dR_re,
-                                      Cd& dR) const {
+void FrequencyKernel::add_propagating(double R, double z, double zeta, WavePart& w, double& dR_re, Cd& dR) const {
   (void)dR;
   if (K_ == 0.0) {
     w.G += -(2.0 / h_) * (std::log(R / (2 * h_)) + std::numbers::egamma);
@@ -186,8 +188,7 @@ WavePart FrequencyKernel::series(double dx, double dy, double z, double zeta) co
     const double k = k_[n], x = k * R;
     if (x > kEvanescentCut) break;
     const double K0 = bessel_k0(x), K1 = bessel_k1(x);
-    const double ca = std::cos(k * a_arg), sa = std::sin(k * a_arg), cb = std::cos(k * b_arg),
-                 sb = std::sin(k * b_arg);
+    const double ca = std::cos(k * a_arg), sa = std::sin(k * a_arg), cb = std::cos(k * b_arg), sb = std::sin(k * b_arg);
     w.G += e_[n] * ca * cb * K0;
     dR_re += -e_[n] * ca * cb * k * K1;
     w.grad.z() += -e_[n] * k * sa * cb * K0;

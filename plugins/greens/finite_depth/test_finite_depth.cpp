@@ -10,9 +10,9 @@
 #include <numbers>
 #include <numeric>
 
+#include <gtest/gtest.h>
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/special_functions/bessel.hpp>
-#include <gtest/gtest.h>
 
 #include "bem/influence_pairs.hpp"
 
@@ -148,9 +148,9 @@ TEST(FiniteDepth, PointValuesMatchIntegralRepresentation) {
   const auto kernel = green->bind({}, depth(h));
   const std::vector<double> Khs = long_run ? std::vector<double>{0.01, 0.03, 0.1, 0.3, 1, 2, 3, 5, 8, 12, 20, 35, 50}
                                            : std::vector<double>{0.01, 0.3, 2, 5, 12, 50};
-  const std::vector<double> Rs = long_run ? std::vector<double>{0, 0.02, 0.1, 0.3, 0.6, 0.9, 0.999, 1.001, 1.5, 3, 8,
-                                                                 20, 35, 50}
-                                          : std::vector<double>{0, 0.05, 0.5, 0.999, 1.001, 3, 50};
+  const std::vector<double> Rs =
+      long_run ? std::vector<double>{0, 0.02, 0.1, 0.3, 0.6, 0.9, 0.999, 1.001, 1.5, 3, 8, 20, 35, 50}
+               : std::vector<double>{0, 0.05, 0.5, 0.999, 1.001, 3, 50};
   const std::vector<std::pair<double, double>> depths = {{-0.02, -0.03}, {-0.02, -1.0}, {-1.0, -0.02}, {-0.5, -0.3},
                                                          {-0.98, -1.0},  {-1.0, -1.0},  {-0.3, -0.97}, {-0.05, -0.6}};
   double worst_near = 0, worst_far = 0, worst_near_grad = 0, worst_far_grad = 0;
@@ -167,8 +167,8 @@ TEST(FiniteDepth, PointValuesMatchIntegralRepresentation) {
           std::printf("  Kh %5.2f R %6.3f z %5.2f zeta %5.2f: G %.1e grad %.1e (|G| %.1e, |grad G| %.1e)\n", Kh, R, z,
                       zeta, e.G, e.grad, e.G_scale, e.grad_scale);
       }
-  std::printf("worst relative error: R < h (tables) G %.1e grad %.1e; R >= h (series) G %.1e grad %.1e\n",
-              worst_near, worst_near_grad, worst_far, worst_far_grad);
+  std::printf("worst relative error: R < h (tables) G %.1e grad %.1e; R >= h (series) G %.1e grad %.1e\n", worst_near,
+              worst_near_grad, worst_far, worst_far_grad);
 }
 
 namespace {
@@ -213,7 +213,9 @@ hydra::PanelInfluence fine_wave(const hydra::GreenKernel& green, const hydra::Pa
           const double r0 = rankine(x, xi, rx);
           rankine(xi, x, rxi);
           f.single_layer += w * (g.value - r0);
-          f.double_layer += w * (back.gradient - rxi.cast<std::complex<double>>()).cwiseProduct(p.normal.cast<std::complex<double>>()).sum();  // no conjugate
+          f.double_layer += w * (back.gradient - rxi.cast<std::complex<double>>())
+                                    .cwiseProduct(p.normal.cast<std::complex<double>>())
+                                    .sum();  // no conjugate
           f.gradient += w * (g.gradient - rx.cast<std::complex<double>>());
         }
   return f;
@@ -222,7 +224,8 @@ hydra::PanelInfluence fine_wave(const hydra::GreenKernel& green, const hydra::Pa
 double relative_error(const hydra::PanelInfluence& a, const hydra::PanelInfluence& b) {
   const double scale = std::abs(b.single_layer) + b.gradient.norm();
   return (std::abs(a.single_layer - b.single_layer) + std::abs(a.double_layer - b.double_layer) +
-          (a.gradient - b.gradient).norm()) / scale;
+          (a.gradient - b.gradient).norm()) /
+         scale;
 }
 
 const hydra::Mesh& two_panels() {
@@ -295,9 +298,10 @@ TEST(FiniteDepth, WaveInfluenceMatchesFineQuadrature) {
             const auto pa = kernel->wave_influence(j, x, omega), pb = fine_wave(*kernel, p, x, omega, h);
             const double e = relative_error(pa, pb);
             if (std::getenv("FD_DEBUG"))
-              std::printf("S %g %g / %g %g  D %g %g / %g %g  gz %g / %g\n", pa.single_layer.real(), pa.single_layer.imag(),
-                          pb.single_layer.real(), pb.single_layer.imag(), pa.double_layer.real(), pa.double_layer.imag(),
-                          pb.double_layer.real(), pb.double_layer.imag(), pa.gradient.z().real(), pb.gradient.z().real());
+              std::printf("S %g %g / %g %g  D %g %g / %g %g  gz %g / %g\n", pa.single_layer.real(),
+                          pa.single_layer.imag(), pb.single_layer.real(), pb.single_layer.imag(),
+                          pa.double_layer.real(), pa.double_layer.imag(), pb.double_layer.real(),
+                          pb.double_layer.imag(), pa.gradient.z().real(), pb.gradient.z().real());
             worst = std::max(worst, e);
             const double kappa = std::max(k0, std::numbers::pi / h);
             const bool single_point = diameters >= 3.0 && kappa * D <= 0.5;
@@ -315,7 +319,8 @@ TEST(FiniteDepth, WaveInfluenceMatchesFineQuadrature) {
 TEST(FiniteDepth, SeaBedChecksAndBottomMountedPanels) {
   auto green = load("finite_depth");
   std::vector<hydra::Panel> panels = two_panels().panels();
-  panels[1] = hydra::make_panel({Vec3(0, -0.1, -1.2), Vec3(0, 0.1, -1.2), Vec3(0, 0.1, -1.0), Vec3(0, -0.1, -1.0)}, 4, 17);
+  panels[1] =
+      hydra::make_panel({Vec3(0, -0.1, -1.2), Vec3(0, 0.1, -1.2), Vec3(0, 0.1, -1.0), Vec3(0, -0.1, -1.0)}, 4, 17);
   const auto refusals = green->validate(depth(1.1), panels, {});
   ASSERT_EQ(refusals.size(), 1u);
   for (const char* fragment : {"panel 1", "line 17", "deepen environment.depth or fix the mesh"})
@@ -431,7 +436,8 @@ TEST(FiniteDepth, CorePairShortcutAndBlocksEqualTheEntries) {
   std::vector<std::array<Vec3, 4>> quads;
   for (int k = 0; k < 6; ++k) {
     const double x = 0.3 + 0.35 * k, s = k < 4 ? 0.1 : 0.5, top = -0.05 - 0.2 * k;  // off both planes
-    quads.push_back({Vec3(x, 0.2 - s, top - s), Vec3(x, 0.2 + s, top - s), Vec3(x, 0.2 + s, top), Vec3(x, 0.2 - s, top)});
+    quads.push_back(
+        {Vec3(x, 0.2 - s, top - s), Vec3(x, 0.2 + s, top - s), Vec3(x, 0.2 + s, top), Vec3(x, 0.2 - s, top)});
   }
   const hydra::Mesh mesh = hydra::Mesh::from_quads(quads);
   const auto& panels = mesh.panels();
@@ -472,7 +478,8 @@ TEST(FiniteDepth, CorePairShortcutAndBlocksEqualTheEntries) {
                         j_at_i.gradient == a.gradient);
             const double e = difference(i_at_j, b) / size(b);
             worst = std::max(worst, e);
-            EXPECT_LT(e, 1e-13) << "h " << h << " omega " << omega << " panels " << i << ", " << j << " reflection " << g;
+            EXPECT_LT(e, 1e-13) << "h " << h << " omega " << omega << " panels " << i << ", " << j << " reflection "
+                                << g;
           }
       }
   }

@@ -80,7 +80,8 @@ class GdfReader {
         if ((b < 0x20 && b != '\t' && b != '\f' && b != '\v' && b != '\r') || b == 0x7f)
           lines_.fail(l + 1, static_cast<int>(c + 1),
                       fmt::format("byte 0x{:02x} is not text: a GDF is a text file (is this a binary file, or a mesh "
-                                  "of another format?); {}", b, kLayoutHint));
+                                  "of another format?); {}",
+                                  b, kLayoutHint));
       }
   }
 
@@ -100,9 +101,9 @@ class GdfReader {
   // Line `n` (1-based) of the header; says which line is missing otherwise.
   const std::vector<Token>& header_line(int n, const char* contents) const {
     if (line_count() < n)
-      lines_.fail(line_count(), 0,
-                  fmt::format("file ends after line {}, before line {} ({}); {}", line_count(), n, contents,
-                              kLayoutHint));
+      lines_.fail(
+          line_count(), 0,
+          fmt::format("file ends after line {}, before line {} ({}); {}", line_count(), n, contents, kLayoutHint));
     return lines_.tokens(n - 1);
   }
 
@@ -197,8 +198,8 @@ class GdfReader {
                               axis, n / 3 + 1, p + 1, tok.text));
     if (!std::isfinite(*v))
       lines_.fail(line, tok.column,
-                  fmt::format("{} of vertex {} of panel {} is '{}', not a finite number; fix the vertex",
-                              axis, n / 3 + 1, p + 1, tok.text));
+                  fmt::format("{} of vertex {} of panel {} is '{}', not a finite number; fix the vertex", axis,
+                              n / 3 + 1, p + 1, tok.text));
     return *v;
   }
 
@@ -206,8 +207,7 @@ class GdfReader {
   // exporters use for a panel number (e.g. the IEA-15 UMaine GDF). More numbers
   // than one integer there mean the panels are packed several per line, which
   // WAMIT would silently misread.
-  void check_rest_of_panel_line(const std::vector<Token>& t, std::size_t i, std::size_t line,
-                                long long p) const {
+  void check_rest_of_panel_line(const std::vector<Token>& t, std::size_t i, std::size_t line, long long p) const {
     std::vector<const Token*> numbers;
     for (; i < t.size(); ++i)
       if (is_number(t[i])) numbers.push_back(&t[i]);
@@ -222,9 +222,8 @@ class GdfReader {
   [[noreturn]] void fail_truncated(long long p, int n, long long npan) const {
     // 4 NPAN overflows for an NPAN beyond 2.3e18 (found by tests/fuzz); p,
     // fewer than the file's lines, cannot.
-    const std::string vertices = npan <= std::numeric_limits<long long>::max() / 4
-                                     ? std::to_string(4 * npan)
-                                     : fmt::format("4 x {}", npan);
+    const std::string vertices =
+        npan <= std::numeric_limits<long long>::max() / 4 ? std::to_string(4 * npan) : fmt::format("4 x {}", npan);
     lines_.fail(line_count(), 0,
                 fmt::format("file ends after {} of the {} panels declared by NPAN ({} of {} vertices found); "
                             "NPAN on line 4 must match the number of panels listed",
@@ -287,7 +286,8 @@ std::string one_line(std::string s) {
 
 void check_writable(const Mesh& mesh, const std::string& where, double ulen, double gravity) {
   if (!std::isfinite(ulen) || ulen <= 0.0)
-    throw InputError(SourceLocation{where}, fmt::format("cannot write ULEN = {}; ULEN must be a positive length", ulen));
+    throw InputError(SourceLocation{where},
+                     fmt::format("cannot write ULEN = {}; ULEN must be a positive length", ulen));
   if (!std::isfinite(gravity) || gravity <= 0.0)
     throw InputError(SourceLocation{where},
                      fmt::format("cannot write GRAV = {}; GRAV must be positive (9.80665 in SI units)", gravity));
@@ -313,8 +313,8 @@ std::string gdf_text(const Mesh& mesh, double ulen, double gravity, const std::s
     for (int k = 0; k < 4; ++k) {
       // A triangle is written as a quadrilateral whose last vertex repeats the third.
       const Vec3& v = p.vertices[std::min(k, p.vertex_count - 1)];
-      fmt::format_to(std::back_inserter(out), "{:>24} {:>24} {:>24}\n", real_text(v.x()),
-                     real_text(v.y()), real_text(v.z()));
+      fmt::format_to(std::back_inserter(out), "{:>24} {:>24} {:>24}\n", real_text(v.x()), real_text(v.y()),
+                     real_text(v.z()));
     }
   }
   return fmt::to_string(out);
@@ -337,9 +337,7 @@ class GdfMeshWriter final : public MeshWriter {
 
 }  // namespace
 
-GdfFile read_gdf(const fs::path& file) {
-  return GdfReader(file.string(), read_text(file)).read();
-}
+GdfFile read_gdf(const fs::path& file) { return GdfReader(file.string(), read_text(file)).read(); }
 
 void write_gdf(const Mesh& mesh, const fs::path& file, double ulen, double gravity, std::string header) {
   const std::string where = file.string();

@@ -29,13 +29,13 @@ inline constexpr double kStandardGravity = 9.80665;
 
 // Everything a low-order GDF holds.
 struct GdfFile {
-  Mesh mesh;                  // as stored (half/quarter if isx/isy), source = file path,
-                              // length_scale() = ulen
-  double ulen = 1.0;          // WAMIT length scale L for nondimensional output
+  Mesh mesh;                          // as stored (half/quarter if isx/isy), source = file path,
+                                      // length_scale() = ulen
+  double ulen = 1.0;                  // WAMIT length scale L for nondimensional output
   double gravity = kStandardGravity;  // GRAV, in the length unit of the file per s^2
-  bool isx = false;           // x = 0 is a plane of symmetry (also mesh.stored_symmetry())
-  bool isy = false;           // y = 0 is a plane of symmetry
-  std::string header;         // line 1, without the line end
+  bool isx = false;                   // x = 0 is a plane of symmetry (also mesh.stored_symmetry())
+  bool isy = false;                   // y = 0 is a plane of symmetry
+  std::string header;                 // line 1, without the line end
 };
 
 // Reads a low-order GDF. Throws hydra::InputError naming the file, the line

@@ -81,8 +81,7 @@ void expect_same_vertices(const Mesh& a, const Mesh& b, double rel_tol) {
     ASSERT_EQ(pa.vertex_count, pb.vertex_count) << "panel " << i;
     for (int k = 0; k < pa.vertex_count; ++k) {
       const double scale = std::max(1.0, pa.vertices[k].norm());
-      EXPECT_LE((pa.vertices[k] - pb.vertices[k]).norm(), rel_tol * scale)
-          << "panel " << i << " vertex " << k;
+      EXPECT_LE((pa.vertices[k] - pb.vertices[k]).norm(), rel_tol * scale) << "panel " << i << " vertex " << k;
     }
   }
 }
@@ -93,7 +92,7 @@ Mesh awkward_half_mesh() {
   const double a = std::numbers::pi, b = std::exp(1.0) / 3.0, c = 1.0 / 7.0;
   std::vector<std::array<Vec3, 4>> quads = {
       {Vec3(-a, b, -c), Vec3(0.1, b, -c), Vec3(0.1, 0, -c), Vec3(-a, 0, -c)},
-      {Vec3(0.1, 0, -c), Vec3(a, b, -c), Vec3(a, 0, -c), Vec3(a, 0, -c)},  // triangle
+      {Vec3(0.1, 0, -c), Vec3(a, b, -c), Vec3(a, 0, -c), Vec3(a, 0, -c)},    // triangle
       {Vec3(0.1, 0, -c), Vec3(0.1, b, -c), Vec3(a, b, -c), Vec3(a, b, -c)},  // triangle
       {Vec3(-a, b, 0), Vec3(a, b, 0), Vec3(a, b, -c), Vec3(-a, b, -c)},
       {Vec3(1e-9, 123456.789, -2e5), Vec3(-1e-17, 0.3, 1e-300), Vec3(5, 6, 7), Vec3(8, 9, 10)},
@@ -194,8 +193,7 @@ TEST(GdfWrite, ErrorsNameTheFile) {
 TEST(GdfRead, LineBreaksDoNotMatter) {
   const Mesh reference = read(kData / "box_half_4x3.gdf");
   ASSERT_EQ(reference.size(), 6u);
-  for (const char* name : {"box_half_3x4.gdf", "box_half_1x12.gdf", "box_half_mixed.gdf",
-                           "box_half_wamit_style.gdf"}) {
+  for (const char* name : {"box_half_3x4.gdf", "box_half_1x12.gdf", "box_half_mixed.gdf", "box_half_wamit_style.gdf"}) {
     SCOPED_TRACE(name);
     const Mesh m = read(kData / name);
     expect_same_vertices(reference, m, 0.0);
@@ -371,7 +369,7 @@ struct RealGdf {
   const char* path;  // relative to tests/data/reference/
   std::size_t npan;  // from the case README
   bool isx, isy;
-  double volume;     // displaced volume from the README [m^3], 0 if not given
+  double volume;  // displaced volume from the README [m^3], 0 if not given
 };
 
 void PrintTo(const RealGdf& c, std::ostream* os) { *os << c.path; }
@@ -406,16 +404,15 @@ TEST_P(GdfRealFile, PanelCountAndSymmetryMatchTheFile) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Refdata, GdfRealFile,
-    ::testing::Values(
-        RealGdf{"mss_tanker/tanker.gdf", 2375, false, true, 92310.0},
-        RealGdf{"mss_fpso/fpso_low.gdf", 1775, false, true, 97961.0},
-        RealGdf{"hams_oc4_semi/marin_semi_low.gdf", 1617, false, true, 0.0},
-        RealGdf{"iea15_umaine_semi/wamit_inputs_1stOrder/IEA-15-240-RWT.gdf", 2766, false, true, 0.0}),
-    [](const ::testing::TestParamInfo<RealGdf>& info) {
-      std::string name = fs::path(info.param.path).stem().string();
-      for (char& ch : name)
-        if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-      return name;
-    });
+INSTANTIATE_TEST_SUITE_P(Refdata, GdfRealFile,
+                         ::testing::Values(RealGdf{"mss_tanker/tanker.gdf", 2375, false, true, 92310.0},
+                                           RealGdf{"mss_fpso/fpso_low.gdf", 1775, false, true, 97961.0},
+                                           RealGdf{"hams_oc4_semi/marin_semi_low.gdf", 1617, false, true, 0.0},
+                                           RealGdf{"iea15_umaine_semi/wamit_inputs_1stOrder/IEA-15-240-RWT.gdf", 2766,
+                                                   false, true, 0.0}),
+                         [](const ::testing::TestParamInfo<RealGdf>& info) {
+                           std::string name = fs::path(info.param.path).stem().string();
+                           for (char& ch : name)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return name;
+                         });

@@ -48,7 +48,9 @@ constexpr text::Expected kReal{.number = "not a number", .finite = "not finite; 
 // Nodes of a first-order element type, 0 if it is not a surface panel
 // (types from the Gmsh manual's element list).
 int panel_nodes(long long type) { return type == 2 ? 3 : type == 3 ? 4 : 0; }
-bool is_second_order_surface(long long type) { return type == 9 || type == 10 || type == 16 || type == 20 || type == 21; }
+bool is_second_order_surface(long long type) {
+  return type == 9 || type == 10 || type == 16 || type == 20 || type == 21;
+}
 bool is_volume(long long type) { return (type >= 4 && type <= 7) || type == 11 || type == 12 || type == 17; }
 
 class MshReader {
@@ -62,7 +64,8 @@ class MshReader {
     std::vector<int> lines;
     read_elements(quads, lines);
     if (quads.empty())
-      lines_.fail(elements_line_ + 1, 0, "no triangles or quadrangles in $Elements; mesh the hull surface (2D elements)");
+      lines_.fail(elements_line_ + 1, 0,
+                  "no triangles or quadrangles in $Elements; mesh the hull surface (2D elements)");
     if (volumes_ > 0)
       log::info(fmt::format("{}: {} volume elements ignored; only the surface triangles and quadrangles are panels",
                             lines_.label(), volumes_));
@@ -76,7 +79,8 @@ class MshReader {
   std::size_t section(const char* name, std::size_t from = 0) const {
     for (std::size_t i = from; i < lines_.size(); ++i)
       if (!lines_.tokens(i).empty() && lines_.tokens(i)[0].text == name) return i;
-    lines_.fail(lines_.size(), 0, fmt::format("no {} section; a .msh file has $MeshFormat, $Nodes and $Elements", name));
+    lines_.fail(lines_.size(), 0,
+                fmt::format("no {} section; a .msh file has $MeshFormat, $Nodes and $Elements", name));
   }
 
   // The data line after `i` (0-based), failing at the end of the file or of the section.
@@ -96,12 +100,14 @@ class MshReader {
   void read_format() {
     const std::size_t i = data_line(section("$MeshFormat") + 1, "the version line");
     const std::string& version = lines_.tokens(i)[0].text;
-    if (version.starts_with("4")) v4_ = true;
+    if (version.starts_with("4"))
+      v4_ = true;
     else if (!version.starts_with("2"))
       lines_.fail(i + 1, 1, fmt::format("MSH version {}; this reader takes 2.2 and 4.1", version));
     if (integer(i, 1, "the file type") != 0)
       lines_.fail(i + 1, lines_.tokens(i)[1].column,
-                  "binary .msh; save it as ASCII (Gmsh: File > Export with 'Save all' off and binary unchecked, or -format msh41 -bin 0)");
+                  "binary .msh; save it as ASCII (Gmsh: File > Export with 'Save all' off and binary unchecked, or "
+                  "-format msh41 -bin 0)");
   }
 
   Vec3 point(std::size_t i, std::size_t first) const {
@@ -138,7 +144,8 @@ class MshReader {
   Vec3 node(std::size_t i, std::size_t k) const {
     const long long tag = integer(i, k, "a node tag");
     const auto it = nodes_.find(tag);
-    if (it == nodes_.end()) lines_.fail(i + 1, lines_.tokens(i)[k].column, fmt::format("node {} is not in $Nodes", tag));
+    if (it == nodes_.end())
+      lines_.fail(i + 1, lines_.tokens(i)[k].column, fmt::format("node {} is not in $Nodes", tag));
     return it->second;
   }
 
@@ -146,9 +153,9 @@ class MshReader {
   void element(long long type, std::size_t i, std::size_t first, std::vector<std::array<Vec3, 4>>& quads,
                std::vector<int>& lines) {
     if (is_second_order_surface(type))
-      lines_.fail(i + 1, 0,
-                  fmt::format("second-order element (type {}); mesh with first-order elements (Mesh.ElementOrder = 1)",
-                              type));
+      lines_.fail(
+          i + 1, 0,
+          fmt::format("second-order element (type {}); mesh with first-order elements (Mesh.ElementOrder = 1)", type));
     if (is_volume(type)) ++volumes_;
     const int n = panel_nodes(type);
     if (n == 0) return;
@@ -156,8 +163,9 @@ class MshReader {
     for (int k = 0; k < n; ++k) q[k] = node(i, first + k);
     if (n == 3) q[3] = q[2];
     if (lines_.tokens(i).size() != first + n)
-      lines_.fail(i + 1, 0,
-                  fmt::format("an element of type {} has {} nodes, {} given", type, n, lines_.tokens(i).size() - first));
+      lines_.fail(
+          i + 1, 0,
+          fmt::format("an element of type {} has {} nodes, {} given", type, n, lines_.tokens(i).size() - first));
     quads.push_back(q);
     lines.push_back(static_cast<int>(i + 1));
   }
@@ -180,7 +188,8 @@ class MshReader {
       i = data_line(i + 1, "an element block line 'dim entity type count'");
       const long long type = integer(i, 2, "the element type");
       const long long n = integer(i, 3, "the block's element count");
-      for (long long k = 0; k < n; ++k) element(type, i = data_line(i + 1, "an element line 'tag node...'"), 1, quads, lines);
+      for (long long k = 0; k < n; ++k)
+        element(type, i = data_line(i + 1, "an element line 'tag node...'"), 1, quads, lines);
     }
   }
 

@@ -9,10 +9,10 @@
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/mesh_io.hpp"
-#include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "hydra/testing/mesh_reader.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "mesh/checks.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
@@ -28,9 +28,7 @@ const MeshReader& reader() {
 
 Mesh read(const fs::path& file) { return reader().read(file); }
 
-fs::path write_text(const std::string& name, const std::string& content) {
-  return reader().write_text(name, content);
-}
+fs::path write_text(const std::string& name, const std::string& content) { return reader().write_text(name, content); }
 
 // Open box 2 x 2 x 1 (z in [-1, 0]): bottom as two triangles, four sides as
 // quadrangles, anticlockwise seen from the fluid; plus a line and a point
@@ -38,16 +36,19 @@ fs::path write_text(const std::string& name, const std::string& content) {
 const std::string kXyz[8] = {"-1 -1 -1", "1 -1 -1", "1 1 -1", "-1 1 -1", "-1 -1 0", "1 -1 0", "1 1 0", "-1 1 0"};
 
 std::string box22(const std::string& version = "2.2 0 8", const std::string& bottom = "1 2 2 0 1 1 4 3") {
-  std::string s = "$MeshFormat\n" + version + "\n$EndMeshFormat\n$PhysicalNames\n1\n2 1 \"hull\"\n$EndPhysicalNames\n$Nodes\n8\n";
+  std::string s =
+      "$MeshFormat\n" + version + "\n$EndMeshFormat\n$PhysicalNames\n1\n2 1 \"hull\"\n$EndPhysicalNames\n$Nodes\n8\n";
   for (int i = 0; i < 8; ++i) s += std::to_string(i + 1) + " " + kXyz[i] + "\n";
-  s += "$EndNodes\n$Elements\n8\n" + bottom + "\n2 2 2 0 1 1 3 2\n3 3 2 0 1 1 2 6 5\n4 3 2 0 1 2 3 7 6\n"
+  s += "$EndNodes\n$Elements\n8\n" + bottom +
+       "\n2 2 2 0 1 1 3 2\n3 3 2 0 1 1 2 6 5\n4 3 2 0 1 2 3 7 6\n"
        "5 3 2 0 1 3 4 8 7\n6 3 2 0 1 4 1 5 8\n7 1 2 0 1 5 6\n8 15 2 0 1 7\n$EndElements\n";
   return s;
 }
 
 std::string box41() {
-  std::string s = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 1 0\n1 -1 -1 -1 1 1 0 0 0\n$EndEntities\n"
-                  "$Nodes\n2 8 1 8\n2 1 0 5\n1\n2\n3\n4\n5\n";
+  std::string s =
+      "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n$Entities\n0 0 1 0\n1 -1 -1 -1 1 1 0 0 0\n$EndEntities\n"
+      "$Nodes\n2 8 1 8\n2 1 0 5\n1\n2\n3\n4\n5\n";
   for (int i = 0; i < 5; ++i) s += std::string(kXyz[i]) + "\n";
   s += "2 1 0 3\n6\n7\n8\n";
   for (int i = 5; i < 8; ++i) s += std::string(kXyz[i]) + "\n";

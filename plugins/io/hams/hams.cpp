@@ -101,9 +101,9 @@ class PnlReader {
     for (long long n = 0; n < nnode_; ++n, ++i) {
       i = lines_.next_data(i);
       if (i >= lines_.size() || contains(lines_.line(i), "End Definition"))
-        lines_.fail(std::min(i + 1, lines_.size()), 0,
-                    fmt::format("{} nodes found, NNODE on line {} declares {}; make them agree", n,
-                                counts_line_ + 1, nnode_));
+        lines_.fail(
+            std::min(i + 1, lines_.size()), 0,
+            fmt::format("{} nodes found, NNODE on line {} declares {}; make them agree", n, counts_line_ + 1, nnode_));
       const long long id = integer(i, 0, "the node number", "an integer");
       if (lines_.tokens(i).size() < 4) lines_.fail(i + 1, 0, "a node line is 'id x y z'; coordinates are missing");
       Vec3 x;
@@ -125,8 +125,8 @@ class PnlReader {
       i = lines_.next_data(i);
       if (i >= lines_.size() || contains(lines_.line(i), "End Definition"))
         lines_.fail(std::min(i + 1, lines_.size()), 0,
-                    fmt::format("{} panels found, NPANEL on line {} declares {}; make them agree", p,
-                                counts_line_ + 1, npanel_));
+                    fmt::format("{} panels found, NPANEL on line {} declares {}; make them agree", p, counts_line_ + 1,
+                                npanel_));
       const long long n = integer(i, 1, "the vertex count", "3 or 4");
       if (n != 3 && n != 4)
         lines_.fail(i + 1, lines_.tokens(i)[1].column, fmt::format("a panel has 3 or 4 vertices, not {}", n));
@@ -177,7 +177,8 @@ std::string pnl_text(const Mesh& mesh) {
     for (int k = 0; k < p.vertex_count; ++k)
       put("{:>8} {:>24} {:>24} {:>24}\n", ++id, p.vertices[k].x(), p.vertices[k].y(), p.vertices[k].z());
   put("   #End Definition of Node Coordinates\n\n");
-  put("   #Start Definition of Node Relations   ! panel_number number_of_vertices   Vertex1_ID   Vertex2_ID   Vertex3_ID   (Vertex4_ID)\n");
+  put("   #Start Definition of Node Relations   ! panel_number number_of_vertices   Vertex1_ID   Vertex2_ID   "
+      "Vertex3_ID   (Vertex4_ID)\n");
   id = 0;
   for (std::size_t i = 0; i < mesh.size(); ++i) {
     const Panel& p = mesh.panels()[i];

@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <cmath>
-#include <vector>
+#include <filesystem>
 #include <string>
+#include <vector>
 
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
@@ -31,20 +31,20 @@ const MeshReader& reader() {
 
 Mesh read(const fs::path& file) { return reader().read(file); }
 
-fs::path write_text(const std::string& name, const std::string& content) {
-  return reader().write_text(name, content);
-}
+fs::path write_text(const std::string& name, const std::string& content) { return reader().write_text(name, content); }
 
 // A unit square at z = -1 (normal -z, into the fluid below) and one triangle.
-std::string small_pnl(const std::string& counts = "2 5 0 0", const std::string& relations =
-                          "1 4 1 2 3 4\n2 3 1 5 2\n") {
+std::string small_pnl(const std::string& counts = "2 5 0 0",
+                      const std::string& relations = "1 4 1 2 3 4\n2 3 1 5 2\n") {
   return "    --------------Hull Mesh File---------------\n\n"
-         "    # Number of Panels, Nodes, X-Symmetry and Y-Symmetry\n    " + counts + "\n\n"
+         "    # Number of Panels, Nodes, X-Symmetry and Y-Symmetry\n    " +
+         counts +
+         "\n\n"
          "    #Start Definition of Node Coordinates     ! node_number   x   y   z\n"
          "1 0 0 -1\n2 0 1 -1\n3 1 1 -1\n4 1 0 -1\n5 0 0 0\n"
          "   #End Definition of Node Coordinates\n\n"
-         "   #Start Definition of Node Relations   ! panel_number number_of_vertices ...\n" + relations +
-         "   #End Definition of Node Relations\n";
+         "   #Start Definition of Node Relations   ! panel_number number_of_vertices ...\n" +
+         relations + "   #End Definition of Node Relations\n";
 }
 
 void expect_error(const fs::path& file, int line, const std::string& fragment) {
@@ -122,7 +122,8 @@ TEST(Hams, SmallMeshTrianglesRepeatTheirLastVertex) {
 }
 
 TEST(Hams, MalformedFilesNameTheLine) {
-  expect_error(write_text("undefined.pnl", small_pnl("2 5 0 0", "1 4 1 2 3 9\n2 3 1 5 2\n")), 15, "node 9 is not defined");
+  expect_error(write_text("undefined.pnl", small_pnl("2 5 0 0", "1 4 1 2 3 9\n2 3 1 5 2\n")), 15,
+               "node 9 is not defined");
   expect_error(write_text("vertices.pnl", small_pnl("2 5 0 0", "1 5 1 2 3 4\n2 3 1 5 2\n")), 15, "3 or 4 vertices");
   expect_error(write_text("fewer.pnl", small_pnl("3 5 0 0")), 17, "2 panels found, NPANEL on line 4 declares 3");
   expect_error(write_text("more.pnl", small_pnl("1 5 0 0")), 16, "more panels than NPANEL = 1");

@@ -18,8 +18,8 @@
 #include "hydra/dofs.hpp"
 #include "hydra/error.hpp"
 #include "hydra/io/result_io.hpp"
-#include "hydra/plot/svg_plot.hpp"
 #include "hydra/io/text.hpp"
+#include "hydra/plot/svg_plot.hpp"
 
 namespace {
 
@@ -214,12 +214,15 @@ void incomplete_section(Page& page, const hydra::RunResults& r) {
   if (m.failures.empty() && m.interrupted_by == 0) return;
   page.heading(2, "incomplete", "Incomplete run");
   if (m.interrupted_by != 0)
-    page.paragraph(fmt::format("The run was interrupted by {} before every frequency was solved: the report shows "
-                               "the {} finished; {} solves the others.",
-                               hydra::signal_name(m.interrupted_by), r.frequencies.size(), hydra::resume_command(m)));
+    page.paragraph(
+        fmt::format("The run was interrupted by {} before every frequency was solved: the report shows "
+                    "the {} finished; {} solves the others.",
+                    hydra::signal_name(m.interrupted_by), r.frequencies.size(), hydra::resume_command(m)));
   if (m.failures.empty()) return;
-  page.paragraph(fmt::format("These frequencies failed and are missing from every table and plot; fix the cause, "
-                             "then {} solves only them:", hydra::resume_command(m)));
+  page.paragraph(
+      fmt::format("These frequencies failed and are missing from every table and plot; fix the cause, "
+                  "then {} solves only them:",
+                  hydra::resume_command(m)));
   std::vector<std::vector<std::string>> rows;
   for (const auto& f : m.failures) rows.push_back({f.green, number(f.omega), f.message});
   page.table({"green", "omega [rad/s]", "why"}, rows);
@@ -274,16 +277,17 @@ void hydrostatics_section(Page& page, const hydra::RunResults& r) {
   header.insert(header.end(), dofs.begin(), dofs.end());
   for (const auto& b : r.bodies) {
     const hydra::Hydrostatics& h = b.hydrostatics;
-    const auto point = [](const hydra::Vec3& v) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x(), v.y(), v.z()); };
+    const auto point = [](const hydra::Vec3& v) {
+      return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x(), v.y(), v.z());
+    };
     page.heading(3, "hydrostatics-" + b.name, "Body " + b.name + (b.fixed ? " (fixed)" : ""));
-    page.table({"quantity", "value"},
-               {{"volume [m^3]", number(h.volume)},
-                {"volume estimates x, y, z [m^3]", point(h.volume_estimates)},
-                {"waterplane area [m^2]", number(h.waterplane_area)},
-                {"centre of buoyancy [m]", point(h.cob)},
-                {"centre of flotation [m]", point(h.waterplane_centroid)},
-                {"reference point [m]", point(h.reference_point)},
-                {"mass [kg]", number(h.mass)}});
+    page.table({"quantity", "value"}, {{"volume [m^3]", number(h.volume)},
+                                       {"volume estimates x, y, z [m^3]", point(h.volume_estimates)},
+                                       {"waterplane area [m^2]", number(h.waterplane_area)},
+                                       {"centre of buoyancy [m]", point(h.cob)},
+                                       {"centre of flotation [m]", point(h.waterplane_centroid)},
+                                       {"reference point [m]", point(h.reference_point)},
+                                       {"mass [kg]", number(h.mass)}});
     page.paragraph("Restoring matrix C (hydrostatic + gravity, WAMIT convention) [N/m, N, N m]:");
     page.table(header, matrix_rows(h.restoring), "matrix");
     page.paragraph("Rigid-body mass matrix about the reference point [kg, kg m, kg m^2]:");
@@ -308,12 +312,14 @@ Plot coefficient_plot(const Context& c, int i, int j, bool damping) {
   const std::string unit = coefficient_unit(i, j, damping);
   Plot p{fmt::format("{} {}, {}: {} [{}]", damping ? "Damping" : "Added mass", dof_label(c.r, i), dof_label(c.r, j),
                      symbol, unit),
-         "omega [rad/s]", symbol + " [" + unit + "]", {}, false};
+         "omega [rad/s]",
+         symbol + " [" + unit + "]",
+         {},
+         false};
   for (const auto& [green, sweep] : c.sweeps)
-    p.series.push_back(sweep_series(c.label(green, symbol), sweep,
-                                    [&](const hydra::FrequencyResults& f) {
-                                      return damping ? f.damping(i, j) : f.added_mass(i, j);
-                                    }));
+    p.series.push_back(sweep_series(c.label(green, symbol), sweep, [&](const hydra::FrequencyResults& f) {
+      return damping ? f.damping(i, j) : f.added_mass(i, j);
+    }));
   return p;
 }
 
@@ -337,8 +343,9 @@ std::vector<std::pair<int, int>> largest_couplings(const Context& c, int dofs) {
 void coefficients_section(Page& page, const Context& c) {
   const int dofs = 6 * static_cast<int>(c.r.bodies.size());
   page.heading(2, "radiation", "Added mass and damping");
-  page.paragraph("Diagonal terms per dof, then the largest couplings (off-diagonal terms relative to "
-                 "sqrt(A_ii A_jj), above 1e-3). The limiting frequencies 0 and infinity are in added_mass.csv.");
+  page.paragraph(
+      "Diagonal terms per dof, then the largest couplings (off-diagonal terms relative to "
+      "sqrt(A_ii A_jj), above 1e-3). The limiting frequencies 0 and infinity are in added_mass.csv.");
   std::vector<Plot> plots;
   for (int i = 0; i < dofs; ++i) {
     plots.push_back(coefficient_plot(c, i, i, false));
@@ -392,8 +399,10 @@ std::string headings_note(const Context& c) {
   std::vector<std::string> shown;
   for (int h : c.headings) shown.push_back(fmt::format("{:g}", c.r.headings_deg[h]));
   if (c.headings.size() == c.r.headings_deg.size()) return fmt::format("Headings: {} deg.", fmt::join(shown, ", "));
-  return fmt::format("Headings plotted: {} deg ({} of {}: parameter `headings` of the html writer; every heading "
-                     "is in the csv files).", fmt::join(shown, ", "), shown.size(), c.r.headings_deg.size());
+  return fmt::format(
+      "Headings plotted: {} deg ({} of {}: parameter `headings` of the html writer; every heading "
+      "is in the csv files).",
+      fmt::join(shown, ", "), shown.size(), c.r.headings_deg.size());
 }
 
 void excitation_section(Page& page, const Context& c) {
@@ -475,12 +484,18 @@ std::vector<Plot> drift_plots(const Context& c, const std::string& green, int do
                               const std::map<std::string, std::map<double, double>>& by_method,
                               const std::vector<std::string>& methods) {
   const std::string unit = drift_unit(dof), symbol = fmt::format("F{}", dof + 1);
-  const std::string where = fmt::format("{}{}, beta = {:g} deg", c.sweeps.size() > 1 ? green + ", " : "",
-                                        dof_label(c.r, dof), heading);
-  Plot values{fmt::format("Mean drift {}: {} [{}]", where, symbol, unit), "omega [rad/s]",
-              symbol + " [" + unit + "]", {}, false};
-  Plot differences{fmt::format("Drift differences {}: {} [{}]", where, symbol, unit), "omega [rad/s]",
-                   "difference " + symbol + " [" + unit + "]", {}, false};
+  const std::string where =
+      fmt::format("{}{}, beta = {:g} deg", c.sweeps.size() > 1 ? green + ", " : "", dof_label(c.r, dof), heading);
+  Plot values{fmt::format("Mean drift {}: {} [{}]", where, symbol, unit),
+              "omega [rad/s]",
+              symbol + " [" + unit + "]",
+              {},
+              false};
+  Plot differences{fmt::format("Drift differences {}: {} [{}]", where, symbol, unit),
+                   "omega [rad/s]",
+                   "difference " + symbol + " [" + unit + "]",
+                   {},
+                   false};
   std::vector<std::string> present;
   for (const auto& m : methods)
     if (by_method.count(m)) present.push_back(m);
@@ -508,9 +523,11 @@ void drift_section(Page& page, const Context& c) {
   const DriftCurves d = drift_curves(c.r);
   if (d.curves.empty()) return;
   page.heading(2, "drift", "Mean drift");
-  page.paragraph(fmt::format("Every method overlaid ({}), then the differences of each pair, per dof and heading. {} "
-                             "Dofs below {:g} of the body's largest drift force (or moment) are zero by symmetry and "
-                             "not plotted.", fmt::join(d.methods, ", "), headings_note(c), kRoundOff));
+  page.paragraph(
+      fmt::format("Every method overlaid ({}), then the differences of each pair, per dof and heading. {} "
+                  "Dofs below {:g} of the body's largest drift force (or moment) are zero by symmetry and "
+                  "not plotted.",
+                  fmt::join(d.methods, ", "), headings_note(c), kRoundOff));
   page.heading(3, "drift-comparison", "Largest differences between methods (drift_comparison.csv)");
   page.table({"green", "dof", "method a", "method b", "max |a - b|", "% of the peak"}, drift_comparison_rows(c.r));
   const int dofs = 6 * static_cast<int>(c.r.bodies.size());
@@ -536,8 +553,9 @@ void green_comparison_section(Page& page, const hydra::RunResults& r) {
   const auto rows = hydra::compare_greens(r);
   if (rows.empty()) return;
   page.heading(2, "greens", "Green functions compared (green_comparison.csv)");
-  page.paragraph("Largest difference over frequency (and heading) between Green functions, relative to the largest "
-                 "magnitude either reaches; the plots above overlay them.");
+  page.paragraph(
+      "Largest difference over frequency (and heading) between Green functions, relative to the largest "
+      "magnitude either reaches; the plots above overlay them.");
   std::vector<std::vector<std::string>> table;
   for (const auto& x : rows)
     table.push_back({x.quantity, dof_label(r, 6 * x.body + x.dof), x.green_a, x.green_b,

@@ -1,8 +1,8 @@
 // The html report writer, loaded through the registry like any plugin: the
 // page's structure and numbers (parsed as XML), its size for a large run, and
 // its rendering in headless Chromium (no console message, every plot drawn).
-#include <algorithm>
 #include <sys/wait.h>
+#include <algorithm>
 
 #include <array>
 #include <cmath>
@@ -99,7 +99,8 @@ class HtmlReport : public ::testing::Test {
   // The report of `r`, written into the test's output directory in the build tree.
   static std::string write(const hydra::RunResults& r, const std::string& name, fs::path* file = nullptr) {
     const auto& plugin = registry_->result_format("html");
-    auto writer = registry_->create_as<hydra::ResultWriter>(plugin, hydra::ParamSet::defaults(plugin.descriptor.params));
+    auto writer =
+        registry_->create_as<hydra::ResultWriter>(plugin, hydra::ParamSet::defaults(plugin.descriptor.params));
     const fs::path dir = fs::path(HYDRA_BINARY_DIR) / "test_output" / "html" / name;
     fs::create_directories(dir);
     writer->write(r, dir);
@@ -140,7 +141,8 @@ TEST_F(HtmlReport, IsWellFormedWithEverySectionAndTheTablesNumbers) {
   const XmlElement root = parse_page(html);
   std::vector<std::string> ids;
   for (const auto* h : root.all("h2")) ids.push_back(h->attribute("id"));
-  EXPECT_EQ(ids, (std::vector<std::string>{"run", "hydrostatics", "radiation", "excitation", "rao", "drift", "greens"}));
+  EXPECT_EQ(ids,
+            (std::vector<std::string>{"run", "hydrostatics", "radiation", "excitation", "rao", "drift", "greens"}));
   EXPECT_EQ(cell_after(root, "waterplane area [m^2]"), "3.14159");
   EXPECT_EQ(cell_after(root, "volume [m^3]"), "2.0944");
   EXPECT_EQ(cell_after(root, "centre of buoyancy [m]"), "(0, 0, -0.375)");
@@ -153,8 +155,8 @@ TEST_F(HtmlReport, IsWellFormedWithEverySectionAndTheTablesNumbers) {
   // Plugins with versions.
   bool plugin_row = false;
   for (const auto* tr : root.all("tr"))
-    plugin_row = plugin_row || (tr->children.size() == 4 && tr->children[1].text == "deep_water" &&
-                                tr->children[3].text == "9.8.7");
+    plugin_row = plugin_row ||
+                 (tr->children.size() == 4 && tr->children[1].text == "deep_water" && tr->children[3].text == "9.8.7");
   EXPECT_TRUE(plugin_row);
   // drift_comparison: far_field - near_field = 0.1 x 100 omega^2 at omega = 4.2: 176.4 N/m^2, 9.09% of the peak.
   bool drift_row = false;
@@ -172,7 +174,8 @@ TEST_F(HtmlReport, IsWellFormedWithEverySectionAndTheTablesNumbers) {
   for (const auto* svg : svgs) {
     bool series = false;
     std::string x_label, y_label;
-    for (const auto* p : svg->all("path")) series = series || (p->attribute("class") == "series" && !p->attribute("d").empty());
+    for (const auto* p : svg->all("path"))
+      series = series || (p->attribute("class") == "series" && !p->attribute("d").empty());
     for (const auto* t : svg->all("text")) {
       if (t->attribute("class") == "x-label") x_label = t->text;
       if (t->attribute("class") == "y-label") y_label = t->text;
@@ -212,8 +215,8 @@ TEST_F(HtmlReport, ALargeRunPlotsFourHeadingsAndStaysSmall) {
   const std::string html = write(synthetic_run(19, 58, {"deep_water", "finite_depth"}), "large", &file);
   EXPECT_NE(html.find("Headings plotted: 0, 60, 120, 180 deg (4 of 19"), std::string::npos);
   const auto size = fs::file_size(file);
-  std::printf("report of 19 headings x 58 frequencies, 2 Green functions, 3 drift methods: %s, %.0f kB\n",
-              file.c_str(), size / 1e3);
+  std::printf("report of 19 headings x 58 frequencies, 2 Green functions, 3 drift methods: %s, %.0f kB\n", file.c_str(),
+              size / 1e3);
   EXPECT_LT(size, 2'000'000u);
 }
 
@@ -321,12 +324,15 @@ Rendered render(const std::string& html, const fs::path& dir, const std::string&
   std::string checked = html;
   const auto body = checked.rfind("</body>");
   checked.insert(body == std::string::npos ? checked.size() : body, kPlotCheck);
-  const fs::path page = dir / (name + "_checked.html"), png = dir / (name + ".png"), profile = dir / (name + "_profile");
+  const fs::path page = dir / (name + "_checked.html"), png = dir / (name + ".png"),
+                 profile = dir / (name + "_profile");
   std::ofstream(page) << checked;
   fs::remove(png);
-  const Output out = run("timeout 60 chromium --headless --no-sandbox --disable-gpu --enable-logging=stderr --v=0 "
-                         "--no-first-run --user-data-dir='" + profile.string() + "' --screenshot='" + png.string() +
-                         "' --window-size=1280,4000 'file://" + page.string() + "'");
+  const Output out =
+      run("timeout 60 chromium --headless --no-sandbox --disable-gpu --enable-logging=stderr --v=0 "
+          "--no-first-run --user-data-dir='" +
+          profile.string() + "' --screenshot='" + png.string() + "' --window-size=1280,4000 'file://" + page.string() +
+          "'");
   EXPECT_NE(out.exit_code, 124) << "chromium did not finish within 60 s";
   Rendered r;
   const std::string marker = "hydra-plot-check: ";

@@ -115,7 +115,8 @@ TEST(JsonWriter, WritesEachTidyTableAndTheMetadataThatReadBack) {
   EXPECT_EQ(m["started"], "2025-01-31T14:05:00+0100");
   EXPECT_EQ(m["host"], "h");
   EXPECT_EQ(m["threads"], 2);
-  EXPECT_EQ(m["plugins"], nlohmann::json::parse(R"([{"role": "output", "name": "json", "kind": "io", "version": "1.0.0"}])"));
+  EXPECT_EQ(m["plugins"],
+            nlohmann::json::parse(R"([{"role": "output", "name": "json", "kind": "io", "version": "1.0.0"}])"));
   EXPECT_EQ(m["panels"], nlohmann::json::parse(R"([{"body": "hull, one", "hull": 64, "lid": 8}])"));
   ASSERT_EQ(m["timings"].size(), 2u);
   EXPECT_EQ(m["timings"][0]["omega"].get<double>(), 1.25);
@@ -123,6 +124,7 @@ TEST(JsonWriter, WritesEachTidyTableAndTheMetadataThatReadBack) {
   EXPECT_EQ(m["timings"][1]["omega"], "inf");  // JSON has no infinity
   EXPECT_EQ(m["rankine_assembly"]["deep_water"].get<double>(), 0.75);
   EXPECT_EQ(m["wall_seconds"].get<double>(), 4.5);
-  EXPECT_EQ(m["failures"], nlohmann::json::parse(R"([{"green": "deep_water", "omega": 2.5, "message": "the solve failed"}])"));
+  EXPECT_EQ(m["failures"],
+            nlohmann::json::parse(R"([{"green": "deep_water", "omega": 2.5, "message": "the solve failed"}])"));
   EXPECT_EQ(m["interrupted_by"], 15);
 }

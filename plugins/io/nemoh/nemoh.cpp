@@ -76,9 +76,10 @@ class DatReader {
                   std::string("the first line must be '2 ISYM' (ISYM 0 or 1)") + "; " + kLayoutHint);
     const long long isym = integer(i, 1, "ISYM");
     if (isym != 0 && isym != 1)
-      lines_.fail(i + 1, lines_.tokens(i)[1].column,
-                  fmt::format("ISYM is {}, expected 0 (no symmetry) or 1 (y = 0 is a plane of symmetry, the half y >= 0 given)",
-                              isym));
+      lines_.fail(
+          i + 1, lines_.tokens(i)[1].column,
+          fmt::format("ISYM is {}, expected 0 (no symmetry) or 1 (y = 0 is a plane of symmetry, the half y >= 0 given)",
+                      isym));
     isym_ = isym == 1;
     next_ = i + 1;
   }
@@ -114,8 +115,9 @@ class DatReader {
     for (;; ++next_) {
       next_ = lines_.next_data(next_);
       if (next_ >= lines_.size())
-        lines_.fail(lines_.size(), 0,
-                    fmt::format("file ends after {} panels, before the end line '0 0 0 0' of the panel list", quads.size()));
+        lines_.fail(
+            lines_.size(), 0,
+            fmt::format("file ends after {} panels, before the end line '0 0 0 0' of the panel list", quads.size()));
       const std::size_t i = next_;
       if (lines_.tokens(i).size() < 4)
         lines_.fail(i + 1, 0, fmt::format("a panel line is 4 node ids; {} values found", lines_.tokens(i).size()));
@@ -128,9 +130,10 @@ class DatReader {
     if (quads.empty()) lines_.fail(next_ + 1, 0, "the panel list is empty");
     const std::size_t after = lines_.next_data(next_ + 1);
     if (after < lines_.size())
-      lines_.fail(after + 1, lines_.tokens(after)[0].column,
-                  fmt::format("data '{}' after the end line '0 0 0 0' of the panels (line {}); a NEMOH mesh file ends there",
-                              lines_.tokens(after)[0].text, next_ + 1));
+      lines_.fail(
+          after + 1, lines_.tokens(after)[0].column,
+          fmt::format("data '{}' after the end line '0 0 0 0' of the panels (line {}); a NEMOH mesh file ends there",
+                      lines_.tokens(after)[0].text, next_ + 1));
   }
 
   Vec3 node(std::size_t i, std::size_t k) const {
@@ -159,13 +162,15 @@ std::string dat_text(const Mesh& mesh) {
     for (int k = 0; k < 4; ++k) {
       const Vec3& v = p.vertices[std::min(k, p.vertex_count - 1)];  // a triangle repeats its last node
       const auto [it, added] = ids.emplace(std::make_tuple(v.x(), v.y(), v.z()), ids.size() + 1);
-      if (added) fmt::format_to(std::back_inserter(out), "{:>8} {:>24} {:>24} {:>24}\n", it->second, v.x(), v.y(), v.z());
+      if (added)
+        fmt::format_to(std::back_inserter(out), "{:>8} {:>24} {:>24} {:>24}\n", it->second, v.x(), v.y(), v.z());
       q[k] = it->second;
     }
     panels.push_back(q);
   }
   fmt::format_to(std::back_inserter(out), "       0 0. 0. 0.\n");
-  for (const auto& q : panels) fmt::format_to(std::back_inserter(out), "{:>8} {:>8} {:>8} {:>8}\n", q[0], q[1], q[2], q[3]);
+  for (const auto& q : panels)
+    fmt::format_to(std::back_inserter(out), "{:>8} {:>8} {:>8} {:>8}\n", q[0], q[1], q[2], q[3]);
   fmt::format_to(std::back_inserter(out), "       0        0        0        0\n");
   return fmt::to_string(out);
 }

@@ -10,10 +10,10 @@
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/mesh_io.hpp"
-#include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
 #include "hydra/testing/mesh_reader.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "mesh/checks.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
@@ -29,15 +29,12 @@ const MeshReader& reader() {
 
 Mesh read(const fs::path& file) { return reader().read(file); }
 
-fs::path write_text(const std::string& name, const std::string& content) {
-  return reader().write_text(name, content);
-}
+fs::path write_text(const std::string& name, const std::string& content) { return reader().write_text(name, content); }
 
 // Open box 2 x 2 x 1 (x, y in [-1, 1], z in [-1, 0]), 5 quadrilaterals
 // anticlockwise seen from the fluid. Lines: 1 header, 2-9 nodes, 10 end,
 // 11-15 panels, 16 end.
-const std::string kNodes =
-    "1 -1 -1 -1\n2 1 -1 -1\n3 1 1 -1\n4 -1 1 -1\n5 -1 -1 0\n6 1 -1 0\n7 1 1 0\n8 -1 1 0\n";
+const std::string kNodes = "1 -1 -1 -1\n2 1 -1 -1\n3 1 1 -1\n4 -1 1 -1\n5 -1 -1 0\n6 1 -1 0\n7 1 1 0\n8 -1 1 0\n";
 const std::string kPanels = "1 4 3 2\n1 2 6 5\n2 3 7 6\n3 4 8 7\n4 1 5 8\n";
 std::string box(const std::string& header = "2 0", const std::string& panels = kPanels) {
   return header + "\n" + kNodes + "0 0. 0. 0.\n" + panels + "0 0 0 0\n";
@@ -112,6 +109,7 @@ TEST(Nemoh, MalformedFilesNameTheLine) {
   expect_error("truncated.dat", "2 0\n" + kNodes + "0 0. 0. 0.\n1 4 3 2\n", 11, "before the end line '0 0 0 0'");
   expect_error("nodes_end.dat", "2 0\n" + kNodes, 9, "node list");
   expect_error("extra.dat", box() + "1 2 3 4\n", 17, "after the end line");
-  expect_error("twice.dat", "2 0\n1 0 0 0\n" + kNodes + "0 0. 0. 0.\n" + kPanels + "0 0 0 0\n", 3, "node 1 is defined twice");
+  expect_error("twice.dat", "2 0\n1 0 0 0\n" + kNodes + "0 0. 0. 0.\n" + kPanels + "0 0 0 0\n", 3,
+               "node 1 is defined twice");
   expect_error("empty.dat", "", 1, "file is empty");
 }

@@ -66,9 +66,7 @@ class Dataset {
   void real(int var, const std::string& name, double value) {
     check(nc_put_att_double(id_, var, name.c_str(), NC_DOUBLE, 1, &value), "attribute " + name);
   }
-  void put(int var, const std::vector<double>& values) {
-    check(nc_put_var_double(id_, var, values.data()), "values");
-  }
+  void put(int var, const std::vector<double>& values) { check(nc_put_var_double(id_, var, values.data()), "values"); }
   void put(int var, const std::vector<std::string>& values) {
     std::vector<const char*> p;
     for (const auto& v : values) p.push_back(v.c_str());
@@ -77,7 +75,8 @@ class Dataset {
 
  private:
   void check(int status, const std::string& what) const {
-    if (status != NC_NOERR) throw hydra::Error(fmt::format("{}: netCDF: {}: {}", file_.string(), what, nc_strerror(status)));
+    if (status != NC_NOERR)
+      throw hydra::Error(fmt::format("{}: netCDF: {}: {}", file_.string(), what, nc_strerror(status)));
   }
   fs::path file_;
   int id_ = -1;
@@ -103,8 +102,8 @@ int string_coordinate(Dataset& ds, const std::string& name, int dim, const std::
 
 // A data variable with the scalar coordinates g, rho, water_depth attached
 // (xarray's "coordinates" attribute: they come back as Capytaine's scalar coords).
-void data_variable(Dataset& ds, const std::string& name, const std::vector<int>& dims, const std::vector<double>& values,
-                   const std::string& long_name) {
+void data_variable(Dataset& ds, const std::string& name, const std::vector<int>& dims,
+                   const std::vector<double>& values, const std::string& long_name) {
   const int var = ds.variable(name, NC_DOUBLE, dims);
   ds.text(var, "long_name", long_name);
   ds.text(var, "coordinates", "g rho water_depth");
@@ -235,8 +234,8 @@ void write_dataset(const hydra::RunResults& r, const std::string& green, const f
   const int radiating = ds.dimension("radiating_dof", n), influenced = ds.dimension("influenced_dof", n);
   string_coordinate(ds, "radiating_dof", radiating, dofs, "Radiating DOF");
   string_coordinate(ds, "influenced_dof", influenced, dofs, "Influenced DOF");
-  data_variable(ds, "inertia_matrix", {influenced, radiating}, body_matrix(r, [](const auto& h) { return h.mass_matrix; }),
-                "Inertia matrix");
+  data_variable(ds, "inertia_matrix", {influenced, radiating},
+                body_matrix(r, [](const auto& h) { return h.mass_matrix; }), "Inertia matrix");
   data_variable(ds, "hydrostatic_stiffness", {influenced, radiating},
                 body_matrix(r, [](const auto& h) { return h.restoring; }), "Hydrostatic stiffness");
   if (!fs.empty()) {  // a netCDF dimension of length 0 would be unlimited: left out

@@ -172,7 +172,7 @@ TEST_F(NetcdfWriter, RadiationAndHydrostaticsEqualTheResults) {
   const Nc nc(dir / "pair.nc");
   const auto A = nc.doubles("added_mass", 3 * 144), B = nc.doubles("radiation_damping", 3 * 144);
   for (std::size_t w = 0; w < 3; ++w)
-    for (int j = 0; j < 12; ++j)  // radiating
+    for (int j = 0; j < 12; ++j)      // radiating
       for (int i = 0; i < 12; ++i) {  // influenced
         ASSERT_EQ(A[(w * 12 + j) * 12 + i], results.frequencies[w].added_mass(i, j));
         ASSERT_EQ(B[(w * 12 + j) * 12 + i], results.frequencies[w].damping(i, j));
@@ -205,13 +205,14 @@ TEST_F(NetcdfWriter, ComplexValuesAreConjugatedAndNaNAtTheLimitingFrequency) {
 
 TEST_F(NetcdfWriter, DriftTotalsOneVariablePerMethodNaNWhereNotComputed) {
   const Nc nc(dir / "pair.nc");
-  EXPECT_EQ(nc.dims_of("drift_force_near_field"), (std::vector<std::string>{"omega", "wave_direction", "influenced_dof"}));
+  EXPECT_EQ(nc.dims_of("drift_force_near_field"),
+            (std::vector<std::string>{"omega", "wave_direction", "influenced_dof"}));
   const auto near = nc.doubles("drift_force_near_field", 3 * 2 * 12), far = nc.doubles("drift_force_far_field", 72);
   int values = 0;
   for (std::size_t i = 0; i < near.size(); ++i) values += !std::isnan(near[i]) + !std::isnan(far[i]);
   EXPECT_EQ(values, 2);
-  EXPECT_EQ(near[(0 * 2 + 1) * 12 + 6], 3.5);    // omega 0.5, beta 45 deg, buoy surge
-  EXPECT_EQ(far[(1 * 2 + 0) * 12 + 2], -1.25);   // omega 1, beta 0, hull heave
+  EXPECT_EQ(near[(0 * 2 + 1) * 12 + 6], 3.5);   // omega 0.5, beta 45 deg, buoy surge
+  EXPECT_EQ(far[(1 * 2 + 0) * 12 + 2], -1.25);  // omega 1, beta 0, hull heave
 }
 
 TEST_F(NetcdfWriter, WritesOneDatasetPerGreenFunction) {

@@ -62,32 +62,33 @@ ParamSpec coordinate_param(const std::string& name, const std::string& doc) {
 }
 
 ParamSpec panels_param() {
-  return ParamSpec{"panels", ParamType::integer, "", ParamValue{1024LL}, double(kMinPanels),
-                   double(kMaxPanels), {}, "approximate number of panels (met within ~10% from 50 panels up)"};
+  return ParamSpec{
+      "panels",           ParamType::integer, "", ParamValue{1024LL},
+      double(kMinPanels), double(kMaxPanels), {}, "approximate number of panels (met within ~10% from 50 panels up)"};
 }
 
 // Reads a length that must be strictly positive (ParamSpec bounds are inclusive).
 double positive_length(const ParamSet& p, const std::string& generator, const std::string& name) {
   const double v = p.real(name);
   if (!std::isfinite(v) || v <= 0.0)
-    throw InputError(fmt::format("generator {}: {} = {} m is not a positive length; give {} > 0",
-                                 generator, name, v, name));
+    throw InputError(
+        fmt::format("generator {}: {} = {} m is not a positive length; give {} > 0", generator, name, v, name));
   return v;
 }
 
 double coordinate(const ParamSet& p, const std::string& generator, const std::string& name) {
   const double v = p.real(name);
   if (!std::isfinite(v))
-    throw InputError(fmt::format("generator {}: {} = {} is not finite; give a finite coordinate in m",
-                                 generator, name, v));
+    throw InputError(
+        fmt::format("generator {}: {} = {} is not finite; give a finite coordinate in m", generator, name, v));
   return v;
 }
 
 long long panel_target(const ParamSet& p, const std::string& generator) {
   const long long n = p.integer("panels");
   if (n < kMinPanels || n > kMaxPanels)
-    throw InputError(fmt::format("generator {}: panels = {} is out of range; give {} to {}", generator,
-                                 n, kMinPanels, kMaxPanels));
+    throw InputError(
+        fmt::format("generator {}: panels = {} is out of range; give {} to {}", generator, n, kMinPanels, kMaxPanels));
   return n;
 }
 
@@ -103,15 +104,11 @@ double spacing(double h0, int t) { return h0 * std::exp2(double(t) / kStepsPerOc
 // Coordinate of grid line i of n spanning [-size/2, size/2] about `centre`.
 // i/n is exactly 0 and 1 at the ends, so boundary lines shared by two faces
 // get bit-identical coordinates.
-double grid_line(double centre, double size, int i, int n) {
-  return centre + size * (double(i) / n - 0.5);
-}
+double grid_line(double centre, double size, int i, int n) { return centre + size * (double(i) / n - 0.5); }
 
 // Depth of horizontal grid line k of n from z = -draft (k = 0) to z = 0
 // (k = n, set exactly so the waterline is found and nothing lies above it).
-double grid_depth(double draft, int k, int n) {
-  return k == n ? 0.0 : -draft * (1.0 - double(k) / n);
-}
+double grid_depth(double draft, int k, int n) { return k == n ? 0.0 : -draft * (1.0 - double(k) / n); }
 
 // Quads of a structured nu x nv patch. The order (u,v), (u+1,v), (u+1,v+1),
 // (u,v+1) is anticlockwise seen from the side d/du x d/dv points to; `flip`
@@ -138,9 +135,7 @@ struct RZ {
 using Meridian = std::vector<RZ>;
 using MeridianAt = std::function<Meridian(double spacing)>;
 
-double meridian_step(const Meridian& m, std::size_t i) {
-  return std::hypot(m[i + 1].r - m[i].r, m[i + 1].z - m[i].z);
-}
+double meridian_step(const Meridian& m, std::size_t i) { return std::hypot(m[i + 1].r - m[i].r, m[i + 1].z - m[i].z); }
 
 // Mean length of the meridian segments next to point i.
 double local_spacing(const Meridian& m, std::size_t i) {
@@ -158,9 +153,7 @@ std::vector<int> ring_counts(const Meridian& m, int n_phi) {
   // Halve while the result stays even (the mesh keeps both symmetry planes
   // x = 0 and y = 0 of the axis) and at least 4.
   int p_max = 0;
-  while ((n_phi >> p_max) % 2 == 0 && (n_phi >> (p_max + 1)) % 2 == 0 &&
-         (n_phi >> (p_max + 1)) >= 4)
-    ++p_max;
+  while ((n_phi >> p_max) % 2 == 0 && (n_phi >> (p_max + 1)) % 2 == 0 && (n_phi >> (p_max + 1)) >= 4) ++p_max;
   const std::size_t n = m.size();
   std::vector<int> p(n, p_max);  // poles keep p_max: they constrain nobody below
   for (std::size_t i = 0; i < n; ++i) {
@@ -306,15 +299,14 @@ Meridian sphere_meridian(double a, double cz, double h) {
   return m;
 }
 
-Quads sphere_quads(const std::string& generator, double a, double cx, double cy, double cz,
-                   long long target) {
+Quads sphere_quads(const std::string& generator, double a, double cx, double cy, double cz, long long target) {
   // A cap thinner than this has a waterline circle too small to panel.
   constexpr double kMinWettedDepth = 1e-6;
   if (a - cz <= kMinWettedDepth * a)
-    throw InputError(fmt::format(
-        "generator {}: centre_z = {} m with radius = {} m puts the sphere above the free "
-        "surface z = 0, so nothing is wetted; give centre_z < radius",
-        generator, cz, a));
+    throw InputError(
+        fmt::format("generator {}: centre_z = {} m with radius = {} m puts the sphere above the free "
+                    "surface z = 0, so nothing is wetted; give centre_z < radius",
+                    generator, cz, a));
   // Area of the wetted zone: 2 pi a times its height (Archimedes).
   const double area = 2.0 * kPi * a * std::min(2.0 * a, a - cz);
   const auto at = [a, cz](double h) { return sphere_meridian(a, cz, h); };
@@ -338,15 +330,14 @@ Meridian cylinder_meridian(double radius, double draft, double h, bool bottom) {
 
 Quads hemisphere(const ParamSet& p) {
   const std::string g = "hemisphere";
-  return sphere_quads(g, positive_length(p, g, "radius"), coordinate(p, g, "centre_x"),
-                      coordinate(p, g, "centre_y"), 0.0, panel_target(p, g));
+  return sphere_quads(g, positive_length(p, g, "radius"), coordinate(p, g, "centre_x"), coordinate(p, g, "centre_y"),
+                      0.0, panel_target(p, g));
 }
 
 Quads sphere(const ParamSet& p) {
   const std::string g = "sphere";
-  return sphere_quads(g, positive_length(p, g, "radius"), coordinate(p, g, "centre_x"),
-                      coordinate(p, g, "centre_y"), coordinate(p, g, "centre_z"),
-                      panel_target(p, g));
+  return sphere_quads(g, positive_length(p, g, "radius"), coordinate(p, g, "centre_x"), coordinate(p, g, "centre_y"),
+                      coordinate(p, g, "centre_z"), panel_target(p, g));
 }
 
 Quads cylinder(const ParamSet& p) {
@@ -357,8 +348,7 @@ Quads cylinder(const ParamSet& p) {
   const double area = (bottom ? kPi * radius * radius : 0.0) + 2.0 * kPi * radius * draft;
   const auto at = [radius, draft, bottom](double h) { return cylinder_meridian(radius, draft, h, bottom); };
   const RevolutionLayout layout = choose_revolution(at, area, panel_target(p, g));
-  return revolve(layout.meridian, layout.n_phi, coordinate(p, g, "centre_x"),
-                 coordinate(p, g, "centre_y"));
+  return revolve(layout.meridian, layout.n_phi, coordinate(p, g, "centre_x"), coordinate(p, g, "centre_y"));
 }
 
 struct BoxLayout {
@@ -377,9 +367,7 @@ double box_score(const BoxLayout& b, double length, double beam, double draft, l
 BoxLayout choose_box(double length, double beam, double draft, long long target) {
   const double area = length * beam + 2.0 * draft * (length + beam);
   const double h0 = std::sqrt(area / double(target));
-  const auto count = [](double size, double h, int shift) {
-    return std::max(1, int(std::lround(size / h)) + shift);
-  };
+  const auto count = [](double size, double h, int shift) { return std::max(1, int(std::lround(size / h)) + shift); };
   BoxLayout best;
   double best_score = std::numeric_limits<double>::infinity();
   for (int t = kFinest; t <= kCoarsest; ++t) {
@@ -403,15 +391,19 @@ Quads barge(const ParamSet& p) {
   const BoxLayout b = choose_box(length, beam, draft, panel_target(p, g));
   // One vertex function for all faces keeps the edges watertight.
   auto vertex = [&](int i, int j, int k) {
-    return Vec3(grid_line(cx, length, i, b.nx), grid_line(cy, beam, j, b.ny),
-                grid_depth(draft, k, b.nz));
+    return Vec3(grid_line(cx, length, i, b.nx), grid_line(cy, beam, j, b.ny), grid_depth(draft, k, b.nz));
   };
   Quads out;
-  add_patch(b.nx, b.ny, true, [&](int u, int v) { return vertex(u, v, 0); }, out);      // -z
-  add_patch(b.ny, b.nz, false, [&](int u, int v) { return vertex(b.nx, u, v); }, out);  // +x
-  add_patch(b.ny, b.nz, true, [&](int u, int v) { return vertex(0, u, v); }, out);      // -x
-  add_patch(b.nx, b.nz, true, [&](int u, int v) { return vertex(u, b.ny, v); }, out);   // +y
-  add_patch(b.nx, b.nz, false, [&](int u, int v) { return vertex(u, 0, v); }, out);     // -y
+  add_patch(
+      b.nx, b.ny, true, [&](int u, int v) { return vertex(u, v, 0); }, out);  // -z
+  add_patch(
+      b.ny, b.nz, false, [&](int u, int v) { return vertex(b.nx, u, v); }, out);  // +x
+  add_patch(
+      b.ny, b.nz, true, [&](int u, int v) { return vertex(0, u, v); }, out);  // -x
+  add_patch(
+      b.nx, b.nz, true, [&](int u, int v) { return vertex(u, b.ny, v); }, out);  // +y
+  add_patch(
+      b.nx, b.nz, false, [&](int u, int v) { return vertex(u, 0, v); }, out);  // -y
   return out;
 }
 
@@ -450,8 +442,7 @@ Quads wigley(const ParamSet& p) {
   double best_score = std::numeric_limits<double>::infinity();
   for (long long nz = 1; 4 * nz <= target; ++nz)
     for (long long nx : {std::max(2LL, 2 * (target / (4 * nz))), 2 * (target / (4 * nz)) + 2}) {
-      const double score =
-          layout_score(2 * nx * nz, target, (length / double(nx)) / (girth / double(nz)));
+      const double score = layout_score(2 * nx * nz, target, (length / double(nx)) / (girth / double(nz)));
       if (score < best_score) best_score = score, best_nx = int(nx), best_nz = int(nz);
     }
   // Starboard y >= 0 and port y <= 0 share the stems (x = +-L/2) and the keel
@@ -462,8 +453,10 @@ Quads wigley(const ParamSet& p) {
     return Vec3(cx + x, y == 0.0 ? cy : cy + side * y, z);  // no -0.0 on the centre plane
   };
   Quads out;
-  add_patch(best_nx, best_nz, true, [&](int i, int k) { return vertex(i, k, 1.0); }, out);
-  add_patch(best_nx, best_nz, false, [&](int i, int k) { return vertex(i, k, -1.0); }, out);
+  add_patch(
+      best_nx, best_nz, true, [&](int i, int k) { return vertex(i, k, 1.0); }, out);
+  add_patch(
+      best_nx, best_nz, false, [&](int i, int k) { return vertex(i, k, -1.0); }, out);
   return out;
 }
 
@@ -521,48 +514,46 @@ const std::vector<Generator>& generators() {
   static const std::vector<Generator> list = {
       {{"hemisphere",
         "floating hemisphere, centre on z = 0, wetted surface z in [-radius, 0]",
-        {length_param("radius", 1.0, "radius (> 0)"), panels_param(),
-         coordinate_param("centre_x", "x of the centre"),
+        {length_param("radius", 1.0, "radius (> 0)"), panels_param(), coordinate_param("centre_x", "x of the centre"),
          coordinate_param("centre_y", "y of the centre")}},
        hemisphere},
       {{"sphere",
         "sphere; the part above z = 0 is cut off (centre_z <= -radius: fully submerged)",
-        {length_param("radius", 1.0, "radius (> 0)"), panels_param(),
-         coordinate_param("centre_x", "x of the centre"),
+        {length_param("radius", 1.0, "radius (> 0)"), panels_param(), coordinate_param("centre_x", "x of the centre"),
          coordinate_param("centre_y", "y of the centre"),
          coordinate_param("centre_z", "z of the centre; must be < radius (0: hemisphere)")}},
        sphere},
       {{"cylinder",
         "truncated vertical circular cylinder with a flat bottom (side + bottom disc)",
-        {length_param("radius", 1.0, "radius (> 0)"), length_param("draft", 1.0, "draft (> 0)"),
-         panels_param(), coordinate_param("centre_x", "x of the axis"),
-         coordinate_param("centre_y", "y of the axis"),
-         ParamSpec{"bottom", ParamType::boolean, "", ParamValue{true}, std::nullopt, std::nullopt, {},
+        {length_param("radius", 1.0, "radius (> 0)"), length_param("draft", 1.0, "draft (> 0)"), panels_param(),
+         coordinate_param("centre_x", "x of the axis"), coordinate_param("centre_y", "y of the axis"),
+         ParamSpec{"bottom",
+                   ParamType::boolean,
+                   "",
+                   ParamValue{true},
+                   std::nullopt,
+                   std::nullopt,
+                   {},
                    "panel the bottom disc; false for a cylinder standing on the sea bed (draft = depth)"}}},
        cylinder},
       {{"barge",
         "rectangular box barge, sides parallel to the axes (bottom + four sides)",
-        {length_param("length", 2.0, "length along x (> 0)"),
-         length_param("beam", 1.0, "beam along y (> 0)"),
+        {length_param("length", 2.0, "length along x (> 0)"), length_param("beam", 1.0, "beam along y (> 0)"),
          length_param("draft", 0.5, "draft (> 0)"), panels_param(),
          coordinate_param("centre_x", "x of the centre of the waterplane"),
          coordinate_param("centre_y", "y of the centre of the waterplane")}},
        barge},
       {{"wigley",
         "parabolic Wigley hull y = +-(B/2)(1-(2x/L)^2)(1-(z/T)^2); defaults L/B = 10, B/T = 1.6",
-        {length_param("length", 2.5, "length L along x (> 0)"),
-         length_param("beam", 0.25, "beam B along y (> 0)"),
-         length_param("draft", 0.15625, "draft T (> 0)"), panels_param(),
-         coordinate_param("centre_x", "x of midship"),
+        {length_param("length", 2.5, "length L along x (> 0)"), length_param("beam", 0.25, "beam B along y (> 0)"),
+         length_param("draft", 0.15625, "draft T (> 0)"), panels_param(), coordinate_param("centre_x", "x of midship"),
          coordinate_param("centre_y", "y of the centre plane")}},
        wigley},
       {{"ellipsoid",
         "half-ellipsoid (x/a)^2 + (y/b)^2 + (z/c)^2 = 1, z <= 0, a = L/2, b = B/2, c = T: a smooth hull without edges",
-        {length_param("length", 2.5, "length L along x (> 0)"),
-         length_param("beam", 0.25, "beam B along y (> 0)"),
+        {length_param("length", 2.5, "length L along x (> 0)"), length_param("beam", 0.25, "beam B along y (> 0)"),
          length_param("draft", 0.15625, "draft T (> 0)"), panels_param(),
-         coordinate_param("centre_x", "x of the centre"),
-         coordinate_param("centre_y", "y of the centre")}},
+         coordinate_param("centre_x", "x of the centre"), coordinate_param("centre_y", "y of the centre")}},
        ellipsoid},
   };
   return list;

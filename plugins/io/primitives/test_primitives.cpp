@@ -113,7 +113,10 @@ void expect_watertight(const Mesh& mesh) {
     const bool on_waterline = e[2] == 0.0 && e[5] == 0.0;
     if (n != 1) ++bad;
     if (reverse == directed.end()) {
-      if (on_waterline) ++open; else ++bad;
+      if (on_waterline)
+        ++open;
+      else
+        ++bad;
     } else if (reverse->second != 1) {
       ++bad;
     }
@@ -174,7 +177,8 @@ TEST(PrimitivesCount, PanelCountForExtremeProportions) {
 }
 
 TEST_P(PrimitivesEveryGenerator, RejectsNonPositiveSize) {
-  const std::string size = GetParam() == "barge" || GetParam() == "wigley" || GetParam() == "ellipsoid" ? "length" : "radius";
+  const std::string size =
+      GetParam() == "barge" || GetParam() == "wigley" || GetParam() == "ellipsoid" ? "length" : "radius";
   for (double bad : {0.0, -1.0, std::nan("")}) {
     try {
       generate(GetParam(), {{size, bad}});
@@ -229,8 +233,8 @@ std::vector<double> volume_errors(const std::string& generator, const Values& va
     const Mesh mesh = generate(generator, v);
     const Vec3 vol = volumes(mesh);
     errors.push_back(std::abs(vol.x() - exact) / exact);
-    std::printf("%-10s panels %6lld (got %6zu): volume %.9f %.9f %.9f exact %.9f rel.err %.3e\n",
-                generator.c_str(), n, mesh.size(), vol.x(), vol.y(), vol.z(), exact, errors.back());
+    std::printf("%-10s panels %6lld (got %6zu): volume %.9f %.9f %.9f exact %.9f rel.err %.3e\n", generator.c_str(), n,
+                mesh.size(), vol.x(), vol.y(), vol.z(), exact, errors.back());
     // The three divergence forms agree: the surface is closed up to the
     // waterplane. They are identical for flat panels; slightly twisted ones
     // (Wigley) make them differ by far less than the discretisation error.
@@ -296,13 +300,11 @@ TEST(PrimitivesGeometry, Hemisphere) {
   for (const auto& p : mesh.panels()) {
     EXPECT_GT(p.normal.dot(p.centroid - centre), 0.0);
     EXPECT_LT(p.non_planarity, 1e-12 * a);  // lat-long trapezoids and triangles are flat
-    for (int k = 0; k < p.vertex_count; ++k)
-      EXPECT_NEAR((p.vertices[k] - centre).norm(), a, 1e-12 * a);
+    for (int k = 0; k < p.vertex_count; ++k) EXPECT_NEAR((p.vertices[k] - centre).norm(), a, 1e-12 * a);
   }
   // The waterline is an inscribed polygon: its perimeter error is O(h^2) too.
   EXPECT_NEAR(waterline_length(mesh), 2.0 * kPi * a, 1e-3 * 2.0 * kPi * a);
-  for (const auto& s : mesh.waterline(1e-9))
-    EXPECT_GT(s.normal.dot(0.5 * (s.start + s.end) - centre), 0.0);
+  for (const auto& s : mesh.waterline(1e-9)) EXPECT_GT(s.normal.dot(0.5 * (s.start + s.end) - centre), 0.0);
 }
 
 TEST(PrimitivesGeometry, SphereAtZeroIsTheHemisphere) {

@@ -56,10 +56,10 @@ namespace {
 
 static_assert(std::endian::native == std::endian::little, "the binary STL reader assumes a little-endian machine");
 
-constexpr const char* kBinary = "stl";        // writes binary
-constexpr const char* kAscii = "stl_ascii";   // writes ASCII
-constexpr double kWeld = 1e-6;                // of the bounding-box diagonal
-constexpr double kSnap = 1e-3;                // of the median edge length
+constexpr const char* kBinary = "stl";       // writes binary
+constexpr const char* kAscii = "stl_ascii";  // writes ASCII
+constexpr double kWeld = 1e-6;               // of the bounding-box diagonal
+constexpr double kSnap = 1e-3;               // of the median edge length
 
 struct Facet {
   std::array<Vec3, 3> v;
@@ -101,7 +101,9 @@ Soup parse_binary(const std::string& label, const std::string& bytes) {
     for (int k = 0; k < 3; ++k) {
       facet.v[k] = Vec3(f[3 + 3 * k], f[4 + 3 * k], f[5 + 3 * k]);
       if (!facet.v[k].allFinite())
-        throw InputError(SourceLocation{label}, fmt::format("triangle {} (binary STL) has a non-finite vertex {}; fix the file", t + 1, k + 1));
+        throw InputError(
+            SourceLocation{label},
+            fmt::format("triangle {} (binary STL) has a non-finite vertex {}; fix the file", t + 1, k + 1));
     }
     soup.facets.push_back(facet);
   }
@@ -182,14 +184,16 @@ Soup parse(const fs::path& file) {
   if (!text_like && bytes.size() >= 84) {
     std::uint32_t n = 0;
     std::memcpy(&n, bytes.data() + 80, 4);
-    throw InputError(SourceLocation{file.string()},
-                     fmt::format("binary STL of {} bytes, but its header counts {} triangles (84 + 50 x {} = {} bytes): "
-                                 "the file is truncated or corrupt; export it again", bytes.size(), n, n,
-                                 84 + 50 * static_cast<std::uint64_t>(n)));
+    throw InputError(
+        SourceLocation{file.string()},
+        fmt::format("binary STL of {} bytes, but its header counts {} triangles (84 + 50 x {} = {} bytes): "
+                    "the file is truncated or corrupt; export it again",
+                    bytes.size(), n, n, 84 + 50 * static_cast<std::uint64_t>(n)));
   }
   throw InputError(SourceLocation{file.string()},
                    fmt::format("neither ASCII STL (starting with 'solid') nor binary STL (84 + 50 x N bytes for N "
-                               "triangles; this file has {} bytes): a truncated or foreign file", bytes.size()));
+                               "triangles; this file has {} bytes): a truncated or foreign file",
+                               bytes.size()));
 }
 
 // ---------------------------------------------------------------------------
@@ -207,7 +211,9 @@ Indexed weld(const Soup& soup, double tol) {
   Indexed out;
   std::unordered_map<std::int64_t, std::vector<int>> grid;
   auto cell = [&](double x) { return static_cast<std::int64_t>(std::floor(x / tol)); };
-  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) { return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791); };
+  auto key = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791);
+  };
   auto index_of = [&](const Vec3& p) {
     const std::int64_t ci = cell(p.x()), cj = cell(p.y()), ck = cell(p.z());
     for (std::int64_t a = -1; a <= 1; ++a)
@@ -243,7 +249,8 @@ Indexed weld(const Soup& soup, double tol) {
 bool check_orientation(const Soup& soup, const Indexed& m) {
   std::map<std::pair<int, int>, std::vector<int>> directed;  // edge a->b: triangles running it so
   for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k) directed[{m.triangles[t][k], m.triangles[t][(k + 1) % 3]}].push_back(static_cast<int>(t));
+    for (int k = 0; k < 3; ++k)
+      directed[{m.triangles[t][k], m.triangles[t][(k + 1) % 3]}].push_back(static_cast<int>(t));
   bool closed = true;
   for (const auto& [edge, users] : directed) {
     if (users.size() > 1) {
@@ -350,26 +357,32 @@ Mesh read_stl(const fs::path& file) {
     if (std::abs(p.z()) <= snap) p.z() = 0.0;
   const Clipped c = clip(soup, m);
   if (c.quads.empty())
-    throw InputError(SourceLocation{soup.label}, "no part of the STL lies below z = 0; place the body in the water (z up, free surface z = 0)");
+    throw InputError(SourceLocation{soup.label},
+                     "no part of the STL lies below z = 0; place the body in the water (z up, free surface z = 0)");
   Mesh mesh = Mesh::from_quads(c.quads, c.lines);
   mesh.set_source(soup.label);
   const int wrong = disagreeing_normals(soup);
   if (wrong > 0)
-    log::warning(fmt::format("{}: {} of {} facet normals disagree with their vertex order; the vertex order "
-                             "(right-hand rule) is used, as the STL format defines", soup.label, wrong, soup.facets.size()));
+    log::warning(
+        fmt::format("{}: {} of {} facet normals disagree with their vertex order; the vertex order "
+                    "(right-hand rule) is used, as the STL format defines",
+                    soup.label, wrong, soup.facets.size()));
   const double volume = signed_volume(mesh);
   if (volume < 0.0)
-    throw InputError(SourceLocation{soup.label},
-                     fmt::format("the triangles' vertex order makes the normals point into the body (enclosed volume "
-                                 "{:.6g} m^3 is negative){}; STL lists vertices anticlockwise seen from outside: flip the "
-                                 "normals (reverse the vertex order) in the CAD tool", volume,
-                                 wrong * 2 > static_cast<int>(soup.facets.size())
-                                     ? " although the facet normals point out (the exporter wrote clockwise loops)"
-                                     : ""));
+    throw InputError(
+        SourceLocation{soup.label},
+        fmt::format("the triangles' vertex order makes the normals point into the body (enclosed volume "
+                    "{:.6g} m^3 is negative){}; STL lists vertices anticlockwise seen from outside: flip the "
+                    "normals (reverse the vertex order) in the CAD tool",
+                    volume,
+                    wrong * 2 > static_cast<int>(soup.facets.size())
+                        ? " although the facet normals point out (the exporter wrote clockwise loops)"
+                        : ""));
   if (c.cut + c.above + c.deck > 0)
-    log::info(fmt::format("{}: {} surface of {} triangles clipped at z = 0: {} kept, {} cut at the waterline, {} above "
-                          "dropped, {} on z = 0 (a deck) dropped", soup.label, closed ? "closed" : "open",
-                          m.triangles.size(), c.kept, c.cut, c.above, c.deck));
+    log::info(
+        fmt::format("{}: {} surface of {} triangles clipped at z = 0: {} kept, {} cut at the waterline, {} above "
+                    "dropped, {} on z = 0 (a deck) dropped",
+                    soup.label, closed ? "closed" : "open", m.triangles.size(), c.kept, c.cut, c.above, c.deck));
   return mesh;
 }
 
@@ -447,8 +460,7 @@ class StlMeshWriter final : public MeshWriter {
 // file; they differ in what is written.
 std::vector<PluginEntry> entries() {
   const auto writer = [](bool ascii) { return [ascii](const ParamSet&) { return new StlMeshWriter(ascii); }; };
-  return {entry<StlMeshReader>({.format = kBinary, .extensions = {".stl"}}),
-          entry<StlMeshReader>({.format = kAscii}),
+  return {entry<StlMeshReader>({.format = kBinary, .extensions = {".stl"}}), entry<StlMeshReader>({.format = kAscii}),
           entry<StlMeshWriter>({.format = kBinary, .extensions = {".stl"}}, {}, writer(false)),
           entry<StlMeshWriter>({.format = kAscii}, {}, writer(true))};
 }

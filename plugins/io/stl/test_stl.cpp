@@ -20,11 +20,11 @@
 #include "hydra/error.hpp"
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/io/mesh_io.hpp"
-#include "mesh/checks.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/util/log.hpp"
 #include "hydra/testing/mesh_reader.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "hydra/util/log.hpp"
+#include "mesh/checks.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
@@ -97,11 +97,12 @@ std::vector<Triangle> box(double z0, double z1) {
 // icosahedron, vertices rounded to float so that ASCII and binary agree.
 std::vector<Triangle> sphere(int levels, double zc) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Vec3> v = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                       {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                                       {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  std::vector<Vec3> v = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                         {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<std::array<int, 3>> f = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
+                                       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                       {3, 9, 4},  {3, 4, 2},  {3, 2, 6},   {3, 6, 8},  {3, 8, 9},
+                                       {4, 9, 5},  {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
   for (auto& x : v) x.normalize();
   for (int l = 0; l < levels; ++l) {
     std::map<std::pair<int, int>, int> mid;
@@ -127,7 +128,9 @@ std::vector<Triangle> sphere(int levels, double zc) {
   return tris;
 }
 
-hydra::Hydrostatics hydrostatics(const Mesh& m) { return hydra::compute_hydrostatics(m, {}, 1025.0, 9.81, Vec3::Zero()); }
+hydra::Hydrostatics hydrostatics(const Mesh& m) {
+  return hydra::compute_hydrostatics(m, {}, 1025.0, 9.81, Vec3::Zero());
+}
 
 double waterline_length(const Mesh& m) {
   double l = 0.0;
@@ -139,7 +142,8 @@ void expect_same(const Mesh& a, const Mesh& b) {
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_EQ(a.panels()[i].vertex_count, b.panels()[i].vertex_count) << i;
-    for (int k = 0; k < a.panels()[i].vertex_count; ++k) EXPECT_EQ(a.panels()[i].vertices[k], b.panels()[i].vertices[k]) << i;
+    for (int k = 0; k < a.panels()[i].vertex_count; ++k)
+      EXPECT_EQ(a.panels()[i].vertices[k], b.panels()[i].vertices[k]) << i;
   }
 }
 
@@ -155,7 +159,9 @@ std::string error_of(const fs::path& file) {
 // Collects what the plugin logs while alive.
 struct LogCapture {
   std::vector<std::string> messages;
-  LogCapture() { hydra::log::set_sink([this](hydra::log::Level, const std::string& m) { messages.push_back(m); }); }
+  LogCapture() {
+    hydra::log::set_sink([this](hydra::log::Level, const std::string& m) { messages.push_back(m); });
+  }
   ~LogCapture() { hydra::log::set_sink(nullptr); }
   bool contains(const std::string& fragment) const {
     for (const auto& m : messages)
@@ -183,7 +189,7 @@ TEST(Stl, ClosedCubeIsClippedAtTheWaterline) {
   const double rho_g = 1025.0 * 9.81;
   EXPECT_NEAR(h.restoring(2, 2), rho_g * 4.0, 1e-6);
   EXPECT_NEAR(h.restoring(3, 3), rho_g * (2.0 * 8.0 / 12.0 - 4.0 * 0.5), 1e-6);  // rho g (I_wp - V |z_B|)
-  EXPECT_EQ(m.panels()[0].source_line, 2);  // "facet" line of the first triangle
+  EXPECT_EQ(m.panels()[0].source_line, 2);                                       // "facet" line of the first triangle
 }
 
 TEST(Stl, BinaryAndAsciiGiveTheSameMesh) {
@@ -273,7 +279,12 @@ TEST(Stl, WrittenMeshReadsBackInBothEncodings) {
     reader().write(m, out, format);
     const Mesh again = read(out);
     const auto a = hydrostatics(m), b = hydrostatics(again);
-    EXPECT_EQ(again.size(), m.size() + [&] { std::size_t q = 0; for (const auto& p : m.panels()) q += p.vertex_count == 4; return q; }());
+    EXPECT_EQ(
+        again.size(), m.size() + [&] {
+          std::size_t q = 0;
+          for (const auto& p : m.panels()) q += p.vertex_count == 4;
+          return q;
+        }());
     EXPECT_NEAR(b.volume, a.volume, 1e-6 * a.volume);
     EXPECT_NEAR(b.waterplane_area, a.waterplane_area, 1e-6 * a.waterplane_area);
   }

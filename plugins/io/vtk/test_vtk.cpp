@@ -13,8 +13,8 @@
 #include "bem/solver.hpp"
 #include "config/config.hpp"
 #include "hydra/io/result_io.hpp"
-#include "run/pipeline.hpp"
 #include "hydra/testing/scratch.hpp"
+#include "run/pipeline.hpp"
 #include "xml_check.hpp"
 
 namespace {
@@ -80,7 +80,8 @@ std::vector<double> array(const XmlElement& root, const std::string& name) {
 class VtkWriter : public ::testing::Test {
  protected:
   void SetUp() override {
-    static RunOutcome* shared = run("all", "formats: [csv, wamit, netcdf, vtk, html]").release();  // lives for the process
+    static RunOutcome* shared =
+        run("all", "formats: [csv, wamit, netcdf, vtk, html]").release();  // lives for the process
     run_all = shared;
   }
   fs::path out() const { return run_all->config.outputs.directory; }
@@ -129,7 +130,8 @@ TEST_F(VtkWriter, PanelsAreTheSolvedMeshWithItsNormalsAndAreas) {
     const hydra::Panel& p = mesh.panels()[c];
     ASSERT_EQ(offsets[c] - k, static_cast<double>(p.vertex_count));
     for (int v = 0; v < p.vertex_count; ++v, ++k)
-      for (int i = 0; i < 3; ++i) ASSERT_EQ(points[3 * static_cast<std::size_t>(connectivity[k]) + i], p.vertices[v][i]);
+      for (int i = 0; i < 3; ++i)
+        ASSERT_EQ(points[3 * static_cast<std::size_t>(connectivity[k]) + i], p.vertices[v][i]);
     for (int i = 0; i < 3; ++i) ASSERT_EQ(normal[3 * c + i], p.normal[i]);
     ASSERT_EQ(area[c], p.area);
     sum += area[c];
@@ -140,15 +142,16 @@ TEST_F(VtkWriter, PanelsAreTheSolvedMeshWithItsNormalsAndAreas) {
 
 // Pressure at panel `row` from the file's amplitude and phase.
 cd pressure(const XmlElement& doc, const std::string& field, std::size_t row) {
-  return std::polar(array(doc, field + "_abs").at(row), array(doc, field + "_phase_deg").at(row) * std::numbers::pi / 180);
+  return std::polar(array(doc, field + "_abs").at(row),
+                    array(doc, field + "_phase_deg").at(row) * std::numbers::pi / 180);
 }
 
 TEST_F(VtkWriter, PressuresEqualAnIndependentSolveOfTheSameBody) {
   const auto& body = run_all->config.bodies[0];
   const hydra::Mesh mesh = hydra::load_body_mesh(body, run_all->registry);
   const auto& choice = run_all->config.greens[0];
-  auto green = run_all->registry.create_as<hydra::GreenFunction>(run_all->registry.get(choice.plugin, hydra::PluginKind::green),
-                                                             choice.params);
+  auto green = run_all->registry.create_as<hydra::GreenFunction>(
+      run_all->registry.get(choice.plugin, hydra::PluginKind::green), choice.params);
   const hydra::Vec3 reference = run_all->results.bodies[0].hydrostatics.reference_point;
   const hydra::FirstOrderSolver solver({hydra::SolverBody{body.name, mesh, reference, false, {}}},
                                        run_all->config.environment, green);
@@ -190,8 +193,8 @@ TEST(VtkTwoBodies, EachFileHasItsOwnPanelsAndEveryBodysModes) {
   r.name = "pair";
   r.headings_deg = {22.5};
   const auto square = [](double x) {
-    return hydra::make_panel({hydra::Vec3(x, 0, -1), hydra::Vec3(x + 1, 0, -1), hydra::Vec3(x + 1, 1, -1),
-                              hydra::Vec3(x, 1, -1)}, 4);
+    return hydra::make_panel(
+        {hydra::Vec3(x, 0, -1), hydra::Vec3(x + 1, 0, -1), hydra::Vec3(x + 1, 1, -1), hydra::Vec3(x, 1, -1)}, 4);
   };
   r.panel_fields.bodies = {{"a", {square(0)}}, {"b", {square(5), square(6)}}};
   hydra::PanelPressures p;

@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <sstream>
 #include <map>
 #include <numbers>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -51,11 +51,20 @@ std::string xml_attribute(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -84,8 +93,10 @@ void write_vtp(const fs::path& file, const Surface& s, const std::vector<CellFie
     write_array(out, "Name=\"omega\" NumberOfTuples=\"1\"", {omega});
     out << "    </FieldData>\n";
   }
-  out << fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
-                     "NumberOfPolys=\"{}\">\n", s.points.size(), s.cells.size());
+  out << fmt::format(
+      "    <Piece NumberOfPoints=\"{}\" NumberOfVerts=\"0\" NumberOfLines=\"0\" NumberOfStrips=\"0\" "
+      "NumberOfPolys=\"{}\">\n",
+      s.points.size(), s.cells.size());
   std::vector<double> xyz;
   for (const auto& p : s.points) xyz.insert(xyz.end(), {p.x(), p.y(), p.z()});
   out << "      <Points>\n";
@@ -102,7 +113,8 @@ void write_vtp(const fs::path& file, const Surface& s, const std::vector<CellFie
   out << "\n        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n          "
       << offsets << "\n        </DataArray>\n      </Polys>\n      <CellData Normals=\"normal\" Scalars=\"area\">\n";
   for (const auto& f : fields)
-    write_array(out, fmt::format("Name=\"{}\" NumberOfComponents=\"{}\"", xml_attribute(f.name), f.components), f.values);
+    write_array(out, fmt::format("Name=\"{}\" NumberOfComponents=\"{}\"", xml_attribute(f.name), f.components),
+                f.values);
   out << "      </CellData>\n    </Piece>\n  </PolyData>\n</VTKFile>\n";
   hydra::text::write_file(file, out.str(), "VTK surface");
 }
@@ -118,8 +130,8 @@ std::vector<CellField> geometry_fields(const std::vector<hydra::Panel>& panels) 
 
 // |p| and its phase in degrees (a lead over the incident elevation at the
 // origin, e^{i omega t}) of one column's rows [first, first + count).
-void add_pressure(std::vector<CellField>& fields, const std::string& name, const Eigen::MatrixXcd& p, Eigen::Index column,
-                  Eigen::Index first, Eigen::Index count) {
+void add_pressure(std::vector<CellField>& fields, const std::string& name, const Eigen::MatrixXcd& p,
+                  Eigen::Index column, Eigen::Index first, Eigen::Index count) {
   CellField abs{name + "_abs", 1, {}}, phase{name + "_phase_deg", 1, {}};
   for (Eigen::Index r = first; r < first + count; ++r) {
     abs.values.push_back(std::abs(p(r, column)));
@@ -163,7 +175,8 @@ void write_collection(const hydra::RunResults& r, const std::string& green, std:
   out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
       << "  <Collection>\n";
   for (const auto& [omega, name] : steps)
-    out << fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", omega, xml_attribute(name));
+    out << fmt::format("    <DataSet timestep=\"{}\" group=\"\" part=\"0\" file=\"{}\"/>\n", omega,
+                       xml_attribute(name));
   out << "  </Collection>\n</VTKFile>\n";
   hydra::text::write_file(pvd, out.str(), "VTK collection");
 }
@@ -175,8 +188,9 @@ class VtkWriter final : public hydra::ResultWriter {
   void write(const hydra::RunResults& results, const fs::path& directory) const override {
     const auto& bodies = results.panel_fields.bodies;
     if (bodies.empty())
-      throw hydra::Error("vtk: the run kept no panel fields (RunResults::panel_fields is empty): run through the "
-                         "pipeline, which fills them for writers that need them");
+      throw hydra::Error(
+          "vtk: the run kept no panel fields (RunResults::panel_fields is empty): run through the "
+          "pipeline, which fills them for writers that need them");
     std::vector<std::string> greens;
     for (const auto& p : results.panel_fields.frequencies)
       if (std::find(greens.begin(), greens.end(), p.green) == greens.end()) greens.push_back(p.green);

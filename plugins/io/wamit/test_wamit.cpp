@@ -70,7 +70,8 @@ hydra::RunResults sample() {
     hydra::BodyResults body;
     body.name = b == 0 ? "float" : "buoy";
     for (int i = 2; i < 6; ++i)
-      for (int j = 2; j < 6; ++j) body.hydrostatics.restoring(i, j) = (i == j ? 1e4 : -321.5) * (b + 1) * (i + 1) * (j + 1);
+      for (int j = 2; j < 6; ++j)
+        body.hydrostatics.restoring(i, j) = (i == j ? 1e4 : -321.5) * (b + 1) * (i + 1) * (j + 1);
     r.bodies.push_back(body);
   }
   for (double omega : {0.0, kInf, 0.5, 1.3}) {
@@ -115,7 +116,8 @@ hydra::RunResults sample() {
 }
 
 void expect_close(double read, double written, double relative, const std::string& what) {
-  EXPECT_LE(std::abs(read - written), relative * std::abs(written) + 1e-300) << what << ": " << read << " vs " << written;
+  EXPECT_LE(std::abs(read - written), relative * std::abs(written) + 1e-300)
+      << what << ": " << read << " vs " << written;
 }
 
 void expect_close(std::complex<double> read, std::complex<double> written, const std::string& what) {
@@ -151,7 +153,8 @@ void expect_round_trip(const hydra::RunResults& in, const hydra::RunResults& out
   for (int b = 0; b < 2; ++b)
     for (int i = 0; i < 6; ++i)
       for (int j = 0; j < 6; ++j)
-        expect_close(out.bodies[b].hydrostatics.restoring(i, j), in.bodies[b].hydrostatics.restoring(i, j), kPrint, "C");
+        expect_close(out.bodies[b].hydrostatics.restoring(i, j), in.bodies[b].hydrostatics.restoring(i, j), kPrint,
+                     "C");
   ASSERT_EQ(out.drift.size(), in.drift.size());
   for (const auto& d : in.drift) {
     int found = 0;
@@ -309,7 +312,7 @@ TEST(Wamit, MalformedFilesNameFileAndLine) {
 
 const fs::path refdata = HYDRA_REFERENCE_DATA;
 
-#define NEED_REFDATA(path)                                               \
+#define NEED_REFDATA(path) \
   if (!fs::exists(refdata / path)) FAIL() << (refdata / path) << " not found"
 
 const hydra::FrequencyResults& at(const hydra::RunResults& r, double omega) {
@@ -328,7 +331,7 @@ TEST(WamitRefdata, TankerCoefficientsExcitationRaosAndOutDrift) {
   NEED_REFDATA("mss_tanker/tanker.1");
   const Fixture f;
   const auto t = f.read({refdata / "mss_tanker/tanker"}, f.reader_params());  // every file of the stem
-  const double rho = 1025.0, g = 9.80665;  // from tanker.out
+  const double rho = 1025.0, g = 9.80665;                                     // from tanker.out
   EXPECT_EQ(t.environment.g, g);
   EXPECT_EQ(t.bodies.size(), 1u);
   EXPECT_EQ(t.headings_deg.size(), 19u);

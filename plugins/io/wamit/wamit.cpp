@@ -20,12 +20,12 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <sstream>
 #include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
 #include <set>
+#include <sstream>
 
 #include <fmt/format.h>
 
@@ -124,7 +124,7 @@ std::vector<std::string> read_lines(const fs::path& file) {
 
 struct Frequency {
   double omega = 0.0;
-  bool coefficients = false;             // a .1 row was read
+  bool coefficients = false;                                    // a .1 row was read
   std::map<std::pair<int, int>, std::pair<double, double>> ab;  // non-dimensional
   // per file kind (.3, .3fk, .3sc, .4): (heading index, I) -> non-dimensional value
   std::map<std::string, std::map<std::pair<int, int>, Complex>> vectors;
@@ -172,8 +172,10 @@ struct Constants {
     if (first < 0.0) return period ? 0.0 : kInf;
     if (first == 0.0) return period ? kInf : 0.0;
     switch (column) {
-      case Column::period: return 2.0 * kPi / first;
-      case Column::omega: return first;
+      case Column::period:
+        return 2.0 * kPi / first;
+      case Column::omega:
+        return first;
       case Column::wavenumber: {
         const double kh = first * depth;
         return std::sqrt(g * first * (std::isinf(depth) || kh > 20.0 ? 1.0 : std::tanh(kh)));
@@ -282,9 +284,9 @@ ListingConstants listing_constants(const fs::path& file) {
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 void read_listing(const fs::path& file, Store& s) {
-  static const std::vector<std::pair<std::string, std::string>> sections = {
-      {"(Pressure Integration)", "near_field"}, {"(Momentum Conservation)", "far_field"},
-      {"(Control Surface)", "middle_field"}};
+  static const std::vector<std::pair<std::string, std::string>> sections = {{"(Pressure Integration)", "near_field"},
+                                                                            {"(Momentum Conservation)", "far_field"},
+                                                                            {"(Control Surface)", "middle_field"}};
   const auto lines = read_lines(file);
   std::optional<std::size_t> frequency;
   std::string method;
@@ -364,10 +366,10 @@ std::vector<fs::path> expand(const fs::path& path) {
       if (entry.is_regular_file() && file_kind(entry.path()) != "" && file_kind(entry.path()) != ".out")
         stems.insert(entry.path().stem().string());
     if (stems.size() != 1)
-      throw InputError(SourceLocation{path.string()},
-                       stems.empty() ? "no WAMIT file (.1 .3 .4 .hst .9 ...) in this directory"
-                                     : fmt::format("several WAMIT stems in this directory ({}): name one",
-                                                   fmt::join(stems, ", ")));
+      throw InputError(
+          SourceLocation{path.string()},
+          stems.empty() ? "no WAMIT file (.1 .3 .4 .hst .9 ...) in this directory"
+                        : fmt::format("several WAMIT stems in this directory ({}): name one", fmt::join(stems, ", ")));
     stem = path / *stems.begin();
   }
   std::vector<fs::path> files;
@@ -430,8 +432,8 @@ class WamitWriter final : public hydra::ResultWriter {
         for (Eigen::Index h = 0; h < m.cols(); ++h)
           for (Eigen::Index i = 0; i < m.rows(); ++i) {
             const double s = motions ? 1.0 / std::pow(L, rot(i)) : rho * g * std::pow(L, 2 + rot(i));
-            out << col(f->omega) << e(r.headings_deg[h]) << fmt::format("{:6d}", i + 1)
-                << complex_columns(m(i, h) / s) << '\n';
+            out << col(f->omega) << e(r.headings_deg[h]) << fmt::format("{:6d}", i + 1) << complex_columns(m(i, h) / s)
+                << '\n';
           }
       }
       hydra::text::write_file(file, out.str(), "WAMIT file");
@@ -443,8 +445,7 @@ class WamitWriter final : public hydra::ResultWriter {
         for (int i = 0; i < 6; ++i)
           for (int j = 0; j < 6; ++j)
             out << fmt::format("{:6d}{:6d}", 6 * b + i + 1, 6 * b + j + 1)
-                << e(r.bodies[b].hydrostatics.restoring(i, j) / (rho * g * std::pow(L, 2 + rot(i) + rot(j))))
-                << '\n';
+                << e(r.bodies[b].hydrostatics.restoring(i, j) / (rho * g * std::pow(L, 2 + rot(i) + rot(j)))) << '\n';
       hydra::text::write_file(file, out.str(), "WAMIT file");
     }
     for (const auto& [method, ext] : kDriftExtension) {
@@ -462,7 +463,6 @@ class WamitWriter final : public hydra::ResultWriter {
       hydra::text::write_file(file, out.str(), "WAMIT file");
     }
   }
-
 
  private:
   Column column_;
@@ -498,13 +498,20 @@ class WamitReader final : public hydra::ResultReader {
     Store s;
     for (const auto& f : files) {
       const std::string kind = file_kind(f);
-      if (kind == ".1") read_coefficients(f, c, s);
-      else if (kind == ".hst") read_hydrostatics(f, s);
-      else if (kind == ".out") read_listing(f, s);
-      else if (kind == ".7") read_drift_file(f, "middle_field", c, s);
-      else if (kind == ".8") read_drift_file(f, "far_field", c, s);
-      else if (kind == ".9") read_drift_file(f, "near_field", c, s);
-      else read_vector(f, kind, c, s);
+      if (kind == ".1")
+        read_coefficients(f, c, s);
+      else if (kind == ".hst")
+        read_hydrostatics(f, s);
+      else if (kind == ".out")
+        read_listing(f, s);
+      else if (kind == ".7")
+        read_drift_file(f, "middle_field", c, s);
+      else if (kind == ".8")
+        read_drift_file(f, "far_field", c, s);
+      else if (kind == ".9")
+        read_drift_file(f, "near_field", c, s);
+      else
+        read_vector(f, kind, c, s);
     }
     return assemble(s, c, files.front());
   }
@@ -594,21 +601,22 @@ hydra::ParamSpec positive(const std::string& name, const std::string& unit, cons
 // The writer's parameter goes to its constructor, the reader's to each read
 // (hydra compare reads the result and the reference with different ones).
 std::vector<hydra::PluginEntry> entries() {
-  return {hydra::entry<WamitWriter>(
-              {.format = "wamit"},
-              {first_column_spec({"period", "omega"},
-                                 "first column of the files: wave period [s] or frequency omega [rad/s] "
-                                 "(limits: period -1 zero frequency, 0 infinite; omega 0 zero frequency, -1 infinite)")}),
-          hydra::entry<WamitReader>(
-              {.format = "wamit",
-               .params = {
-                   positive("rho", "kg/m^3", "water density for the dimensions (0: the .out's, else 1025)"),
-                   positive("g", "m/s^2", "gravity for the dimensions and wavenumbers (0: the .out's, else 9.80665)"),
-                   positive("ULEN", "m", "WAMIT's length scale (0: the .out's, else 1)"),
-                   first_column_spec({"period", "omega", "wavenumber"},
-                                     "first column: period [s], omega [rad/s] or finite-depth wavenumber k [rad/m] "
-                                     "(HAMS)"),
-                   positive("depth", "m", "water depth for wavenumbers (0: the .out's, else infinite)")}})};
+  return {
+      hydra::entry<WamitWriter>(
+          {.format = "wamit"},
+          {first_column_spec({"period", "omega"},
+                             "first column of the files: wave period [s] or frequency omega [rad/s] "
+                             "(limits: period -1 zero frequency, 0 infinite; omega 0 zero frequency, -1 infinite)")}),
+      hydra::entry<WamitReader>(
+          {.format = "wamit",
+           .params = {
+               positive("rho", "kg/m^3", "water density for the dimensions (0: the .out's, else 1025)"),
+               positive("g", "m/s^2", "gravity for the dimensions and wavenumbers (0: the .out's, else 9.80665)"),
+               positive("ULEN", "m", "WAMIT's length scale (0: the .out's, else 1)"),
+               first_column_spec({"period", "omega", "wavenumber"},
+                                 "first column: period [s], omega [rad/s] or finite-depth wavenumber k [rad/m] "
+                                 "(HAMS)"),
+               positive("depth", "m", "water depth for wavenumbers (0: the .out's, else infinite)")}})};
 }
 
 }  // namespace

@@ -43,7 +43,13 @@ std::vector<hydra::ParamSpec> params() {
   using hydra::ParamType;
   return {
       ParamSpec{"fail_omegas", ParamType::real_list, "rad/s", std::vector<double>{}, 0.0, {}, {}, "where to fail"},
-      ParamSpec{"failure", ParamType::string, "", std::string("error"), {}, {}, {"nan", "error", "abort"},
+      ParamSpec{"failure",
+                ParamType::string,
+                "",
+                std::string("error"),
+                {},
+                {},
+                {"nan", "error", "abort"},
                 "how: a NaN value, a hydra::Error, or std::abort()"},
       ParamSpec{"delay", ParamType::real, "s", 0.0, 0.0, 60.0, {}, "time taken per heading"},
   };

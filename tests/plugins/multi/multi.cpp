@@ -42,8 +42,8 @@ class Square final : public hydra::MeshGenerator {
   explicit Square(double z) : z_(z) {}
   hydra::Mesh generate(const hydra::ParamSet& p) const override {
     const double a = p.real("side");
-    return hydra::Mesh::from_quads({{hydra::Vec3(0, 0, z_), hydra::Vec3(a, 0, z_), hydra::Vec3(a, a, z_),
-                                     hydra::Vec3(0, a, z_)}});
+    return hydra::Mesh::from_quads(
+        {{hydra::Vec3(0, 0, z_), hydra::Vec3(a, 0, z_), hydra::Vec3(a, a, z_), hydra::Vec3(0, a, z_)}});
   }
 
  private:
@@ -67,9 +67,10 @@ hydra::ParamSpec real_param(const std::string& name, double value) {
 
 }  // namespace
 
-HYDRA_PLUGIN({.name = "multi", .version = "0.1.0", .summary = "test fixture: one library, entries of four roles"},
-             hydra::entry<Writer>({.format = "multi"}, {real_param("scale", 2.0)}),
-             hydra::entry<Reader>({.format = "multi", .params = {real_param("offset", 0.0)}}),
-             hydra::entry<Square>({.name = "multi_square", .summary = "a square panel", .params = {real_param("side", 1.0)}},
-                                  {}, [](const hydra::ParamSet&) { return new Square(-1.0); }),
-             hydra::entry<Drift>())
+HYDRA_PLUGIN(
+    {.name = "multi", .version = "0.1.0", .summary = "test fixture: one library, entries of four roles"},
+    hydra::entry<Writer>({.format = "multi"}, {real_param("scale", 2.0)}),
+    hydra::entry<Reader>({.format = "multi", .params = {real_param("offset", 0.0)}}),
+    hydra::entry<Square>({.name = "multi_square", .summary = "a square panel", .params = {real_param("side", 1.0)}}, {},
+                         [](const hydra::ParamSet&) { return new Square(-1.0); }),
+    hydra::entry<Drift>())

@@ -88,8 +88,7 @@ inline double near_pole_part(int nu, double X, double Y) {
   auto g = [&](double s) { return s == 0.0 ? 0.0 : (f(1.0 + s) - f(1.0 - s)) / s; };
   const int pieces = 1 + static_cast<int>(std::ceil(std::max(X, Y) / 4.0));
   double sum = 0.0;
-  for (int k = 0; k < pieces; ++k)
-    sum += gk(g, double(k) / pieces, double(k + 1) / pieces, 1e-15);
+  for (int k = 0; k < pieces; ++k) sum += gk(g, double(k) / pieces, double(k + 1) / pieces, 1e-15);
   return sum;
 }
 

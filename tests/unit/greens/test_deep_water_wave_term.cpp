@@ -14,14 +14,14 @@
 // too.  The floor thus only acts where a value is 1000 times below its envelope, i.e.
 // next to a zero crossing; the test also prints the plain relative error over all
 // points with a nonzero reference.
-#include "hydra/greens/deep_water_wave_term.hpp"
 #include "deep_water_wave_term_tables.hpp"
+#include "hydra/greens/deep_water_wave_term.hpp"
 
 #include "pv_reference.hpp"
 
+#include <gtest/gtest.h>
 #include <boost/math/special_functions/bessel.hpp>
 #include <boost/math/special_functions/expint.hpp>
-#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -57,8 +57,8 @@ Scales local_scale(double X, double Y) {
 // Test points: dense log-spaced + linear grid including 0 and 1e-6, plus values
 // straddling the internal region boundaries rho = 3 and rho = 32.
 std::vector<double> grid_x() {
-  std::vector<double> v = {0, 1e-9, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.03, 0.05, 0.1, 0.2, 0.3, 0.5, 0.75,
-                           1, 1.25, 1.5, 1.75, 2, 2.25, 2.5, 2.75, 2.99, 3.01, 3.25, 3.5, 3.75};
+  std::vector<double> v = {0, 1e-9, 1e-6, 1e-5, 1e-4, 1e-3, 1e-2, 0.03, 0.05, 0.1,  0.2,  0.3, 0.5, 0.75,
+                           1, 1.25, 1.5,  1.75, 2,    2.25, 2.5,  2.75, 2.99, 3.01, 3.25, 3.5, 3.75};
   for (double x = 4; x <= 30; x += 0.5) v.push_back(x);
   for (double x = 32.5; x <= 100; x += 2.5) v.push_back(x);
   v.insert(v.end(), {31.9, 31.99, 32.01, 32.1});
@@ -66,8 +66,8 @@ std::vector<double> grid_x() {
 }
 
 std::vector<double> grid_y() {
-  return {0,   1e-9, 1e-6, 1e-4, 1e-2, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1,  1.5, 2,    2.5,  2.99, 3.01, 3.5,
-          4,   5,    6,    7,    8,    10,  12,  15,   18,  20,   22, 25,  28,   31.9, 32.1, 35,   40, 45, 50};
+  return {0, 1e-9, 1e-6, 1e-4, 1e-2, 0.05, 0.1, 0.2, 0.35, 0.5, 0.75, 1,  1.5,  2,    2.5, 2.99, 3.01, 3.5, 4,
+          5, 6,    7,    8,    10,   12,   15,  18,  20,   22,  25,   28, 31.9, 32.1, 35,  40,   45,   50};
 }
 
 struct Point {
@@ -99,9 +99,9 @@ std::vector<dw::reference::Reference> reference_values(const std::vector<Point>&
 }
 
 struct ErrorStats {
-  double worst_scaled = 0;    // max err / max(|ref|, floor)  (the gated quantity)
-  double worst_pure = 0;      // max err / |ref| over all points with ref != 0
-  int floored = 0;            // points where |ref| < floor (next to a zero crossing)
+  double worst_scaled = 0;  // max err / max(|ref|, floor)  (the gated quantity)
+  double worst_pure = 0;    // max err / |ref| over all points with ref != 0
+  int floored = 0;          // points where |ref| < floor (next to a zero crossing)
   Point where{0, 0}, where_pure{0, 0};
   void add(double err, double ref, double scale, Point p) {
     if (std::abs(ref) < scale) ++floored;
@@ -171,9 +171,10 @@ TEST(WaveTerm, MatchesPrincipalValueQuadrature) {
   }
   std::printf("[grid] %zu points\n", pts.size());
   for (auto [name, s] : {std::pair{"F    ", sF}, {"dF/dX", sX}, {"dF/dY", sY}})
-    std::printf("[grid] %s max err/max(|ref|,floor) = %.2e at (%g, %g); floor active at %d points; "
-                "max err/|ref| over all ref != 0: %.2e at (%g, %g)\n",
-                name, s.worst_scaled, s.where.X, s.where.Y, s.floored, s.worst_pure, s.where_pure.X, s.where_pure.Y);
+    std::printf(
+        "[grid] %s max err/max(|ref|,floor) = %.2e at (%g, %g); floor active at %d points; "
+        "max err/|ref| over all ref != 0: %.2e at (%g, %g)\n",
+        name, s.worst_scaled, s.where.X, s.where.Y, s.floored, s.worst_pure, s.where_pure.X, s.where_pure.Y);
 }
 
 // Beyond the gated domain (X up to 1000, Y up to 300) the far-field expansion is used
@@ -186,7 +187,8 @@ TEST(WaveTerm, MatchesQuadratureBeyondTestedDomain) {
       const auto ref = dw::reference::wave_term(X, Y);
       const auto w = dw::pv_wave_term(X, Y);
       const Scales sc = local_scale(X, Y);
-      for (auto [val, r, scale] : {std::tuple{w.F, ref.F, sc.F}, {w.dF_dX, ref.dF_dX, sc.X}, {w.dF_dY, ref.dF_dY, sc.Y}}) {
+      for (auto [val, r, scale] :
+           {std::tuple{w.F, ref.F, sc.F}, {w.dF_dX, ref.dF_dX, sc.X}, {w.dF_dY, ref.dF_dY, sc.Y}}) {
         const double err = std::abs(val - r), e = err == 0 ? 0.0 : err / std::max(std::abs(r), scale);
         worst = std::max(worst, e);
         EXPECT_LE(e, kGate) << X << " " << Y;
@@ -256,8 +258,7 @@ std::complex<double> laplacian_fd(const Vector3d& x, const Vector3d& xi, double 
   for (int k = 0; k < 3; ++k) {
     Vector3d p = x, m = x;
     p[k] += h, m[k] -= h;
-    const std::complex<double> term =
-        (dw::wave_part(p, xi, K).grad[k] - dw::wave_part(m, xi, K).grad[k]) / (2.0 * h);
+    const std::complex<double> term = (dw::wave_part(p, xi, K).grad[k] - dw::wave_part(m, xi, K).grad[k]) / (2.0 * h);
     lap += term;
     magnitude += std::abs(term);
   }

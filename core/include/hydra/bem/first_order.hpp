@@ -16,9 +16,9 @@
 #include <Eigen/Core>
 
 #include "hydra/bem/waves.hpp"
+#include "hydra/environment.hpp"
 #include "hydra/greens/green_function.hpp"
 #include "hydra/mesh/mesh.hpp"
-#include "hydra/environment.hpp"
 
 namespace hydra {
 
@@ -27,9 +27,9 @@ struct BemGeometry {
   std::vector<Panel> panels;
   std::vector<int> body_of_panel;
   std::vector<std::string> body_names;
-  std::vector<Vec3> reference_points;   // per body
-  std::vector<bool> fixed;              // per body
-  Eigen::MatrixXd generalised_normals;  // panels x 6B: (n, (x - r_b) x n) on body b's panels, 0 elsewhere
+  std::vector<Vec3> reference_points;       // per body
+  std::vector<bool> fixed;                  // per body
+  Eigen::MatrixXd generalised_normals;      // panels x 6B: (n, (x - r_b) x n) on body b's panels, 0 elsewhere
   std::vector<WaterlineSegment> waterline;  // every body's, WaterlineSegment::panel indexes `panels`
   int body_count() const { return static_cast<int>(body_names.size()); }
   int panel_count() const { return static_cast<int>(panels.size()); }
@@ -44,8 +44,7 @@ struct FlowValues {
 class FirstOrderSolution {
  public:
   FirstOrderSolution(std::shared_ptr<const BemGeometry> geometry, Environment environment, double omega,
-                     std::vector<double> headings_rad, Eigen::MatrixXcd potential,
-                     Eigen::MatrixXcd normal_velocity);
+                     std::vector<double> headings_rad, Eigen::MatrixXcd potential, Eigen::MatrixXcd normal_velocity);
 
   double omega() const { return omega_; }
   double wavenumber() const { return k_; }
@@ -114,8 +113,8 @@ class FirstOrderSolution {
   // Total flow (incident + diffracted + radiated by the motions) from values
   // of every problem at some points: combines `disturbance` with
   // total_weights() and adds incident_flow() at `points`.
-  FlowValues total_flow(const FlowValues& disturbance, const std::vector<Vec3>& points,
-                        const Eigen::MatrixXcd& rao, int heading) const;
+  FlowValues total_flow(const FlowValues& disturbance, const std::vector<Vec3>& points, const Eigen::MatrixXcd& rao,
+                        int heading) const;
 
   // Kochin function of problem p at directions theta [rad], k the wavenumber:
   //   H(theta) = ∫_S (phi d/dn - dphi/dn) f(zeta) e^{i k (xi cos theta + eta sin theta)} dS ,

@@ -121,7 +121,7 @@
 namespace hydra::bem {
 
 struct RankineIntegrals {
-  double source = 0.0;  // S = ∫_P 1/|x-ξ| dS_ξ
+  double source = 0.0;                                        // S = ∫_P 1/|x-ξ| dS_ξ
   Eigen::Vector3d source_gradient = Eigen::Vector3d::Zero();  // ∇_x S (n_x·∇S: the adjoint double layer)
   double dipole = 0.0;  // D = ∫_P ∂/∂n_ξ (1/|x-ξ|) dS_ξ, n = panel.normal (signed solid angle)
 };
@@ -136,25 +136,26 @@ inline constexpr double kOnPlaneTolerance = 1e-12;
 
 // Per-panel data of the closed forms and the expansion; build once per panel.
 struct PanelGeometry {
-  Eigen::Vector3d origin = Eigen::Vector3d::Zero();  // panel.centroid: the plane's point, local (0, 0, 0)
-  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();     // local u axis (in the plane)
-  Eigen::Vector3d e2 = Eigen::Vector3d::UnitY();     // local v axis, e2 = n x e1
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ(); // panel.normal
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // centroid of the projected polygon (expansion centre, switch distance)
-  int vertex_count = 0;                              // 3 or 4; 0: degenerate panel (zero or negative
-                                                     // projected area, zero normal): every integral 0
-  double u[4] = {0, 0, 0, 0};                        // projected vertices, local coordinates
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();   // panel.centroid: the plane's point, local (0, 0, 0)
+  Eigen::Vector3d e1 = Eigen::Vector3d::UnitX();      // local u axis (in the plane)
+  Eigen::Vector3d e2 = Eigen::Vector3d::UnitY();      // local v axis, e2 = n x e1
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitZ();  // panel.normal
+  Eigen::Vector3d centre =
+      Eigen::Vector3d::Zero();  // centroid of the projected polygon (expansion centre, switch distance)
+  int vertex_count = 0;         // 3 or 4; 0: degenerate panel (zero or negative
+                                // projected area, zero normal): every integral 0
+  double u[4] = {0, 0, 0, 0};   // projected vertices, local coordinates
   double v[4] = {0, 0, 0, 0};
-  double eu[4] = {0, 0, 0, 0};                       // unit direction of edge k (k -> k+1)
+  double eu[4] = {0, 0, 0, 0};  // unit direction of edge k (k -> k+1)
   double ev[4] = {0, 0, 0, 0};
-  double length[4] = {0, 0, 0, 0};                   // length of edge k
-  double twice_area[2] = {0, 0};                     // 2 x signed area of fan triangles (0,1,2), (0,2,3)
-  double area = 0.0;                                 // area of the projected polygon
-  double diameter = 0.0;                             // largest vertex-to-vertex distance
-  double plane_tolerance = 0.0;                      // kOnPlaneTolerance * diameter
+  double length[4] = {0, 0, 0, 0};  // length of edge k
+  double twice_area[2] = {0, 0};    // 2 x signed area of fan triangles (0,1,2), (0,2,3)
+  double area = 0.0;                // area of the projected polygon
+  double diameter = 0.0;            // largest vertex-to-vertex distance
+  double plane_tolerance = 0.0;     // kOnPlaneTolerance * diameter
   // Moments about `centre` in the local axes, ∫ (u-uc)^p (v-vc)^q dS:
-  double m_uu = 0, m_uv = 0, m_vv = 0;                       // p + q = 2
-  double t_uuu = 0, t_uuv = 0, t_uvv = 0, t_vvv = 0;         // p + q = 3
+  double m_uu = 0, m_uv = 0, m_vv = 0;                      // p + q = 2
+  double t_uuu = 0, t_uuv = 0, t_uvv = 0, t_vvv = 0;        // p + q = 3
   double f_40 = 0, f_31 = 0, f_22 = 0, f_13 = 0, f_04 = 0;  // p + q = 4 (f_pq)
 };
 
@@ -171,10 +172,8 @@ RankineIntegrals rankine_far(const PanelGeometry& g, const Eigen::Vector3d& x);
 RankineIntegrals rankine_far(const Panel& panel, const Eigen::Vector3d& x);
 
 // Exact when |x - centroid| < far_ratio * diameter, else the expansion.
-RankineIntegrals rankine(const PanelGeometry& g, const Eigen::Vector3d& x,
-                         double far_ratio = kDefaultFarRatio);
-RankineIntegrals rankine(const Panel& panel, const Eigen::Vector3d& x,
-                         double far_ratio = kDefaultFarRatio);
+RankineIntegrals rankine(const PanelGeometry& g, const Eigen::Vector3d& x, double far_ratio = kDefaultFarRatio);
+RankineIntegrals rankine(const Panel& panel, const Eigen::Vector3d& x, double far_ratio = kDefaultFarRatio);
 
 // Mirror image of a panel in the free surface z = 0 (z -> -z, vertex order
 // reversed so that its normal is the mirror of panel.normal); see the image

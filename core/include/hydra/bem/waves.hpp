@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "hydra/mesh/mesh.hpp"
 #include "hydra/environment.hpp"
+#include "hydra/mesh/mesh.hpp"
 
 namespace hydra {
 

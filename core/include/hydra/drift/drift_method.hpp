@@ -34,11 +34,11 @@ struct ExternalForces {
 
 // Everything a drift method may use at one frequency.
 struct DriftInput {
-  const FirstOrderSolution& solution;          // solved with velocities
-  const Eigen::MatrixXcd& rao;                 // 6B x headings; zero rows for fixed bodies
-  const std::vector<MassProperties>& mass;     // per body (zero mass for a fixed body without one)
+  const FirstOrderSolution& solution;             // solved with velocities
+  const Eigen::MatrixXcd& rao;                    // 6B x headings; zero rows for fixed bodies
+  const std::vector<MassProperties>& mass;        // per body (zero mass for a fixed body without one)
   const std::vector<Hydrostatics>& hydrostatics;  // per body, about its reference point
-  std::vector<ExternalForces> external = {};   // per body; empty (or shorter): none
+  std::vector<ExternalForces> external = {};      // per body; empty (or shorter): none
 };
 
 // One mean drift value: body, degree of freedom (0..5: surge..yaw) and a term

@@ -37,9 +37,9 @@
 // exactly there); (iii) elsewhere: the asymptotic expansion above, truncated near its
 // smallest term (error ~ e^{-rho}).  The gradient
 // comes from differentiating the same series analytically.  The tables were fitted
-// offline (core/tools/deep_water_wave_term/generate_deep_water_wave_term_tables.cpp) to a representation independent of the
-// PV quadrature used in the tests; this is the economised-polynomial approach of
-// Newman (1985), with our own subdomains and fits.
+// offline (core/tools/deep_water_wave_term/generate_deep_water_wave_term_tables.cpp) to a representation independent of
+// the PV quadrature used in the tests; this is the economised-polynomial approach of Newman (1985), with our own
+// subdomains and fits.
 //
 // References
 //  J.N. Newman (1985) Algorithms for the free-surface Green function. J. Eng. Math. 19, 57-67.
@@ -91,6 +91,5 @@ struct BesselJ01 {
   double j0, j1;
 };
 BesselJ01 bessel_j01(double x);
-
 
 }  // namespace hydra::greens::deep_water

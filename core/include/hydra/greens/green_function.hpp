@@ -104,7 +104,7 @@ struct KernelProperties {
 // field point `points[r]`. The core chooses the points: collocation points,
 // their mirror images for a symmetry class, field points of the flow.
 struct BlockRequest {
-  std::span<const int> panels;  // columns
+  std::span<const int> panels;   // columns
   std::span<const Vec3> points;  // rows
   // Entries the core fills itself (the pair shortcut, which it owns): where
   // skip[r + c * points.size()] is true the kernel leaves the entry alone.
@@ -118,7 +118,7 @@ struct BlockRequest {
 template <class Scalar>
 struct InfluenceViews {
   using View = Eigen::Ref<Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>>;
-  View single_layer, double_layer;      // PanelInfluence's
+  View single_layer, double_layer;          // PanelInfluence's
   View gradient_x, gradient_y, gradient_z;  // its gradient's components
 
   void store(Eigen::Index r, Eigen::Index c, const PanelInfluence& f) {
@@ -132,8 +132,10 @@ struct InfluenceViews {
  private:
   static void put(View& v, Eigen::Index r, Eigen::Index c, const std::complex<double>& value) {
     if (v.size() == 0) return;
-    if constexpr (std::is_same_v<Scalar, double>) v(r, c) = value.real();
-    else v(r, c) = value;
+    if constexpr (std::is_same_v<Scalar, double>)
+      v(r, c) = value.real();
+    else
+      v(r, c) = value;
   }
 };
 // The frequency-independent part is real (Rankine terms and their images).
@@ -223,8 +225,7 @@ class BOOST_SYMBOL_VISIBLE GreenKernel {
   // Reserved for forward speed (properties().forward_speed; the core does
   // not call it yet): the waterline integrals of the translating source.
   // The default refuses (hydra::Error): a kernel at rest has none to give.
-  virtual void waterline_block(const WaterlineRequest& request, const WaveFrequency& frequency,
-                               WaveBlock& block) const;
+  virtual void waterline_block(const WaterlineRequest& request, const WaveFrequency& frequency, WaveBlock& block) const;
 
   // One entry, as a 1 x 1 block (tests, diagnostics; the solver asks for
   // blocks).

@@ -17,21 +17,21 @@ using Mat3 = Eigen::Matrix3d;
 using Mat6 = Eigen::Matrix<double, 6, 6>;
 
 struct MassProperties {
-  double mass = 0.0;              // kg
-  Vec3 cog = Vec3::Zero();        // m
-  Mat3 inertia = Mat3::Zero();    // kg m^2, about the CoG, body axes
+  double mass = 0.0;            // kg
+  Vec3 cog = Vec3::Zero();      // m
+  Mat3 inertia = Mat3::Zero();  // kg m^2, about the CoG, body axes
 };
 
 struct Hydrostatics {
-  Vec3 reference_point = Vec3::Zero();  // moments and rotations are about this point
-  double volume = 0.0;                  // mean of the three estimates below [m^3]
-  Vec3 volume_estimates = Vec3::Zero(); // ∫x n_x, ∫y n_y, ∫z n_z over S_b [m^3]
-  Vec3 cob = Vec3::Zero();              // centre of buoyancy [m]
-  double waterplane_area = 0.0;         // [m^2]
+  Vec3 reference_point = Vec3::Zero();      // moments and rotations are about this point
+  double volume = 0.0;                      // mean of the three estimates below [m^3]
+  Vec3 volume_estimates = Vec3::Zero();     // ∫x n_x, ∫y n_y, ∫z n_z over S_b [m^3]
+  Vec3 cob = Vec3::Zero();                  // centre of buoyancy [m]
+  double waterplane_area = 0.0;             // [m^2]
   Vec3 waterplane_centroid = Vec3::Zero();  // centre of flotation (z = 0) [m]
-  Mat6 restoring = Mat6::Zero();        // hydrostatic + gravity restoring, WAMIT convention [SI]
-  Mat6 mass_matrix = Mat6::Zero();      // rigid-body mass matrix about reference_point [SI]
-  double mass = 0.0;                    // [kg]
+  Mat6 restoring = Mat6::Zero();            // hydrostatic + gravity restoring, WAMIT convention [SI]
+  Mat6 mass_matrix = Mat6::Zero();          // rigid-body mass matrix about reference_point [SI]
+  double mass = 0.0;                        // [kg]
 
   // Largest relative difference between the three volume estimates.
   double volume_spread() const;
@@ -46,8 +46,8 @@ struct Hydrostatics {
 //   C45 = -rho g ∫xy dA, C46 = -rho g V x_b + m g x_g,
 //   C55 = rho g ∫x^2 dA + rho g V z_b - m g z_g, C56 = -rho g V y_b + m g y_g,
 // all coordinates relative to r; C43, C53 mirror C34, C35.
-Hydrostatics compute_hydrostatics(const Mesh& mesh, const MassProperties& mass, double rho,
-                                  double g, const Vec3& reference_point);
+Hydrostatics compute_hydrostatics(const Mesh& mesh, const MassProperties& mass, double rho, double g,
+                                  const Vec3& reference_point);
 
 // 6x6 rigid-body mass matrix about `reference_point`.
 Mat6 rigid_body_mass_matrix(const MassProperties& mass, const Vec3& reference_point);

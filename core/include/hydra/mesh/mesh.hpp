@@ -21,10 +21,10 @@ struct Panel {
   std::array<Vec3, 4> vertices;  // a triangle repeats no vertex: only the first 3 are used
   int vertex_count = 4;          // 3 or 4
   Vec3 centroid = Vec3::Zero();
-  Vec3 normal = Vec3::Zero();    // unit, into the fluid
+  Vec3 normal = Vec3::Zero();  // unit, into the fluid
   double area = 0.0;
-  double non_planarity = 0.0;    // largest distance of a vertex from the panel's mean plane [m]
-  int source_line = 0;           // line of the input file where the panel starts (0: generated)
+  double non_planarity = 0.0;  // largest distance of a vertex from the panel's mean plane [m]
+  int source_line = 0;         // line of the input file where the panel starts (0: generated)
 };
 
 // Planes of geometric symmetry (WAMIT ISX / ISY): x_plane means the body is
@@ -38,8 +38,8 @@ struct Symmetry {
 struct WaterlineSegment {
   Vec3 start = Vec3::Zero();
   Vec3 end = Vec3::Zero();
-  int panel = -1;               // index of the panel the edge belongs to
-  Vec3 normal = Vec3::Zero();   // unit horizontal normal, out of the body
+  int panel = -1;              // index of the panel the edge belongs to
+  Vec3 normal = Vec3::Zero();  // unit horizontal normal, out of the body
   double length() const { return (end - start).norm(); }
 };
 
@@ -50,8 +50,7 @@ class Mesh {
   // Builds panels from vertex quadruples (triangles: one vertex repeated, as
   // in GDF). Computes centroid, normal, area and non-planarity of each.
   // `source_lines`, if not empty, gives the input line of each panel.
-  static Mesh from_quads(const std::vector<std::array<Vec3, 4>>& quads,
-                         const std::vector<int>& source_lines = {});
+  static Mesh from_quads(const std::vector<std::array<Vec3, 4>>& quads, const std::vector<int>& source_lines = {});
 
   const std::vector<Panel>& panels() const { return panels_; }
   std::size_t size() const { return panels_.size(); }

@@ -54,13 +54,13 @@ std::string to_string(const ParamValue& value);
 struct ParamSpec {
   std::string name;
   ParamType type = ParamType::real;
-  std::string unit;                       // SI unit, "" if dimensionless or not numeric
+  std::string unit;                         // SI unit, "" if dimensionless or not numeric
   std::optional<ParamValue> default_value;  // absent: the parameter is required
-  std::optional<double> min;              // inclusive bounds for real/integer (and list entries)
+  std::optional<double> min;                // inclusive bounds for real/integer (and list entries)
   std::optional<double> max;
-  std::vector<std::string> choices;       // allowed values of a string parameter (empty: any)
-  std::string doc;                        // one line
-  bool min_exclusive = false;             // true: values must be > min (e.g. a length > 0)
+  std::vector<std::string> choices;  // allowed values of a string parameter (empty: any)
+  std::string doc;                   // one line
+  bool min_exclusive = false;        // true: values must be > min (e.g. a length > 0)
 };
 
 // The role data of each interface (its Spec, given to hydra::entry<T>): the
@@ -72,7 +72,7 @@ struct DriftMethodSpec {};    // found by its plugin's name (config: drift)
 
 // A mesh file format read (config: mesh: {file, format}; `hydra mesh-info`).
 struct MeshReaderSpec {
-  std::string format;                   // config: mesh: {format: NAME}
+  std::string format;                     // config: mesh: {format: NAME}
   std::vector<std::string> extensions{};  // ".gdf"; used when `format` is omitted
 };
 

@@ -67,11 +67,10 @@ T* construct(const ParamSet& params) {
 template <class T, class Make>
 PluginEntry entry(typename T::Spec spec, std::vector<ParamSpec> params, Make make) {
   static_assert(std::is_base_of_v<Plugin, T>, "an entry's class derives from a plugin interface");
-  static_assert(std::is_same_v<std::variant_alternative_t<static_cast<std::size_t>(T::kRole), RoleSpec>,
-                               typename T::Spec>,
-                "an interface's Spec is RoleSpec's alternative of its kRole");
-  static_assert(std::is_convertible_v<std::invoke_result_t<Make&, const ParamSet&>, T*>,
-                "make(params) returns a T*");
+  static_assert(
+      std::is_same_v<std::variant_alternative_t<static_cast<std::size_t>(T::kRole), RoleSpec>, typename T::Spec>,
+      "an interface's Spec is RoleSpec's alternative of its kRole");
+  static_assert(std::is_convertible_v<std::invoke_result_t<Make&, const ParamSet&>, T*>, "make(params) returns a T*");
   PluginEntry e;
   e.descriptor.role = T::kRole;
   e.descriptor.kind = kind_of(T::kRole);
@@ -122,13 +121,13 @@ std::vector<PluginEntry> plugin_entries(const PluginInfo& info, Entries&&... ent
 //                hydra::entry<GdfWriter>({.format = "gdf", .extensions = {".gdf"}}))
 // : a hydra::PluginInfo, then the entries (hydra::entry<T>(...) each, or
 // vectors of them). The entries are built on the loader's first call.
-#define HYDRA_PLUGIN(...)                                                                           \
-  extern "C" BOOST_SYMBOL_EXPORT int hydra_plugin_abi_version() { return hydra::kAbiVersion; }      \
-  extern "C" BOOST_SYMBOL_EXPORT const hydra::BuildFingerprint* hydra_plugin_build() {             \
+#define HYDRA_PLUGIN(...)                                                                            \
+  extern "C" BOOST_SYMBOL_EXPORT int hydra_plugin_abi_version() { return hydra::kAbiVersion; }       \
+  extern "C" BOOST_SYMBOL_EXPORT const hydra::BuildFingerprint* hydra_plugin_build() {               \
     static constexpr hydra::BuildFingerprint fingerprint = hydra::build_fingerprint();               \
-    return &fingerprint;                                                                            \
-  }                                                                                                 \
-  extern "C" BOOST_SYMBOL_EXPORT const std::vector<hydra::PluginEntry>* hydra_plugin_entries() {    \
+    return &fingerprint;                                                                             \
+  }                                                                                                  \
+  extern "C" BOOST_SYMBOL_EXPORT const std::vector<hydra::PluginEntry>* hydra_plugin_entries() {     \
     static const std::vector<hydra::PluginEntry> hydra_entries = hydra::plugin_entries(__VA_ARGS__); \
-    return &hydra_entries;                                                                          \
+    return &hydra_entries;                                                                           \
   }

@@ -42,7 +42,8 @@ inline PluginDirectories plugin_directories() {
 
 // The descriptor of plugin `name`, and the library it was loaded from
 // (an InputError naming the nearest name when there is none).
-const PluginDescriptor& plugin_descriptor(const std::string& name, const PluginDirectories& dirs = plugin_directories());
+const PluginDescriptor& plugin_descriptor(const std::string& name,
+                                          const PluginDirectories& dirs = plugin_directories());
 std::filesystem::path plugin_library(const std::string& name, const PluginDirectories& dirs = plugin_directories());
 
 // Plugin `name`'s parameter defaults, then `values`.
@@ -66,6 +67,7 @@ std::shared_ptr<ResultWriter> result_writer(const std::string& format, const Par
                                             const PluginDirectories& dirs = plugin_directories());
 std::shared_ptr<ResultReader> result_reader(const std::string& format,
                                             const PluginDirectories& dirs = plugin_directories());
-std::shared_ptr<MeshWriter> mesh_writer(const std::string& format, const PluginDirectories& dirs = plugin_directories());
+std::shared_ptr<MeshWriter> mesh_writer(const std::string& format,
+                                        const PluginDirectories& dirs = plugin_directories());
 
 }  // namespace hydra::testing
