@@ -45,7 +45,15 @@ gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")
 # docs/errors.md: every bad input exits with code 2 and one line naming its file.
 add_executable(test_bad_input cli/test_bad_input.cpp)
 target_link_libraries(test_bad_input PRIVATE hydra::testing GTest::gtest_main)
-target_compile_definitions(test_bad_input PRIVATE ${hydra_test_definitions})
+# Each case's hang guard: 60 s, ten times that in the sanitized builds (as the
+# physics tests' TIMEOUT), where the slowest case, the refusal of a generated
+# 10^6-panel hull after its mesh checks, takes 30-65 s (2 s in Release).
+if(HYDRA_SANITIZE OR HYDRA_TSAN)
+  set(hydra_hang_seconds 600)
+else()
+  set(hydra_hang_seconds 60)
+endif()
+target_compile_definitions(test_bad_input PRIVATE ${hydra_test_definitions} HYDRA_HANG_SECONDS=${hydra_hang_seconds})
 target_include_directories(test_bad_input PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(test_bad_input hydra ${hydra_plugins} hydra_test_plugins)
 gtest_discover_tests(test_bad_input DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit;cli")

@@ -337,7 +337,8 @@ TEST(BadInput, EveryCaseExitsWithCode2AndOneLineNamingFileAndPosition) {
     const fs::path dir = root / c.name;
     fs::create_directories(dir);
     for (const auto& [name, text] : c.files) std::ofstream(dir / name, std::ios::binary) << text;
-    const Result r = run_hydra(c.args, dir, "timeout 60");  // a hang fails the row (exit 124)
+    // A hang fails the row (exit 124); HYDRA_HANG_SECONDS: tests/CMakeLists.txt.
+    const Result r = run_hydra(c.args, dir, "timeout " + std::to_string(HYDRA_HANG_SECONDS));
     EXPECT_EQ(r.exit_code, 2) << r.output;
     // Exactly one error line, the last one; warnings may come before it.
     std::vector<std::string> lines;
