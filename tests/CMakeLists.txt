@@ -12,6 +12,7 @@ set(hydra_test_definitions
 add_executable(test_core
   unit/test_suggest.cpp
   unit/test_mesh.cpp
+  unit/test_repair.cpp
   unit/test_rankine.cpp
   unit/test_hydrostatics.cpp
   unit/test_registry.cpp
