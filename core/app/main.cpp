@@ -47,10 +47,11 @@ void set_up_logging(int verbosity, bool quiet) {
   spdlog::set_default_logger(logger);
 }
 
-// A generator's own summary, else its plugin's.
+// A generator's or remesher's own summary, else its plugin's.
 const std::string& entry_summary(const PluginDescriptor& d) {
-  const auto* g = std::get_if<GeneratorSpec>(&d.spec);
-  return g ? g->summary : d.summary;
+  if (const auto* g = std::get_if<GeneratorSpec>(&d.spec)) return g->summary;
+  if (const auto* r = std::get_if<RemesherSpec>(&d.spec)) return r->summary;
+  return d.summary;
 }
 
 // Every entry of every plugin, with its role and the name it provides there.

@@ -8,6 +8,7 @@
 #include "hydra/drift/drift_method.hpp"
 #include "hydra/io/mesh_io.hpp"
 #include "hydra/io/result_io.hpp"
+#include "hydra/mesh/remesher.hpp"
 #include "hydra/testing/errors.hpp"
 #include "hydra/testing/scratch.hpp"
 #include "test_support.hpp"
@@ -209,16 +210,16 @@ TEST(Registry, AnEntrysKindAndRoleAreThoseOfItsClass) {
 TEST(Registry, ALibraryHoldsEntriesOfSeveralRoles) {
   PluginRegistry r;
   r.load_library(test_plugins + "/multi/libhydra_plugin_multi.so");
-  ASSERT_EQ(r.plugins().size(), 4u);
+  ASSERT_EQ(r.plugins().size(), 5u);
   std::vector<hydra::PluginRole> roles;
   for (const auto& p : r.plugins()) {
     roles.push_back(p.descriptor.role);
     EXPECT_EQ(p.descriptor.name, "multi");
     EXPECT_EQ(p.library.filename(), "libhydra_plugin_multi.so");
   }
-  EXPECT_EQ(roles,
-            (std::vector<hydra::PluginRole>{hydra::PluginRole::result_writer, hydra::PluginRole::result_reader,
-                                            hydra::PluginRole::mesh_generator, hydra::PluginRole::drift_method}));
+  EXPECT_EQ(roles, (std::vector<hydra::PluginRole>{hydra::PluginRole::result_writer, hydra::PluginRole::result_reader,
+                                                   hydra::PluginRole::mesh_generator, hydra::PluginRole::drift_method,
+                                                   hydra::PluginRole::mesh_remesher}));
   // One lookup per role, each finding its entry; the kinds follow the classes.
   EXPECT_EQ(r.get("multi", hydra::PluginKind::drift).descriptor.role, hydra::PluginRole::drift_method);
   EXPECT_EQ(r.get("multi", hydra::PluginKind::io).descriptor.role, hydra::PluginRole::result_writer);
@@ -227,6 +228,14 @@ TEST(Registry, ALibraryHoldsEntriesOfSeveralRoles) {
   const auto& reader = r.result_reader("multi");
   const auto& square = r.generator("multi_square");
   EXPECT_EQ(&r.entry(hydra::PluginRole::mesh_generator, "multi_square"), &square);
+  const auto& shift = r.remesher("multi_shift");
+  EXPECT_EQ(&r.entry(hydra::PluginRole::mesh_remesher, "multi_shift"), &shift);
+  EXPECT_EQ(shift.descriptor.kind, hydra::PluginKind::io);
+  EXPECT_STREQ(hydra::to_string(shift.descriptor.role), "mesh remesher");
+  expect_input_error([&] { r.remesher("multi_shfit"); },
+                     {"no I/O plugin provides the remeshing tool 'multi_shfit'", "multi_shift"});
+  expect_input_error([&] { r.remesher("multi_square"); },
+                     {"the remeshing tool 'multi_square' (there is a mesh generator of plugin 'multi')"});
   // The writer's parameter goes to its constructor, the reader's to each read.
   const auto dir = scratch_directory("hydra_test_multi");
   std::filesystem::create_directories(dir);
@@ -243,6 +252,11 @@ TEST(Registry, ALibraryHoldsEntriesOfSeveralRoles) {
           ->generate(hydra::ParamSet::defaults(std::get<hydra::GeneratorSpec>(square.descriptor.spec).params));
   ASSERT_EQ(mesh.size(), 1u);
   EXPECT_DOUBLE_EQ(mesh.panels()[0].area, 1.0);
+  // The remesher's parameter goes to its constructor.
+  const auto shifted = r.create_as<hydra::MeshRemesher>(shift, hydra::ParamSet::defaults(shift.descriptor.params))
+                           ->remesh(mesh, hydra::RemeshContext{});
+  ASSERT_EQ(shifted.size(), 1u);
+  EXPECT_DOUBLE_EQ(shifted.panels()[0].centroid.z(), -1.5);
   std::filesystem::remove_all(dir);
 }
 

@@ -120,6 +120,8 @@ EntryView entry_view(const PluginDescriptor& d) {
     if (rw->needs_panel_fields) v.detail = "needs panel fields (the run keeps every panel's pressure per frequency)";
   } else if (const auto* rr = std::get_if<ResultReaderSpec>(&d.spec)) {
     v.location = "hydra compare (defaults.yaml: compare)", v.params = rr->params;
+  } else if (const auto* rm = std::get_if<RemesherSpec>(&d.spec)) {
+    v.role = "remesher", v.location = "bodies[i].mesh.remesh", v.detail = rm->summary;
   } else {
     v.location = d.kind == PluginKind::green ? "green" : "drift";
   }
@@ -133,6 +135,8 @@ std::string entry_text(const PluginDescriptor& d, const EntryView& v) {
     return fmt::format("{}: {} ({})\n", v.role, v.provides, v.detail);
   if (std::holds_alternative<GeneratorSpec>(d.spec))
     out = fmt::format("generator:   {}: {}\n", v.provides, v.detail);
+  else if (std::holds_alternative<RemesherSpec>(d.spec))
+    out = fmt::format("remesher: tool {} (bodies[i].mesh.remesh.tool): {}\n", v.provides, v.detail);
   else if (std::holds_alternative<ResultWriterSpec>(d.spec))
     out = fmt::format("result writer: {} (outputs.formats){}\n", v.provides, v.detail.empty() ? "" : "; " + v.detail);
   else if (std::holds_alternative<ResultReaderSpec>(d.spec))

@@ -32,6 +32,8 @@ const char* to_string(PluginRole role) {
       return "result writer";
     case PluginRole::result_reader:
       return "result reader";
+    case PluginRole::mesh_remesher:
+      return "mesh remesher";
   }
   return "?";
 }
@@ -70,6 +72,7 @@ struct EntryName {
   const std::string& operator()(const GreenFunctionSpec&) const { return d.name; }
   const std::string& operator()(const DriftMethodSpec&) const { return d.name; }
   const std::string& operator()(const GeneratorSpec& s) const { return s.name; }
+  const std::string& operator()(const RemesherSpec& s) const { return s.tool; }
   template <class FormatSpec>
   const std::string& operator()(const FormatSpec& s) const {
     return s.format;

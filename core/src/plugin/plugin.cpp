@@ -5,6 +5,7 @@
 #include "hydra/greens/green_function.hpp"
 #include "hydra/io/mesh_io.hpp"
 #include "hydra/io/result_io.hpp"
+#include "hydra/mesh/remesher.hpp"
 
 namespace hydra {
 
@@ -14,6 +15,7 @@ DriftMethod::~DriftMethod() = default;
 MeshReader::~MeshReader() = default;
 MeshWriter::~MeshWriter() = default;
 MeshGenerator::~MeshGenerator() = default;
+MeshRemesher::~MeshRemesher() = default;
 ResultWriter::~ResultWriter() = default;
 ResultReader::~ResultReader() = default;
 

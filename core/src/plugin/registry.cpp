@@ -223,6 +223,8 @@ std::string noun(PluginRole role) {
       return "output format";
     case PluginRole::result_reader:
       return "readable result format";
+    case PluginRole::mesh_remesher:
+      return "remeshing tool";
     default:
       return to_string(role);
   }
@@ -299,6 +301,10 @@ const LoadedPlugin& PluginRegistry::mesh_writer_for_extension(const std::string&
 
 const LoadedPlugin& PluginRegistry::generator(const std::string& name) const {
   return entry(PluginRole::mesh_generator, name);
+}
+
+const LoadedPlugin& PluginRegistry::remesher(const std::string& tool) const {
+  return entry(PluginRole::mesh_remesher, tool);
 }
 
 const LoadedPlugin& PluginRegistry::result_format(const std::string& format) const {

@@ -77,13 +77,15 @@ class PluginRegistry {
   const LoadedPlugin& entry(PluginRole role, const std::string& name) const;
 
   // The I/O entries by role: a mesh reader of a format (by its name or a
-  // file extension), a mesh writer likewise, a generator, a result writer
-  // of an output format, a result reader.
+  // file extension), a mesh writer likewise, a generator, a remesher by
+  // its tool (config: mesh.remesh.tool), a result writer of an output
+  // format, a result reader.
   const LoadedPlugin& mesh_format(const std::string& format) const;
   const LoadedPlugin& mesh_format_for_extension(const std::string& extension) const;
   const LoadedPlugin& mesh_writer(const std::string& format) const;
   const LoadedPlugin& mesh_writer_for_extension(const std::string& extension) const;
   const LoadedPlugin& generator(const std::string& name) const;
+  const LoadedPlugin& remesher(const std::string& tool) const;
   const LoadedPlugin& result_format(const std::string& format) const;
   const LoadedPlugin& result_reader(const std::string& format) const;
 

@@ -1,7 +1,8 @@
-// One library holding entries of four roles, each taken from its class
+// One library holding entries of five roles, each taken from its class
 // (tests/unit/test_registry.cpp): a result writer and a reader of the format
 // "multi" (its volume file, written and read back), a mesh generator
-// "multi_square" and a drift method, which is found by the plugin's name.
+// "multi_square", a drift method, which is found by the plugin's name, and a
+// remesher of tool "multi_shift".
 #include <fstream>
 #include <string>
 
@@ -9,6 +10,7 @@
 #include "hydra/error.hpp"
 #include "hydra/io/mesh_io.hpp"
 #include "hydra/io/result_io.hpp"
+#include "hydra/mesh/remesher.hpp"
 
 namespace {
 
@@ -57,6 +59,20 @@ class Drift final : public hydra::DriftMethod {
   }
 };
 
+// A "remesher" that moves the surface down by its parameter `dz`.
+class Shift final : public hydra::MeshRemesher {
+ public:
+  explicit Shift(const hydra::ParamSet& p) : dz_(p.real("dz")) {}
+  hydra::Mesh remesh(const hydra::Mesh& surface, const hydra::RemeshContext&) const override {
+    hydra::Mesh out = surface.translated(hydra::Vec3(0, 0, -dz_));
+    out.set_source(surface.source());
+    return out;
+  }
+
+ private:
+  double dz_;
+};
+
 hydra::ParamSpec real_param(const std::string& name, double value) {
   hydra::ParamSpec p;
   p.name = name;
@@ -68,9 +84,10 @@ hydra::ParamSpec real_param(const std::string& name, double value) {
 }  // namespace
 
 HYDRA_PLUGIN(
-    {.name = "multi", .version = "0.1.0", .summary = "test fixture: one library, entries of four roles"},
+    {.name = "multi", .version = "0.1.0", .summary = "test fixture: one library, entries of five roles"},
     hydra::entry<Writer>({.format = "multi"}, {real_param("scale", 2.0)}),
     hydra::entry<Reader>({.format = "multi", .params = {real_param("offset", 0.0)}}),
     hydra::entry<Square>({.name = "multi_square", .summary = "a square panel", .params = {real_param("side", 1.0)}}, {},
                          [](const hydra::ParamSet&) { return new Square(-1.0); }),
-    hydra::entry<Drift>())
+    hydra::entry<Drift>(),
+    hydra::entry<Shift>({.tool = "multi_shift", .summary = "moves the surface down by dz"}, {real_param("dz", 0.5)}))

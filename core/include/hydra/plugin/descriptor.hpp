@@ -22,7 +22,7 @@ const char* to_string(PluginKind kind);
 
 // What an entry is: the interface its class derives from (GreenFunction,
 // DriftMethod, MeshReader, MeshWriter, MeshGenerator, ResultWriter,
-// ResultReader), in RoleSpec's order.
+// ResultReader, MeshRemesher), in RoleSpec's order.
 enum class PluginRole {
   green_function,
   drift_method,
@@ -30,7 +30,8 @@ enum class PluginRole {
   mesh_writer,
   mesh_generator,
   result_writer,
-  result_reader
+  result_reader,
+  mesh_remesher
 };
 
 const char* to_string(PluginRole role);  // "green function", "mesh reader", ...
@@ -104,9 +105,17 @@ struct ResultReaderSpec {
   std::vector<ParamSpec> params{};  // given to ResultReader::read()
 };
 
+// A remesher of a body's wetted surface (config: bodies[i].mesh.remesh:
+// {tool: NAME, PARAM: VALUE, ...}; mesh/remesher.hpp). Its parameters are
+// the entry's own (PluginDescriptor::params), given to create().
+struct RemesherSpec {
+  std::string tool;       // config: mesh.remesh.tool: NAME
+  std::string summary{};  // one line
+};
+
 // In PluginRole's order: the alternative an entry holds is its role.
 using RoleSpec = std::variant<GreenFunctionSpec, DriftMethodSpec, MeshReaderSpec, MeshWriterSpec, GeneratorSpec,
-                              ResultWriterSpec, ResultReaderSpec>;
+                              ResultWriterSpec, ResultReaderSpec, RemesherSpec>;
 
 // One entry of a plugin. hydra::entry<T> fills it from T and its Spec,
 // HYDRA_PLUGIN with the plugin's name, version and summary: kind, role and
@@ -118,12 +127,13 @@ struct PluginDescriptor {
   std::string version;
   int abi_version = 0;
   std::string summary;            // one line, the plugin's
-  std::vector<ParamSpec> params;  // given to the entry's create(): a Green function's, drift method's, result writer's
+  std::vector<ParamSpec> params;  // given to the entry's create(): a Green function's, drift method's, result
+                                  // writer's, remesher's
   RoleSpec spec;
 };
 
-// The name an entry is found by in its role: its format or generator, or
-// for a Green function or drift method its plugin's name.
+// The name an entry is found by in its role: its format, generator or
+// remeshing tool, or for a Green function or drift method its plugin's name.
 const std::string& entry_name(const PluginDescriptor& descriptor);
 
 // Finds a parameter spec by name, nullptr if absent.
