@@ -15,6 +15,9 @@ add_library(hydra_core SHARED
   src/plugin/registry.cpp
   src/mesh/mesh.cpp
   src/mesh/checks.cpp
+  src/mesh/surface_topology.cpp
+  src/mesh/shaping.cpp
+  src/mesh/quality.cpp
   src/io/text.cpp
   src/io/line_reader.cpp
   src/hydrostatics/hydrostatics.cpp
