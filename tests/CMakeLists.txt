@@ -23,7 +23,8 @@ add_executable(test_core
   unit/test_svg_plot.cpp
   unit/test_linear_solve.cpp
   unit/test_parallel.cpp
-  unit/test_checkpoint.cpp)
+  unit/test_checkpoint.cpp
+  unit/test_shaping.cpp)
 target_link_libraries(test_core PRIVATE hydra::core_internal hydra::testing nlohmann_json::nlohmann_json GTest::gtest_main)
 target_compile_definitions(test_core PRIVATE ${hydra_test_definitions})
 target_include_directories(test_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

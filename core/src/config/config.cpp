@@ -338,14 +338,82 @@ Environment environment(const std::optional<Node>& n) {
   return env;
 }
 
-MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry& registry) {
+// `x`, `y` or `z` as 0, 1, 2.
+int axis_of(const Node& n, const char* what) {
+  const std::string s = n.scalar();
+  if (s == "x" || s == "y" || s == "z") return s[0] - 'x';
+  n.fail("'" + s + "' is not " + what + ": x, y or z");
+}
+
+// One step of `transform`: a mapping of one key, rotate, translate, mirror or scale.
+MeshTransform mesh_transform(const Node& n) {
+  const SectionSpec& s = section("bodies.mesh.transform");
+  if (!n.is_map() || n.size() != 1)
+    n.fail(
+        "expected one step: {rotate: {axis: x|y|z, degrees: D}}, {translate: [dx, dy, dz]}, {mirror: x|y|z} or "
+        "{scale: S}");
+  allow_section_keys(n, s);
+  MeshTransform t;
+  t.where = n.where();
+  if (auto r = n.get("rotate")) {
+    const SectionSpec& rs = section("bodies.mesh.transform.rotate");
+    if (!r->is_map()) r->fail("expected {axis: x|y|z, degrees: D}");
+    allow_section_keys(*r, rs);
+    t.kind = MeshTransform::Kind::rotate;
+    t.axis = axis_of(r->require("axis"), "an axis");
+    t.degrees = real_key(r->require("degrees"), key(rs, "degrees"));
+  } else if (auto d = n.get("translate")) {
+    t.kind = MeshTransform::Kind::translate;
+    t.offset = d->vec3();
+  } else if (auto m = n.get("mirror")) {
+    t.kind = MeshTransform::Kind::mirror;
+    t.axis = axis_of(*m, "a plane's axis (the plane x = 0, y = 0 or z = 0)");
+  } else if (auto f = n.get("scale")) {
+    t.kind = MeshTransform::Kind::scale;
+    t.factor = real_key(*f, key(s, "scale"));
+  } else {
+    n.fail("the step has no value");
+  }
+  return t;
+}
+
+// transform, draft, repair, remesh (schema: bodies.mesh), in MeshChoice::shaping.
+void mesh_shaping(const Node& n, MeshChoice& m) {
+  const SectionSpec& s = section("bodies.mesh");
+  MeshShaping& shaping = m.shaping;
+  shaping.check_orientation = !m.file.empty();
+  if (auto t = n.get("transform")) {
+    if (!t->is_sequence())
+      t->fail("expected a list of steps [{rotate: {axis: x, degrees: 180}}, {translate: [0, 0, -1]}]");
+    for (std::size_t i = 0; i < t->size(); ++i) shaping.transforms.push_back(mesh_transform(t->at(i)));
+  }
+  if (auto d = n.get("draft")) shaping.draft = real_key(*d, key(s, "draft")), shaping.draft_where = d->where();
+  if (auto r = n.get("repair")) {
+    shaping.repair = r->boolean();
+    shaping.repair_where = r->where();
+  }
+  if (auto r = n.get("remesh")) {
+    if (!r->is_map()) r->fail("expected {tool: NAME, PARAM: VALUE, ...}");
+    RemeshRequest request;
+    request.tool = r->require("tool").scalar();
+    request.params = std::make_shared<const YAML::Node>(YAML::Clone(r->yaml()));
+    request.where = r->where();
+    shaping.remesh = std::move(request);
+  }
+}
+
+MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry& registry, bool shaped = true) {
   MeshChoice m;
   m.where = n.where();
   n.expect_map();
   const bool has_file = n.get("file").has_value(), has_generator = n.get("generator").has_value();
   if (has_file == has_generator) n.fail("give exactly one of 'file' (a mesh file) or 'generator' (a mesh generator)");
+  const std::vector<std::string> shaping_keys =
+      shaped ? std::vector<std::string>{"transform", "draft", "repair", "remesh"} : std::vector<std::string>{};
   if (has_file) {
-    n.allow_keys({"file", "format"});
+    std::vector<std::string> allowed{"file", "format"};
+    allowed.insert(allowed.end(), shaping_keys.begin(), shaping_keys.end());
+    n.allow_keys(allowed);
     const Node file = n.require("file");
     m.file = fs::absolute(base / file.scalar()).lexically_normal();
     if (!fs::is_regular_file(m.file))
@@ -364,6 +432,7 @@ MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry
     } catch (const InputError& e) {
       (n.get("format") ? *n.get("format") : file).fail(e.what());
     }
+    if (shaped) mesh_shaping(n, m);
     return m;
   }
   const Node g = n.require("generator");
@@ -375,8 +444,11 @@ MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry
     g.fail(e.what());
   }
   m.plugin = p->descriptor.name;
-  m.generator_params = validate_params(n, std::get<GeneratorSpec>(p->descriptor.spec).params, {"generator"},
+  std::vector<std::string> reserved{"generator"};
+  reserved.insert(reserved.end(), shaping_keys.begin(), shaping_keys.end());
+  m.generator_params = validate_params(n, std::get<GeneratorSpec>(p->descriptor.spec).params, reserved,
                                        "generator '" + m.generator + "'");
+  if (shaped) mesh_shaping(n, m);
   return m;
 }
 
@@ -436,7 +508,7 @@ void lid_choice(const Node& n, const fs::path& base, const PluginRegistry& regis
     if (n.get("generator"))
       n.fail("a lid mesh is read from a file: lid: {file: ..., format: ...}; lid: true for the automatic one");
     b.lid = true;
-    b.lid_mesh = mesh_choice(n, base, registry);
+    b.lid_mesh = mesh_choice(n, base, registry, false);
     return;
   }
   const std::string s = n.is_scalar() ? n.scalar() : "";

@@ -11,6 +11,7 @@
 #include "hydra/hydrostatics/hydrostatics.hpp"
 #include "hydra/plugin/params.hpp"
 #include "hydra/results.hpp"
+#include "mesh/shaping.hpp"
 
 namespace hydra {
 
@@ -31,6 +32,9 @@ struct MeshChoice {
   ParamSet generator_params;
   std::string plugin;  // the I/O plugin that reads or generates it
   SourceLocation where;
+  // transform, draft, repair, remesh: what shape_mesh does to the mesh read
+  // (mesh/shaping.hpp); a lid file takes none of them.
+  MeshShaping shaping;
 };
 
 struct BodyConfig {

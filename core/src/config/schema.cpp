@@ -128,7 +128,46 @@ SectionSpec mesh() {
       "exactly one of `file` or `generator`",
       {Key("file", kString, "mesh file, relative to the config file"),
        Key("format", kString, "mesh format (`hydra plugins`); with `file` only").fallback("by the file's extension"),
-       Key("generator", kString, "mesh generator, given its parameters beside it (`hydra describe primitives`)")}};
+       Key("generator", kString, "mesh generator, given its parameters beside it (`hydra describe primitives`)"),
+       Key("repair", kBoolean,
+           "weld, orient and close the surface before the transforms (not in this build: refused when true)")
+           .value(false),
+       Key("transform", kString,
+           "steps applied in order after reading, about the origin (`hydra describe bodies.mesh.transform`)")
+           .forms("list of `{rotate: {axis, degrees}}`, `{translate: [dx, dy, dz]}`, `{mirror: x|y|z}`, `{scale: S}`")
+           .fallback("none"),
+       Key("draft", kReal, "after the transforms, the mesh is moved in z to put its lowest point at z = -draft")
+           .unit("m")
+           .above(0)
+           .fallback("none (as placed)"),
+       Key("remesh", kString,
+           "remesh the clipped hull with a remesher plugin and its parameters (not in this build: refused)")
+           .forms("`{tool: NAME, PARAM: VALUE, ...}`")
+           .fallback("none")}};
+}
+
+SectionSpec mesh_transform() {
+  return {"bodies.mesh.transform",
+          "bodies[i].mesh.transform[j]",
+          "one step of `transform`, a mapping of one of these keys",
+          {Key("rotate", kString,
+               "right-handed rotation about an axis through the origin "
+               "(`hydra describe bodies.mesh.transform.rotate`)")
+               .forms("`{axis: x|y|z, degrees: D}`"),
+           Key("translate", kList, "shift of every vertex").unit("m").forms("[dx, dy, dz]"),
+           Key("mirror", kString,
+               "reflection in the plane x = 0, y = 0 or z = 0; every panel's vertex order is reversed so "
+               "that the normals still point out of the body")
+               .choices({"x", "y", "z"}),
+           Key("scale", kReal, "every coordinate multiplied by S (a CAD file in mm: 0.001)").above(0)}};
+}
+
+SectionSpec mesh_rotation() {
+  return {"bodies.mesh.transform.rotate",
+          "bodies[i].mesh.transform[j].rotate",
+          "a rotation about an axis through the origin, right-handed",
+          {Key("axis", kString, "the axis").choices({"x", "y", "z"}).required(),
+           Key("degrees", kReal, "the angle, anticlockwise looking down the axis").unit("deg").required()}};
 }
 
 SectionSpec mass() {
@@ -254,6 +293,8 @@ std::vector<SectionSpec> all_sections() {
           environment(),
           bodies(),
           mesh(),
+          mesh_transform(),
+          mesh_rotation(),
           mass(),
           symmetry(),
           frequencies(),
