@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <optional>
+#include <sstream>
 #include <utility>
 
 #include <fmt/format.h>
@@ -29,6 +30,8 @@
 #include "hydra/io/text.hpp"
 #include "hydra/version.hpp"
 #include "mesh/checks.hpp"
+#include "mesh/quality.hpp"
+#include "mesh/shaping.hpp"
 #include "plugin/registry.hpp"
 #include "run/pipeline.hpp"
 #include "run/prepare.hpp"
@@ -117,26 +120,115 @@ std::pair<const LoadedPlugin*, std::string> mesh_format_of(const PluginRegistry&
   return {&p, entry_name(p.descriptor)};
 }
 
-// Reads a mesh file through its plugin and runs the mesh checks on the stored
-// panels (errors name the file's lines), logging their warnings.
+// mesh-info's and mesh-convert's --rotate, --translate, --mirror, --draft,
+// --repair: the MeshShaping a config's `transform`, `draft` and `repair` make.
+struct ShapeOptions {
+  std::vector<std::string> rotate, translate, mirror;
+  std::optional<double> draft;
+  bool repair = false;
+  CLI::Option *rotate_option = nullptr, *translate_option = nullptr, *mirror_option = nullptr;
+};
+
+void add_shape_options(CLI::App* command, ShapeOptions& o) {
+  o.rotate_option = command
+                        ->add_option("--rotate", o.rotate,
+                                     "AXIS:DEG, rotate about the axis x, y or z through the origin, right-handed "
+                                     "(repeatable; the transforms apply in the order given)")
+                        ->expected(1)
+                        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  o.translate_option = command
+                           ->add_option("--translate", o.translate,
+                                        "DX,DY,DZ [m], shift every vertex (--translate=-1,0,0 for a negative first)")
+                           ->expected(1)
+                           ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  o.mirror_option = command->add_option("--mirror", o.mirror, "AXIS, reflect in the plane AXIS = 0 (x, y or z)")
+                        ->expected(1)
+                        ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  command->add_option("--draft", o.draft, "T [m] > 0: after the transforms, put the lowest point at z = -T");
+  command->add_flag("--repair", o.repair, "repair the surface before the transforms (as `repair: true`)");
+}
+
+int cli_axis(const std::string& option, const std::string& text) {
+  if (text == "x" || text == "y" || text == "z") return text[0] - 'x';
+  throw InputError(SourceLocation{option + " " + text}, "'" + text + "' is not an axis: x, y or z");
+}
+
+double cli_number(const std::string& option, const std::string& arg, const std::string& text) {
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v)) return v;
+  } catch (const std::exception&) {
+  }
+  throw InputError(SourceLocation{option + " " + arg}, "'" + text + "' is not a number");
+}
+
+// The transforms in the order of the command line (CLI11's parse order).
+MeshShaping shaping_of(const CLI::App* command, const ShapeOptions& o) {
+  MeshShaping shaping;
+  std::size_t rotations = 0, translations = 0, mirrors = 0;
+  for (const CLI::Option* option : command->parse_order()) {
+    MeshTransform t;
+    if (option == o.rotate_option) {
+      const std::string& arg = o.rotate.at(rotations++);
+      const auto colon = arg.find(':');
+      if (colon == std::string::npos)
+        throw InputError(SourceLocation{"--rotate " + arg}, "expected AXIS:DEG, e.g. --rotate x:180");
+      t.kind = MeshTransform::Kind::rotate;
+      t.axis = cli_axis("--rotate", arg.substr(0, colon));
+      t.degrees = cli_number("--rotate", arg, arg.substr(colon + 1));
+    } else if (option == o.translate_option) {
+      const std::string& arg = o.translate.at(translations++);
+      std::vector<std::string> parts;
+      std::stringstream in(arg);
+      for (std::string part; std::getline(in, part, ',');) parts.push_back(part);
+      if (parts.size() != 3) throw InputError(SourceLocation{"--translate " + arg}, "expected DX,DY,DZ, e.g. 0,0,-2");
+      t.kind = MeshTransform::Kind::translate;
+      for (int k = 0; k < 3; ++k) t.offset[k] = cli_number("--translate", arg, parts[k]);
+    } else if (option == o.mirror_option) {
+      const std::string& arg = o.mirror.at(mirrors++);
+      t.kind = MeshTransform::Kind::mirror;
+      t.axis = cli_axis("--mirror", arg);
+    } else {
+      continue;
+    }
+    shaping.transforms.push_back(t);
+  }
+  if (o.draft) {
+    if (!(*o.draft > 0.0))
+      throw InputError(SourceLocation{fmt::format("--draft {}", *o.draft)}, "the draft must be > 0 m");
+    shaping.draft = o.draft;
+  }
+  shaping.repair = o.repair;
+  shaping.repair_where = SourceLocation{"--repair"};
+  return shaping;
+}
+
+// Reads a mesh file through its plugin, shapes it as a run would (repair,
+// transforms, draft, the clip at z = 0: mesh/shaping.hpp) and runs the mesh
+// checks on the stored panels (errors name the file's lines), logging their warnings.
 Mesh read_checked_mesh(PluginRegistry& registry, const fs::path& file, const std::string& format_option,
-                       std::string* format_used = nullptr) {
+                       const MeshShaping& shaping, std::string* format_used = nullptr) {
   if (!fs::is_regular_file(file)) throw InputError(SourceLocation{file.string()}, "mesh file not found");
   const auto [plugin, format] = mesh_format_of(registry, file, format_option);
   Mesh mesh = registry.create_as<MeshReader>(*plugin, ParamSet{})->read(file);
   if (mesh.source().empty()) mesh.set_source(file.string());
+  check_coordinates(mesh);
+  mesh = shape_mesh(std::move(mesh), shaping);
   for (const auto& w : check_mesh(mesh)) spdlog::warn("{}", w);
   if (format_used) *format_used = format;
   return mesh;
 }
 
-int cmd_mesh_info(PluginRegistry& registry, const fs::path& file, std::string format) {
+int cmd_mesh_info(PluginRegistry& registry, const fs::path& file, std::string format, const MeshShaping& shaping,
+                  std::optional<double> wavelength) {
   registry.load_all();
-  const Mesh stored = read_checked_mesh(registry, file, format, &format);
+  const Mesh stored = read_checked_mesh(registry, file, format, shaping, &format);
   const Mesh mesh = stored.reflected();
   const Hydrostatics h = compute_hydrostatics(mesh, MassProperties{}, 1.0, 1.0, Vec3::Zero());
-  double waterline = 0.0;
+  double waterline = 0.0, wetted = 0.0;
   for (const auto& s : mesh.waterline(1e-6 * mesh.characteristic_length())) waterline += s.length();
+  for (const auto& p : mesh.panels()) wetted += p.area;
   fmt::print("file:              {}\nformat:            {}\npanels stored:     {}\npanels (full):     {}\n",
              file.string(), format, stored.size(), mesh.size());
   fmt::print("symmetry planes:   x=0: {}, y=0: {}\nlength scale ULEN: {}\n", mesh.symmetry().x_plane ? "yes" : "no",
@@ -145,15 +237,32 @@ int cmd_mesh_info(PluginRegistry& registry, const fs::path& file, std::string fo
              h.volume_estimates.y(), h.volume_estimates.z());
   fmt::print("centre of buoyancy [m]: ({:.6g}, {:.6g}, {:.6g})\n", h.cob.x(), h.cob.y(), h.cob.z());
   fmt::print("waterplane area [m^2]:  {:.8g}\nwaterline length [m]:   {:.8g}\n", h.waterplane_area, waterline);
+  fmt::print("wetted area [m^2]:      {:.8g}\n", wetted);
+  // The quality report (mesh/quality.hpp: size = longest edge, aspect = longest edge / width).
+  const MeshQuality q = mesh_quality(mesh);
+  fmt::print("panels:            {} quadrilaterals, {} triangles\n", q.quadrilaterals, q.triangles);
+  fmt::print("panel area [m^2]:  min {:.4g}, mean {:.4g}, max {:.4g}\n", q.area_min, q.area_mean, q.area_max);
+  fmt::print("aspect ratio:      max {:.4g}, 95th percentile {:.4g} (longest edge / width)\n", q.aspect_max,
+             q.aspect_p95);
+  fmt::print("panel size [m]:    max {:.4g}, mean {:.4g} (longest edge)\n", q.size_max, q.size_mean);
+  if (q.size_waterline > 0.0)
+    fmt::print("waterline size [m]: {:.4g}, {:.3g} of the mean (grading)\n", q.size_waterline, q.waterline_grading);
+  if (wavelength) {
+    const double per = panels_per_wavelength(q, *wavelength);
+    fmt::print(
+        "panels per wavelength: {:.4g} (wavelength {:g} m / largest panel {:.4g} m; 5 to 8 at least, the "
+        "rule of thumb of WAMIT's and Capytaine's users)\n",
+        per, *wavelength, q.size_max);
+  }
   return 0;
 }
 
 // hydra mesh-convert IN OUT: read and check IN, write OUT; formats from the
 // extensions unless given. Formats without symmetry flags get the full body.
 int cmd_mesh_convert(PluginRegistry& registry, const fs::path& in, const fs::path& out, const std::string& in_format,
-                     const std::string& out_format_option) {
+                     const std::string& out_format_option, const MeshShaping& shaping) {
   std::string read_format;
-  const Mesh mesh = read_checked_mesh(registry, in, in_format, &read_format);
+  const Mesh mesh = read_checked_mesh(registry, in, in_format, shaping, &read_format);
   const auto [writer, out_format] = mesh_format_of(registry, out, out_format_option, true);
   registry.create_as<MeshWriter>(*writer, ParamSet{})->write(mesh, out);
   fmt::print("{} ({}, {} panels) -> {} ({})\n", in.string(), read_format, mesh.size(), out.string(), out_format);
@@ -296,6 +405,11 @@ int main(int argc, char** argv) {
   auto* mesh_info = app.add_subcommand("mesh-info", "read a mesh file, check it and print its geometry");
   mesh_info->add_option("mesh", mesh_file, "mesh file")->required();
   mesh_info->add_option("--format", mesh_format, "mesh format (default: from the extension)");
+  ShapeOptions info_shape, convert_shape;
+  add_shape_options(mesh_info, info_shape);
+  std::optional<double> wavelength;
+  mesh_info->add_option("--wavelength", wavelength, "L [m]: also print the panels per wavelength L")
+      ->check(CLI::PositiveNumber);
 
   std::string convert_in, convert_out, convert_in_format, convert_out_format;
   auto* mesh_convert = app.add_subcommand("mesh-convert", "read a mesh file, check it and write it in another format");
@@ -305,6 +419,7 @@ int main(int argc, char** argv) {
                            "format of IN (default: from its extension: .gdf .pnl .dat .stl .msh)");
   mesh_convert->add_option("--out-format", convert_out_format,
                            "format of OUT (default: from its extension; stl_ascii for an ASCII STL)");
+  add_shape_options(mesh_convert, convert_shape);
 
   CompareArgs compare_args;
   auto* compare = app.add_subcommand(
@@ -365,9 +480,11 @@ int main(int argc, char** argv) {
     registry.load_all();
     if (*plugins) return cmd_plugins(registry);
     if (*describe) return cmd_describe(registry, name, describe_format_name);
-    if (*mesh_info) return cmd_mesh_info(registry, mesh_file, mesh_format);
+    if (*mesh_info)
+      return cmd_mesh_info(registry, mesh_file, mesh_format, shaping_of(mesh_info, info_shape), wavelength);
     if (*mesh_convert)
-      return cmd_mesh_convert(registry, convert_in, convert_out, convert_in_format, convert_out_format);
+      return cmd_mesh_convert(registry, convert_in, convert_out, convert_in_format, convert_out_format,
+                              shaping_of(mesh_convert, convert_shape));
     if (*compare) return cmd_compare(registry, compare_args);
   } catch (const InputError& e) {
     fmt::print(stderr, "hydra: error: {}\n", e.what());

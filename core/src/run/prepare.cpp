@@ -10,6 +10,8 @@
 #include "hydra/error.hpp"
 #include "hydra/io/mesh_io.hpp"
 #include "mesh/checks.hpp"
+#include "mesh/quality.hpp"
+#include "mesh/shaping.hpp"
 
 namespace hydra {
 
@@ -70,6 +72,12 @@ LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, con
   }
   if (mesh.source().empty())
     mesh.set_source(body.mesh.generator.empty() ? body.mesh.file.string() : "generator " + body.mesh.generator);
+  check_coordinates(mesh);  // finite, in metres: before any geometry is computed from it
+  // Repair, transforms, draft, the clip at z = 0, remesh (mesh/shaping.hpp);
+  // a mesh at z <= 0 given none of them is left as it is.
+  MeshShaping shaping = body.mesh.shaping;
+  shaping.half_y = body.symmetry.y_plane;
+  mesh = shape_mesh(std::move(mesh), shaping, body.name);
   check_coordinates(mesh);  // before its size sets the tolerance of z = 0 below
   LoadedHull out;
   // Panels on z = 0 solved as hull panels would give wrong results without a
@@ -375,6 +383,11 @@ PreparedRun prepare_run(const RunConfig& config, const PluginRegistry& registry)
   }
   for (std::size_t b = 0; b < run.bodies.size(); ++b)
     run.bodies[b].hydrostatics = body_hydrostatics(config.bodies[b], run.bodies[b].hull, env);
+  // Panels too coarse for the shortest wave: a warning, the run goes on.
+  const double wavelength = shortest_wavelength(config.omegas, env);
+  if (std::isfinite(wavelength))
+    for (const auto& b : run.bodies)
+      if (const auto w = wavelength_warning(b.name, mesh_quality(b.hull), wavelength)) spdlog::warn("{}", *w);
   return run;
 }
 

@@ -7,6 +7,8 @@
 #include "hydra/error.hpp"
 #include "hydra/testing/scratch.hpp"
 #include "internal.hpp"
+#include "mesh/checks.hpp"
+#include "mesh/shaping.hpp"
 
 namespace hydra::testing {
 
@@ -30,6 +32,13 @@ MeshReader::MeshReader(const std::string& plugin, std::string format, const Plug
       format_(std::move(format)),
       dirs_(dirs),
       reader_(format_entry<hydra::MeshReader>(dirs_, plugin_, format_)) {}
+
+Mesh MeshReader::read_wetted(const std::filesystem::path& file) const {
+  Mesh mesh = read(file);
+  if (mesh.source().empty()) mesh.set_source(file.string());
+  check_coordinates(mesh);
+  return shape_mesh(std::move(mesh), MeshShaping{});
+}
 
 void MeshReader::write(const Mesh& mesh, const std::filesystem::path& file, const std::string& format) const {
   format_entry<hydra::MeshWriter>(dirs_, plugin_, format)->write(mesh, file);

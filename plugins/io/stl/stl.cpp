@@ -7,23 +7,20 @@
 // uint16, little-endian (file size 84 + 50 N, which is how binary is told
 // from ASCII: some binary headers also start with "solid").
 //
-// CAD exports a closed solid, usually not cut at the waterline, so reading
+// CAD exports a closed solid, usually not cut at the waterline and in its
+// own frame, so reading
 //   1. welds vertices closer than 1e-6 of the mesh size (STL repeats every
 //      vertex in each triangle) and drops triangles that collapse;
-//   2. checks that neighbouring triangles are oriented alike (each shared edge
-//      run in opposite directions), else refuses naming both triangles;
-//   3. clips at z = 0: vertices within 1e-3 of the median edge of z = 0 are
-//      put on it (no slivers), triangles above are dropped, those across are
-//      cut exactly at z = 0 (a triangle or a planar quadrilateral below), so
-//      the cut edges are the waterline that Mesh::waterline() finds, as for a
-//      GDF hull whose panels end at z = 0; triangles lying on z = 0 (the deck
-//      of a hull cut at the waterline) are dropped: `lid: true` builds the
-//      interior lid from the waterline;
-//   4. orientation: the vertex order (right-hand rule, normal out of the
+//   2. returns the whole surface, unclipped: core checks that neighbouring
+//      triangles are oriented alike (mesh/surface_topology.hpp, after a
+//      repair), applies the config's transforms and draft, and clips at
+//      z = 0 (mesh/shaping.hpp), as for every mesh format;
+//   3. orientation: the vertex order (right-hand rule, normal out of the
 //      solid) is what counts, as the format defines and as CAD tools and
 //      Capytaine use it; facet normals disagreeing with it are reported. A
-//      surface whose normals point into the body is refused (as a GDF is),
-//      not silently flipped: the file is wrong and other tools would misread it.
+//      closed, consistently oriented surface whose normals point into the
+//      body is refused (as a GDF is), not silently flipped: the file is
+//      wrong and other tools would misread it.
 // Source lines of panels: the line of "facet" (ASCII) or the triangle's
 // number, from 1 (binary), so that the mesh checks name them.
 
@@ -59,7 +56,6 @@ static_assert(std::endian::native == std::endian::little, "the binary STL reader
 constexpr const char* kBinary = "stl";       // writes binary
 constexpr const char* kAscii = "stl_ascii";  // writes ASCII
 constexpr double kWeld = 1e-6;               // of the bounding-box diagonal
-constexpr double kSnap = 1e-3;               // of the median edge length
 
 struct Facet {
   std::array<Vec3, 3> v;
@@ -244,83 +240,19 @@ Indexed weld(const Soup& soup, double tol) {
   return out;
 }
 
-// Refuses a surface whose neighbouring triangles are oriented oppositely;
-// returns whether it is closed (every edge shared by exactly two triangles).
-bool check_orientation(const Soup& soup, const Indexed& m) {
-  std::map<std::pair<int, int>, std::vector<int>> directed;  // edge a->b: triangles running it so
-  for (std::size_t t = 0; t < m.triangles.size(); ++t)
-    for (int k = 0; k < 3; ++k)
-      directed[{m.triangles[t][k], m.triangles[t][(k + 1) % 3]}].push_back(static_cast<int>(t));
-  bool closed = true;
-  for (const auto& [edge, users] : directed) {
-    if (users.size() > 1) {
-      const int a = m.facet[users[0]], b = m.facet[users[1]];
-      throw InputError(soup.at(soup.facets[b].source),
-                       fmt::format("{} and {} share an edge run in the same direction: their normals point to opposite "
-                                   "sides (or the surface folds onto itself); orient all triangles alike (e.g. "
-                                   "'recalculate normals outside' in the CAD tool)",
-                                   soup.where(soup.facets[a].source), soup.where(soup.facets[b].source)));
-    }
-    if (!directed.count({edge.second, edge.first})) closed = false;
-  }
-  return closed;
-}
-
-double median_edge(const Indexed& m) {
-  std::vector<double> lengths;
+// Whether the surface is closed and oriented alike: every edge run once in
+// each direction. The enclosed volume of such a surface tells its normals'
+// side wherever it lies, before any transform or clip; another surface is
+// left to core's orientation and mesh checks (mesh/surface_topology.hpp),
+// which name the triangles at fault.
+bool closed_and_consistent(const Indexed& m) {
+  std::map<std::pair<int, int>, int> runs;  // directed edge a -> b: how many triangles run it so
   for (const auto& t : m.triangles)
-    for (int k = 0; k < 3; ++k) lengths.push_back((m.points[t[k]] - m.points[t[(k + 1) % 3]]).norm());
-  std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
-  return lengths[lengths.size() / 2];
-}
-
-// ---------------------------------------------------------------------------
-// Clipping at z = 0.
-
-struct Clipped {
-  std::vector<std::array<Vec3, 4>> quads;
-  std::vector<int> lines;
-  int kept = 0, cut = 0, above = 0, deck = 0;
-};
-
-// The point where edge a-b crosses z = 0, from the lower index first so that
-// both triangles sharing the edge get the same bits.
-Vec3 crossing(const Indexed& m, int a, int b) {
-  if (a > b) std::swap(a, b);
-  const Vec3& p = m.points[a];
-  const Vec3& q = m.points[b];
-  const double s = p.z() / (p.z() - q.z());
-  return Vec3(p.x() + s * (q.x() - p.x()), p.y() + s * (q.y() - p.y()), 0.0);
-}
-
-Clipped clip(const Soup& soup, const Indexed& m) {
-  Clipped out;
-  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
-    const auto& tri = m.triangles[t];
-    int below = 0, over = 0;
-    for (int k : tri) {
-      if (m.points[k].z() < 0.0) ++below;
-      if (m.points[k].z() > 0.0) ++over;
-    }
-    const int source = soup.facets[m.facet[t]].source;
-    if (below == 0) {
-      (over == 0 ? out.deck : out.above)++;
-      continue;
-    }
-    std::array<Vec3, 4> q;
-    int n = 0;
-    for (int k = 0; k < 3; ++k) {
-      const int a = tri[k], b = tri[(k + 1) % 3];
-      const double za = m.points[a].z(), zb = m.points[b].z();
-      if (za <= 0.0) q[n++] = m.points[a];
-      if ((za < 0.0 && zb > 0.0) || (za > 0.0 && zb < 0.0)) q[n++] = crossing(m, a, b);
-    }
-    if (n == 3) q[3] = q[2];
-    (over == 0 ? out.kept : out.cut)++;
-    out.quads.push_back(q);
-    out.lines.push_back(source);
-  }
-  return out;
+    for (int k = 0; k < 3; ++k) ++runs[{t[k], t[(k + 1) % 3]}];
+  return std::all_of(runs.begin(), runs.end(), [&](const auto& r) {
+    const auto back = runs.find({r.first.second, r.first.first});
+    return r.second == 1 && back != runs.end() && back->second == 1;
+  });
 }
 
 // ---------------------------------------------------------------------------
@@ -351,15 +283,14 @@ Mesh read_stl(const fs::path& file) {
   const double size = (hi - lo).norm();
   Indexed m = weld(soup, kWeld * size);
   if (m.triangles.empty()) throw InputError(SourceLocation{soup.label}, "every triangle of the STL is degenerate");
-  const bool closed = check_orientation(soup, m);
-  const double snap = kSnap * median_edge(m);
-  for (auto& p : m.points)
-    if (std::abs(p.z()) <= snap) p.z() = 0.0;
-  const Clipped c = clip(soup, m);
-  if (c.quads.empty())
-    throw InputError(SourceLocation{soup.label},
-                     "no part of the STL lies below z = 0; place the body in the water (z up, free surface z = 0)");
-  Mesh mesh = Mesh::from_quads(c.quads, c.lines);
+  std::vector<std::array<Vec3, 4>> quads;
+  std::vector<int> lines;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    const auto& tri = m.triangles[t];
+    quads.push_back({m.points[tri[0]], m.points[tri[1]], m.points[tri[2]], m.points[tri[2]]});
+    lines.push_back(soup.facets[m.facet[t]].source);
+  }
+  Mesh mesh = Mesh::from_quads(quads, lines);
   mesh.set_source(soup.label);
   const int wrong = disagreeing_normals(soup);
   if (wrong > 0)
@@ -367,7 +298,7 @@ Mesh read_stl(const fs::path& file) {
         fmt::format("{}: {} of {} facet normals disagree with their vertex order; the vertex order "
                     "(right-hand rule) is used, as the STL format defines",
                     soup.label, wrong, soup.facets.size()));
-  const double volume = signed_volume(mesh);
+  const double volume = closed_and_consistent(m) ? signed_volume(mesh) : 0.0;  // an open surface's depends on the frame
   if (volume < 0.0)
     throw InputError(
         SourceLocation{soup.label},
@@ -378,11 +309,6 @@ Mesh read_stl(const fs::path& file) {
                     wrong * 2 > static_cast<int>(soup.facets.size())
                         ? " although the facet normals point out (the exporter wrote clockwise loops)"
                         : ""));
-  if (c.cut + c.above + c.deck > 0)
-    log::info(
-        fmt::format("{}: {} surface of {} triangles clipped at z = 0: {} kept, {} cut at the waterline, {} above "
-                    "dropped, {} on z = 0 (a deck) dropped",
-                    soup.label, closed ? "closed" : "open", m.triangles.size(), c.kept, c.cut, c.above, c.deck));
   return mesh;
 }
 
@@ -467,8 +393,9 @@ std::vector<PluginEntry> entries() {
 
 }  // namespace hydra::stl
 
-HYDRA_PLUGIN({.name = "stl",
-              .version = "1.0.0",
-              .summary = "STL triangle meshes (.stl, ASCII or binary, detected): read, welded and clipped at z = 0; "
-                         "written binary ('stl') or ASCII ('stl_ascii')"},
-             hydra::stl::entries())
+HYDRA_PLUGIN(
+    {.name = "stl",
+     .version = "1.0.0",
+     .summary = "STL triangle meshes (.stl, ASCII or binary, detected): read and welded (core clips them at z = 0); "
+                "written binary ('stl') or ASCII ('stl_ascii')"},
+    hydra::stl::entries())

@@ -1,11 +1,15 @@
-// Tests of the stl I/O plugin (ASCII and binary STL, welded and clipped at
-// z = 0), loaded through the registry. Suite names start with "stl".
+// Tests of the stl I/O plugin (ASCII and binary STL, welded), loaded through
+// the registry, and of the surfaces it reads going through core's shaping
+// (mesh/shaping.hpp: orientation check, transforms, clip at z = 0) as a
+// run's do. Suite names start with "stl".
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +29,7 @@
 #include "hydra/testing/scratch.hpp"
 #include "hydra/util/log.hpp"
 #include "mesh/checks.hpp"
+#include "mesh/shaping.hpp"
 
 namespace fs = std::filesystem;
 using hydra::Mesh;
@@ -40,7 +45,8 @@ const MeshReader& reader() {
   return instance;
 }
 
-Mesh read(const fs::path& file) { return reader().read(file); }
+// Read and shaped as a run's body mesh is (orientation checked, clipped at z = 0).
+Mesh read(const fs::path& file) { return reader().read_wetted(file); }
 
 fs::path scratch(const std::string& name) { return scratch_directory("stl") / name; }
 
@@ -177,7 +183,8 @@ struct LogCapture {
 TEST(Stl, ClosedCubeIsClippedAtTheWaterline) {
   LogCapture log;
   const Mesh m = read(write_ascii("cube.stl", box(-1.0, 1.0)));
-  EXPECT_TRUE(log.contains("closed surface of 12 triangles clipped at z = 0: 2 kept, 8 cut at the waterline, 2 above"));
+  EXPECT_TRUE(log.contains(
+      "closed surface of 12 panels clipped at z = 0: 2 kept, 8 cut at the waterline (into 8 panels), 2 above"));
   ASSERT_EQ(m.size(), 10u);  // bottom 2 triangles; each side a quadrilateral and a triangle
   EXPECT_TRUE(hydra::check_mesh(m).empty());
   const auto h = hydrostatics(m);
@@ -237,13 +244,87 @@ TEST(Stl, ClippingConservesTheFacetedVolume) {
   EXPECT_NEAR(below + above, whole, 1e-9 * whole);
 }
 
+// A deck on z = 0 of a surface clipped there is dropped; a surface wholly at
+// z <= 0 is not clipped, and its panels on z = 0 are an interior lid (WAMIT's
+// IRR = 1 layout: `lid: true` takes them) as in every format.
 TEST(Stl, DeckOnTheWaterlineIsDropped) {
   LogCapture log;
-  const Mesh m = read(write_binary("decked.stl", box(-1.0, 0.0)));
+  const Mesh m = read(write_binary("decked.stl", box(-1.0, 1e-5)));  // within the snap of z = 0
   EXPECT_TRUE(log.contains("2 on z = 0 (a deck) dropped"));
   EXPECT_EQ(m.size(), 10u);
   EXPECT_NEAR(hydrostatics(m).volume, 4.0, 1e-6);
   EXPECT_NEAR(waterline_length(m), 8.0, 1e-6);
+  const Mesh lidded = read(write_binary("lidded.stl", box(-1.0, 0.0)));
+  EXPECT_EQ(lidded.size(), 12u);
+}
+
+// The reader returns the whole closed surface, unclipped, in its own frame.
+TEST(Stl, TheReaderReturnsTheWholeSurface) {
+  const Mesh m = reader().read(write_binary("whole.stl", box(-1.0, 1.0)));
+  EXPECT_EQ(m.size(), 12u);
+  double top = -1.0;
+  for (const auto& p : m.panels())
+    for (int k = 0; k < 3; ++k) top = std::max(top, p.vertices[k].z());
+  EXPECT_EQ(top, 1.0);
+}
+
+// A CAD box in its own frame, z down with the keel at z = 0 (as KCS.stl):
+// turned by 180 degrees about x and put at its draft, then clipped.
+TEST(Stl, ZDownBoxIsTurnedPutAtItsDraftAndClipped) {
+  auto tris = box(0.0, 3.0);  // x, y in [-1, 1], "depth" 3 downwards
+  const Mesh surface = reader().read(write_binary("zdown.stl", tris));
+  hydra::MeshShaping spec;
+  hydra::MeshTransform turn;
+  turn.kind = hydra::MeshTransform::Kind::rotate;
+  turn.axis = 0;
+  turn.degrees = 180.0;
+  spec.transforms = {turn};
+  spec.draft = 1.25;
+  const Mesh m = hydra::shape_mesh(surface, spec);
+  hydra::MeshCheckOptions closed;
+  closed.closed_surface = true;
+  EXPECT_TRUE(hydra::check_mesh(m, closed).empty());
+  const auto h = hydrostatics(m);
+  EXPECT_NEAR(h.volume, 4.0 * 1.25, 1e-12);
+  EXPECT_NEAR(h.waterplane_area, 4.0, 1e-12);
+  EXPECT_NEAR(h.cob.z(), -0.625, 1e-12);
+  EXPECT_NEAR(waterline_length(m), 8.0, 1e-12);
+}
+
+// KCS.stl (tests/data/reference/kcs): 47 edges at the stern shaft boss are
+// run alike by both their triangles, so the hull is refused, naming two of
+// them and the repair that would orient them; without the check, turned and
+// put at T = 10.8 m, its hydrostatics are the README's.
+TEST(Stl, KcsIsRefusedForItsOrientationAndItsHydrostaticsMatch) {
+  const fs::path kcs = fs::path(HYDRA_REFERENCE_DATA) / "kcs" / "KCS.stl";
+  const Mesh surface = reader().read(kcs);
+  hydra::MeshShaping spec;
+  hydra::MeshTransform turn;
+  turn.kind = hydra::MeshTransform::Kind::rotate;
+  turn.axis = 0;
+  turn.degrees = 180.0;
+  spec.transforms = {turn};
+  spec.draft = 10.8;
+  try {
+    hydra::shape_mesh(surface, spec);
+    ADD_FAILURE() << "KCS.stl was accepted";
+  } catch (const hydra::InputError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("share an edge run in the same direction"), std::string::npos) << what;
+    std::size_t lines = 0;  // "panel A (line a) and panel B (line b)": two triangles named
+    for (std::size_t at = what.find("(line "); at != std::string::npos; at = what.find("(line ", at + 1)) ++lines;
+    EXPECT_EQ(lines, 2u) << what;
+    EXPECT_NE(what.find("repair: true"), std::string::npos) << what;
+    EXPECT_NE(what.find("--repair"), std::string::npos) << what;
+    EXPECT_GT(e.where().line, 0) << what;
+  }
+  spec.check_orientation = false;  // what a repair will have to leave: the shape
+  const Mesh m = hydra::shape_mesh(surface, spec);
+  const auto h = hydrostatics(m);
+  std::printf("KCS at T = 10.8 m: %zu panels, volume %.1f m^3 (spread %.2e), waterplane %.1f m^2, LCB %.2f m\n",
+              m.size(), h.volume, h.volume_spread(), h.waterplane_area, h.cob.x());
+  EXPECT_NEAR(h.volume, 52030.0, 0.005 * 52030.0);
+  EXPECT_NEAR(h.waterplane_area, 6152.0, 0.005 * 6152.0);
 }
 
 TEST(Stl, InwardNormalsAreRefused) {
@@ -259,9 +340,10 @@ TEST(Stl, InconsistentOrientationNamesTheTriangles) {
   std::swap(tris[5][1], tris[5][2]);
   const std::string e = error_of(write_ascii("flipped.stl", tris));
   EXPECT_NE(e.find("share an edge run in the same direction"), std::string::npos) << e;
-  EXPECT_NE(e.find("on line 37"), std::string::npos) << e;  // facet 6 starts on line 2 + 5 x 7
+  EXPECT_NE(e.find("panel 6 (line 37)"), std::string::npos) << e;  // facet 6 starts on line 2 + 5 x 7
+  EXPECT_NE(e.find("repair: true"), std::string::npos) << e;
   const std::string b = error_of(write_binary("flipped_binary.stl", tris));
-  EXPECT_NE(b.find("triangle 6"), std::string::npos) << b;
+  EXPECT_NE(b.find("panel 6 (line 6)"), std::string::npos) << b;  // a binary triangle's "line" is its number
 }
 
 TEST(Stl, DisagreeingFacetNormalsAreReportedAndTheVertexOrderKept) {
@@ -325,5 +407,5 @@ TEST(Stl, MalformedFilesNameTheLineOrTriangle) {
   e = error_of(write_binary("nan.stl", tris));
   EXPECT_NE(e.find("triangle 4 (binary STL) has a non-finite vertex 2"), std::string::npos) << e;
   e = error_of(write_ascii("dry.stl", box(1.0, 2.0)));
-  EXPECT_NE(e.find("no part of the STL lies below z = 0"), std::string::npos) << e;
+  EXPECT_NE(e.find("no part of the mesh lies below z = 0"), std::string::npos) << e;
 }

@@ -18,6 +18,9 @@ class MeshReader {
   // of `dirs`): an Error if that plugin has none.
   MeshReader(const std::string& plugin, std::string format, const PluginDirectories& dirs = plugin_directories());
   Mesh read(const std::filesystem::path& file) const { return reader_->read(file); }
+  // `file` read and shaped as a run's body mesh without transforms
+  // (core/src/mesh/shaping.hpp): its orientation checked, clipped at z = 0.
+  Mesh read_wetted(const std::filesystem::path& file) const;
   // Writes `mesh` in mesh format `format` of the same plugin (an Error if it writes none such).
   void write(const Mesh& mesh, const std::filesystem::path& file, const std::string& format) const;
 
