@@ -148,9 +148,9 @@ void add_shape_options(CLI::App* command, ShapeOptions& o) {
   command->add_flag("--repair", o.repair, "repair the surface before the transforms (as `repair: true`)");
 }
 
-int cli_axis(const std::string& option, const std::string& text) {
+int cli_axis(const std::string& option, const std::string& arg, const std::string& text) {
   if (text == "x" || text == "y" || text == "z") return text[0] - 'x';
-  throw InputError(SourceLocation{option + " " + text}, "'" + text + "' is not an axis: x, y or z");
+  throw InputError(SourceLocation{option + " " + arg}, "'" + text + "' is not an axis: x, y or z");
 }
 
 double cli_number(const std::string& option, const std::string& arg, const std::string& text) {
@@ -175,7 +175,7 @@ MeshShaping shaping_of(const CLI::App* command, const ShapeOptions& o) {
       if (colon == std::string::npos)
         throw InputError(SourceLocation{"--rotate " + arg}, "expected AXIS:DEG, e.g. --rotate x:180");
       t.kind = MeshTransform::Kind::rotate;
-      t.axis = cli_axis("--rotate", arg.substr(0, colon));
+      t.axis = cli_axis("--rotate", arg, arg.substr(0, colon));
       t.degrees = cli_number("--rotate", arg, arg.substr(colon + 1));
     } else if (option == o.translate_option) {
       const std::string& arg = o.translate.at(translations++);
@@ -188,7 +188,7 @@ MeshShaping shaping_of(const CLI::App* command, const ShapeOptions& o) {
     } else if (option == o.mirror_option) {
       const std::string& arg = o.mirror.at(mirrors++);
       t.kind = MeshTransform::Kind::mirror;
-      t.axis = cli_axis("--mirror", arg);
+      t.axis = cli_axis("--mirror", arg, arg);
     } else {
       continue;
     }

@@ -42,6 +42,24 @@ std::string box_gdf(const std::string& title = "open box", double dz = 0.0, int 
   return s.str();
 }
 
+// `gdf` with the vertex order of panel `panel` (from 1) reversed: its normal
+// points into the box, against its neighbours'.
+std::string reversed_panel(const std::string& gdf, int panel) {
+  std::vector<std::string> lines;
+  std::istringstream in(gdf);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  const std::size_t first = 4 + 4 * static_cast<std::size_t>(panel - 1);
+  std::swap(lines[first + 1], lines[first + 3]);
+  std::string out;
+  for (const auto& line : lines) out += line + "\n";
+  return out;
+}
+
+// A fixed generated hemisphere body whose mesh mapping also holds `keys`.
+std::string generated_with(const std::string& keys) {
+  return "bodies:\n  - mesh: {generator: hemisphere, radius: 1, panels: 64, " + keys + "}\n    fixed: true\n";
+}
+
 std::string test_mesh(const std::string& name) {
   std::ifstream in(std::string(HYDRA_TEST_DATA) + "/meshes/" + name);
   return std::string(std::istreambuf_iterator<char>(in), {});
@@ -141,7 +159,31 @@ std::vector<Case> cases() {
       {"mesh_above_water",
        {{"mesh.gdf", box_gdf("open box", 2.0)}, {"c.yaml", box_body}},
        "check c.yaml",
-       {"mesh.gdf:5", "above the free surface", "z <= 0"}},
+       {"mesh.gdf: body 'body1': no part of the mesh lies below z = 0", "place the body in the water", "draft"}},
+      {"mesh_inconsistently_oriented",
+       {{"mesh.gdf", reversed_panel(box_gdf(), 2)}, {"c.yaml", box_body}},
+       "check c.yaml",
+       {"mesh.gdf:", "share an edge run in the same direction", "(line 9)", "'repair: true'"}},
+      {"mesh_transform_axis",
+       {{"c.yaml", generated_with("transform: [{rotate: {axis: w, degrees: 10}}]")}},
+       "check c.yaml",
+       {"c.yaml:2:", "bodies[0].mesh.transform[0].rotate.axis: 'w' is not an axis: x, y or z"}},
+      {"mesh_transform_unknown_step",
+       {{"c.yaml", generated_with("transform: [{rotat: {axis: x, degrees: 10}}]")}},
+       "check c.yaml",
+       {"c.yaml:2:", "bodies[0].mesh.transform[0]: unknown key 'rotat'; did you mean 'rotate'?"}},
+      {"mesh_draft_negative",
+       {{"c.yaml", generated_with("draft: -1")}},
+       "check c.yaml",
+       {"c.yaml:2:", "bodies[0].mesh.draft: -1 is out of range: expected a value > 0"}},
+      {"mesh_repair_not_in_this_build",
+       {{"c.yaml", generated_with("repair: true")}},
+       "check c.yaml",
+       {"c.yaml:2:", "body 'body1': repair: not implemented yet"}},
+      {"mesh_remesh_not_in_this_build",
+       {{"c.yaml", generated_with("remesh: {tool: gmsh, size: 0.2}")}},
+       "check c.yaml",
+       {"c.yaml:2:", "body 'body1': remesh: not implemented yet (tool 'gmsh')"}},
       {"generated_mesh_above_water",
        {{"c.yaml", "bodies:\n  - mesh: {generator: sphere, radius: 1, centre_z: 3, panels: 64}\n    fixed: true\n"}},
        "check c.yaml",

@@ -316,7 +316,6 @@ TEST(Cli, BadMeshesGiveOneLineErrorsWithFileAndLine) {
       {"bad_token.gdf", {"bad_token.gdf:10", "abc"}},
       {"bad_nan.gdf", {"bad_nan.gdf:10"}},
       {"bad_zero_area.gdf", {"bad_zero_area.gdf:9", "zero area"}},
-      {"bad_above.gdf", {"bad_above.gdf:9", "above the free surface"}},
       {"bad_inverted.gdf", {"bad_inverted.gdf", "normals point into the body"}},
   };
   for (const auto& [file, fragments] : cases) {
@@ -649,9 +648,9 @@ TEST(Cli, MeshConvertRoundTripsThroughEveryFormat) {
   expect_contains(r, "format:            stl\n");
   expect_contains(r, "volume [m^3]:      1 ");
   // The mesh checks run before writing; errors name the file and line.
-  r = run_hydra("mesh-convert " + quote(data + "/meshes/bad_above.gdf") + " x.stl", cwd);
+  r = run_hydra("mesh-convert " + quote(data + "/meshes/bad_zero_area.gdf") + " x.stl", cwd);
   expect_one_line_error(r);
-  expect_contains(r, "bad_above.gdf:9");
+  expect_contains(r, "bad_zero_area.gdf:9");
   EXPECT_FALSE(fs::exists(cwd / "x.stl"));
   r = run_hydra("mesh-convert box.stl box.obj", cwd);
   expect_one_line_error(r);
@@ -703,4 +702,97 @@ TEST(Cli, ClosedStlHullHasTheHydrostaticsOfTheGeneratedBox) {
     ASSERT_TRUE(from_stl.count(quantity)) << quantity;
     EXPECT_NEAR(from_stl.at(quantity), value, 1e-9 * (1.0 + std::abs(value))) << quantity;
   }
+}
+
+// ---- shaping a CAD surface (core/src/mesh/shaping.hpp) -------------------------
+
+namespace {
+
+// A closed box as CAD exports it in a z-down frame (keel at z = 0, top at
+// z = -3): x in [-2, 2], y in [-1, 1]; ASCII STL, normals out.
+fs::path z_down_box(const fs::path& dir) {
+  const double x[2] = {-2, 2}, y[2] = {-1, 1}, z[2] = {-3, 0};
+  const auto p = [&](int i) { return fmt::format("{} {} {}", x[i & 1], y[(i >> 1) & 1], z[(i >> 2) & 1]); };
+  // Faces as corner indices (bit 0: x, bit 1: y, bit 2: z), anticlockwise seen from outside.
+  const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  std::string stl = "solid zdown\n";
+  for (const auto& f : faces)
+    for (const auto& t : {std::array<int, 3>{f[0], f[1], f[2]}, std::array<int, 3>{f[0], f[2], f[3]}})
+      stl += fmt::format("facet normal 0 0 0\nouter loop\nvertex {}\nvertex {}\nvertex {}\nendloop\nendfacet\n",
+                         p(t[0]), p(t[1]), p(t[2]));
+  const fs::path file = dir / "zdown.stl";
+  std::ofstream(file) << stl + "endsolid zdown\n";
+  return file;
+}
+
+}  // namespace
+
+// Turned upright and put at its draft, the box is clipped at z = 0: the
+// hydrostatics and the quality report of the 4 x 2 x 1.25 wetted box.
+TEST(Cli, MeshInfoTurnsAndPutsACadSurfaceAtItsDraft) {
+  const fs::path cwd = scratch_directory("hydra_cli_shaping");
+  fs::create_directories(cwd);
+  const fs::path box = z_down_box(cwd);
+  auto r = run_hydra("mesh-info " + quote(box.string()) + " --rotate x:180 --draft 1.25 --wavelength 20", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "closed surface of 12 panels clipped at z = 0");
+  expect_contains(r, "volume [m^3]:      10 ");
+  expect_contains(r, ", -0.625)\n");  // the centre of buoyancy, 0.625 m down
+  expect_contains(r, "waterplane area [m^2]:  8\n");
+  expect_contains(r, "wetted area [m^2]:      23\n");
+  expect_contains(r, "panels:            ");
+  expect_contains(r, "aspect ratio:      max ");
+  expect_contains(r, "panel size [m]:    max 4.");  // the bottom triangles' diagonal, sqrt(20)
+  expect_contains(r, "panels per wavelength: 4.47");
+  // The steps apply in the order given: shifted down first, then turned, it is in the air.
+  r = run_hydra("mesh-info " + quote(box.string()) + " --rotate x:180 --translate=0,0,-1.25", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "volume [m^3]:      10 ");
+  r = run_hydra("mesh-info " + quote(box.string()) + " --translate=0,0,-1.25 --rotate x:180", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "no part of the mesh lies below z = 0");
+  // Mirrored in y = 0 it is the same box, its normals still out.
+  r = run_hydra("mesh-info " + quote(box.string()) + " --mirror y --rotate x:180 --draft 1.25", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "volume [m^3]:      10 ");
+  // mesh-convert goes the same way, and its GDF reads back.
+  r = run_hydra("mesh-convert " + quote(box.string()) + " wetted.gdf --rotate x:180 --draft 1.25", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_hydra("mesh-info wetted.gdf", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "volume [m^3]:      10 ");
+  expect_contains(r, "waterplane area [m^2]:  8\n");
+  // Bad options name themselves.
+  r = run_hydra("mesh-info " + quote(box.string()) + " --rotate w:10", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "--rotate w:10: 'w' is not an axis: x, y or z");
+  r = run_hydra("mesh-info " + quote(box.string()) + " --translate 1,2", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "expected DX,DY,DZ");
+  r = run_hydra("mesh-info " + quote(box.string()) + " --repair", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "repair: not implemented yet");
+}
+
+// A GDF that reaches above z = 0 is clipped there like a CAD surface (the
+// open box 2 x 1 of bad_above.gdf ends at z = 0.3: below, 2 x 1 x 0.5).
+TEST(Cli, MeshAboveTheWaterIsClipped) {
+  const auto r = run_hydra("mesh-info " + quote(data + "/meshes/bad_above.gdf"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "clipped at z = 0: 1 kept, 4 cut at the waterline");
+  expect_contains(r, "volume [m^3]:      1 ");
+}
+
+// KCS.stl has 47 edges at its stern shaft boss run alike by both their
+// triangles: refused, naming two triangles and the repair that would orient them.
+TEST(Cli, KcsIsRefusedNamingTwoTrianglesAndTheRepair) {
+  const std::string kcs = std::string(HYDRA_REFERENCE_DATA) + "/kcs/KCS.stl";
+  const auto r = run_hydra("mesh-info " + quote(kcs) + " --rotate x:180 --draft 10.8");
+  expect_one_line_error(r);
+  expect_contains(r, "KCS.stl:");
+  expect_contains(r, "share an edge run in the same direction");
+  EXPECT_TRUE(std::regex_search(r.output, std::regex(R"(panel \d+ \(line \d+\) and panel \d+ \(line \d+\))")))
+      << r.output;
+  expect_contains(r, "'repair: true'");
+  expect_contains(r, "`--repair`");
 }

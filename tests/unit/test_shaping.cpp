@@ -268,6 +268,29 @@ TEST(Shaping, InconsistentOrientationNamesBothPanelsAndTheRepair) {
   EXPECT_NO_THROW(hydra::shape_mesh(flipped, generated));
 }
 
+// A lid in the hull's file (WAMIT's IRR = 1 layout) may face either way, and
+// two closed bodies may touch along an edge: neither is an orientation error.
+TEST(Shaping, OrientationCheckLeavesLidsAndTouchingBodiesAlone) {
+  const Mesh hull = hydra::testing::box_mesh(2.0, 2.0, 1.0, 2);
+  for (double up : {1.0, -1.0}) {
+    std::vector<std::array<Vec3, 4>> quads;
+    for (const auto& p : hull.panels()) quads.push_back(p.vertices);
+    for (int i = 0; i < 2; ++i)
+      for (int j = 0; j < 2; ++j) {
+        const double x0 = -1.0 + i, y0 = -1.0 + j;
+        std::array<Vec3, 4> q = {Vec3(x0, y0, 0), Vec3(x0 + 1, y0, 0), Vec3(x0 + 1, y0 + 1, 0), Vec3(x0, y0 + 1, 0)};
+        if (up < 0) std::swap(q[1], q[3]);
+        quads.push_back(q);
+      }
+    EXPECT_NO_THROW(hydra::check_orientation(Mesh::from_quads(quads))) << up;
+  }
+  const Mesh a = closed_box(Vec3(0, 0, -3), Vec3(1, 1, -2), 1), b = closed_box(Vec3(1, 1, -3), Vec3(2, 2, -2), 1);
+  std::vector<std::array<Vec3, 4>> both;
+  for (const Mesh* m : {&a, &b})
+    for (const auto& p : m->panels()) both.push_back(p.vertices);
+  EXPECT_NO_THROW(hydra::check_orientation(Mesh::from_quads(both)));
+}
+
 TEST(Shaping, NothingBelowTheWaterIsRefused) {
   expect_input_error([] { hydra::shape_mesh(closed_box(Vec3(-1, -1, 1), Vec3(1, 1, 2), 1), MeshShaping{}); },
                      {"no part of the mesh lies below z = 0", "draft"});

@@ -167,7 +167,9 @@ SectionSpec mesh_rotation() {
           "bodies[i].mesh.transform[j].rotate",
           "a rotation about an axis through the origin, right-handed",
           {Key("axis", kString, "the axis").choices({"x", "y", "z"}).required(),
-           Key("degrees", kReal, "the angle, anticlockwise looking down the axis").unit("deg").required()}};
+           Key("degrees", kReal, "the angle, right-handed: anticlockwise seen from the positive end of the axis")
+               .unit("deg")
+               .required()}};
 }
 
 SectionSpec mass() {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -44,10 +45,18 @@ bool check_orientation(const Mesh& mesh) {
     bool forward;        // the panel runs it lo -> hi
     std::size_t panel;
   };
+  // Panels lying on z = 0 are a lid (WAMIT's IRR = 1 layout), whose
+  // orientation does not matter (only its sources enter): not judged.
+  const double tolerance = 1e-6 * mesh.characteristic_length();
+  const auto on_free_surface = [&](const Panel& p) {
+    for (int k = 0; k < p.vertex_count; ++k)
+      if (std::abs(p.vertices[k].z()) > tolerance) return false;
+    return true;
+  };
   std::vector<Directed> edges;
   edges.reserve(4 * panels.size());
   for (std::size_t p = 0; p < panels.size(); ++p)
-    for (int k = 0, n = panels[p].vertex_count; k < n; ++k) {
+    for (int k = 0, n = on_free_surface(panels[p]) ? 0 : panels[p].vertex_count; k < n; ++k) {
       const std::size_t a = id[4 * p + k], b = id[4 * p + (k + 1) % n];
       if (a != b) edges.push_back({std::min(a, b), std::max(a, b), a < b, p});
     }
@@ -75,6 +84,7 @@ bool check_orientation(const Mesh& mesh) {
     if (edges[two].forward != edges[one].forward) one = first + 1, two = first + 2;  // the other way twice
     const Panel& a = panels[edges[one].panel];
     const Panel& b = panels[edges[two].panel];
+    if (a.centroid == b.centroid) continue;  // one panel twice: the mesh checks' duplicate, named as such
     throw InputError(
         SourceLocation{mesh.source(), b.source_line, 0},
         fmt::format("panel {} (line {}) and panel {} (line {}) share an edge run in the same direction: their normals "

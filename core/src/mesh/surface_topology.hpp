@@ -13,7 +13,10 @@ namespace hydra {
 // normals point to opposite sides of the surface (or the surface folds onto
 // itself), so no clip, volume or normal direction of it means anything.
 // Vertices are shared by equal coordinates (an STL is welded when read).
-// An edge of more than two panels (a non-manifold junction) is not judged.
+// An edge of several closed surfaces (two boxes touching) is accepted when
+// run as often one way as the other; panels lying on z = 0 (a lid, WAMIT's
+// IRR = 1 layout, whose orientation does not matter) and a panel given twice
+// (the mesh checks' duplicate) are not judged.
 // Returns whether the surface is closed (every edge shared by two panels).
 bool check_orientation(const Mesh& mesh);
 

@@ -77,7 +77,13 @@ LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, con
   // a mesh at z <= 0 given none of them is left as it is.
   MeshShaping shaping = body.mesh.shaping;
   shaping.half_y = body.symmetry.y_plane;
-  mesh = shape_mesh(std::move(mesh), shaping, body.name);
+  try {
+    mesh = shape_mesh(std::move(mesh), shaping, body.name);
+  } catch (const InputError& e) {
+    // A generated mesh has no file: the config's mesh entry is the place.
+    if (body.mesh.generator.empty() || e.where().line > 0) throw;
+    throw InputError(body.mesh.where, e.what());  // "generator NAME: ..."
+  }
   check_coordinates(mesh);  // before its size sets the tolerance of z = 0 below
   LoadedHull out;
   // Panels on z = 0 solved as hull panels would give wrong results without a
