@@ -796,3 +796,27 @@ TEST(Cli, KcsIsRefusedNamingTwoTrianglesAndTheRepair) {
   expect_contains(r, "'repair: true'");
   expect_contains(r, "`--repair`");
 }
+
+// A run warns (and goes on) when a body has fewer than 5 panels per
+// wavelength at its highest frequency: the 24-panel unit hemisphere at
+// omega = 5 rad/s (a 2.47 m wave) has 3.2; with 1000 panels there is no warning.
+TEST(Cli, CoarsePanelsForTheShortestWaveAreAWarning) {
+  const fs::path cwd = scratch_directory("hydra_cli_wavelength");
+  fs::create_directories(cwd);
+  for (const int panels : {24, 1000}) {
+    SCOPED_TRACE(panels);
+    std::ofstream(cwd / "w.yaml") << fmt::format(
+        "bodies:\n  - mesh: {{generator: hemisphere, radius: 1, panels: {}}}\n    fixed: true\n"
+        "frequencies: {{omega: [1, 5]}}\n",
+        panels);
+    const auto r = run_hydra("check w.yaml", cwd);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    if (panels == 24) {
+      expect_contains(r, "hydra: warning: body 'body1': 3.22 panels per wavelength");
+      expect_contains(r, "5 to 8 panels per wavelength");
+      expect_contains(r, "refine the mesh or lower the highest frequency");
+    } else {
+      EXPECT_EQ(r.output.find("panels per wavelength"), std::string::npos) << r.output;
+    }
+  }
+}

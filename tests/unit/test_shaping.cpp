@@ -154,6 +154,19 @@ TEST(Shaping, TranslationScaleAndDraft) {
   EXPECT_NEAR(enclosed_volume(drafted), 8.0, 1e-12);
 }
 
+// A half mesh (GDF ISY = 1) keeps its plane through a shift in z; a rotation
+// makes it whole first.
+TEST(Shaping, HalfMeshIsMadeWholeOnlyWhenItsPlaneMoves) {
+  Mesh half = hydra::testing::box_mesh(2.0, 2.0, 1.0, 2, 0.5);
+  half.set_stored_symmetry(hydra::Symmetry{false, true});
+  const Mesh lowered = hydra::put_at_draft(half, 2.0);
+  EXPECT_TRUE(lowered.stored_symmetry().y_plane);
+  EXPECT_EQ(lowered.size(), half.size());
+  const Mesh turned = hydra::apply_transform(half, rotation(2, 90));
+  EXPECT_FALSE(turned.stored_symmetry().y_plane);
+  EXPECT_EQ(turned.size(), 2 * half.size());
+}
+
 // A CAD box in its own frame (z down, keel at z = 0), turned upright and put
 // at its draft: the wetted box below z = 0, exact, and passing the checks.
 TEST(Shaping, PipelineTurnsPutsAtDraftAndClips) {

@@ -160,13 +160,29 @@ double highest(const Mesh& mesh) {
   return z;
 }
 
+// Whether the vertical planes x = 0 and y = 0 stay where they are: a shift
+// in z (the draft), a scale, a mirror in z = 0.
+bool keeps_vertical_planes(const MeshTransform& t) {
+  switch (t.kind) {
+    case MeshTransform::Kind::translate:
+      return t.offset.x() == 0.0 && t.offset.y() == 0.0;
+    case MeshTransform::Kind::scale:
+      return true;
+    case MeshTransform::Kind::mirror:
+      return t.axis == 2;
+    case MeshTransform::Kind::rotate:
+      return false;
+  }
+  return false;
+}
+
 }  // namespace
 
 Mesh apply_transform(const Mesh& stored, const MeshTransform& t) {
-  // A half mesh is made whole first: a rotation or a shift in x or y would
-  // move its planes. The planes the config declares are checked afterwards.
+  // A half mesh is made whole first when its planes would move (a rotation,
+  // a shift in x or y); the planes the config declares are checked afterwards.
   Mesh mesh = stored;
-  if (reflection_mask(stored.stored_symmetry()) != 0) {
+  if (reflection_mask(stored.stored_symmetry()) != 0 && !keeps_vertical_planes(t)) {
     mesh = stored.reflected();
     mesh.set_symmetry(stored.symmetry());
   }
@@ -235,10 +251,13 @@ Mesh shape_mesh(Mesh mesh, const MeshShaping& spec, const std::string& name) {
   // which it makes pass), replaced by the mesh repair module before merging.
   if (spec.repair)
     throw InputError(spec.repair_where, body + "repair: not implemented yet (this build reads the surface as it is)");
-  bool closed = false;
-  if (spec.check_orientation) closed = check_orientation(mesh);
   for (const MeshTransform& t : spec.transforms) mesh = apply_transform(mesh, t);
   if (spec.draft) mesh = put_at_draft(mesh, *spec.draft);
+  // Orientation is unchanged by the transforms (a mirror reverses every
+  // panel); checked once the mesh is placed, so that what lies on z = 0 is
+  // a lid or a deck, not a CAD keel in its own frame.
+  bool closed = false;
+  if (spec.check_orientation) closed = check_orientation(mesh);
   ClipReport clip;
   const std::size_t read = mesh.size();
   mesh = clip_at_waterline(mesh, &clip);

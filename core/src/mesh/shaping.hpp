@@ -2,7 +2,7 @@
 // From a surface as read (a closed CAD solid in its own frame, or a wetted
 // hull) to the wetted panel mesh a run solves (docs/config.md, "Mesh
 // shaping"): in order
-//   read -> [repair] -> orientation check -> transforms -> draft -> clip at z = 0
+//   read -> [repair] -> transforms -> draft -> orientation check -> clip at z = 0
 //   -> [half cut at y = 0 -> remesh] -> (the mesh checks, run/prepare.cpp)
 // One MeshShaping drives both a run (bodies[i].mesh: transform, draft,
 // repair, remesh) and `hydra mesh-info` / `mesh-convert` (--rotate,
@@ -50,8 +50,6 @@ struct MeshShaping {
   SourceLocation draft_where;
   bool half_y = false;  // keep y >= 0 before remeshing (a body with `symmetry: [y]`)
   std::optional<RemeshRequest> remesh;
-
-  bool moves() const { return !transforms.empty() || draft.has_value(); }
 };
 
 // The whole pipeline: `read` shaped by `spec`. A mesh entirely at z <= 0 (within
@@ -59,9 +57,10 @@ struct MeshShaping {
 // bit for bit as it went in. `name` names the body in messages ("" outside a run).
 Mesh shape_mesh(Mesh read, const MeshShaping& spec, const std::string& name = "");
 
-// Each transform applied to every vertex (a half mesh is made whole first:
-// its planes need not survive a rotation). A mirror reverses every panel's
-// vertex order so that the normals still point out of the body.
+// Each transform applied to every vertex (a half mesh is made whole first
+// unless its planes stay: a shift in z, a scale, a mirror in z = 0). A mirror
+// reverses every panel's vertex order so that the normals still point out of
+// the body.
 Mesh apply_transform(const Mesh& mesh, const MeshTransform& t);
 
 // Translated in z so that its lowest vertex (the keel) is at z = -draft.

@@ -2,7 +2,7 @@
 // The topology of a panel surface: which panels share an edge and whether
 // they run it in opposite directions (consistently oriented neighbours).
 // Moved here from the STL reader so that a mesh is checked in core, after a
-// future repair step and before it is transformed and clipped (shaping.hpp).
+// future repair step and before it is clipped (shaping.hpp).
 
 #include "hydra/mesh/mesh.hpp"
 
