@@ -127,6 +127,8 @@ struct ShapeOptions {
   std::vector<std::string> rotate, translate, mirror;
   std::optional<double> draft;
   bool repair = false;
+  std::string remesh;  // a YAML mapping, as the config's `remesh`
+  bool half_y = false;
   CLI::Option *rotate_option = nullptr, *translate_option = nullptr, *mirror_option = nullptr;
 };
 
@@ -147,6 +149,12 @@ void add_shape_options(CLI::App* command, ShapeOptions& o) {
                         ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   command->add_option("--draft", o.draft, "T [m] > 0: after the transforms, put the lowest point at z = -T");
   command->add_flag("--repair", o.repair, "repair the surface before the transforms (as `repair: true`)");
+  command->add_option("--remesh", o.remesh,
+                      "'{tool: NAME, PARAM: VALUE, ...}': remesh the wetted surface after the clip at z = 0 (as "
+                      "`remesh:`; `hydra describe gmsh_remesh`)");
+  command->add_flag("--half-y", o.half_y,
+                    "with --remesh: the hull is symmetric about y = 0; remesh its half y >= 0, kept as a half "
+                    "mesh (GDF ISY = 1; as `symmetry: [y]`)");
 }
 
 int cli_axis(const std::string& option, const std::string& arg, const std::string& text) {
@@ -165,7 +173,7 @@ double cli_number(const std::string& option, const std::string& arg, const std::
 }
 
 // The transforms in the order of the command line (CLI11's parse order).
-MeshShaping shaping_of(const CLI::App* command, const ShapeOptions& o) {
+MeshShaping shaping_of(const CLI::App* command, const ShapeOptions& o, const PluginRegistry& registry) {
   MeshShaping shaping;
   std::size_t rotations = 0, translations = 0, mirrors = 0;
   for (const CLI::Option* option : command->parse_order()) {
@@ -202,6 +210,10 @@ MeshShaping shaping_of(const CLI::App* command, const ShapeOptions& o) {
   }
   shaping.repair = o.repair;
   shaping.repair_where = SourceLocation{"--repair"};
+  if (!o.remesh.empty()) shaping.remesh = remesh_option(o.remesh, registry);
+  if (o.half_y && !shaping.remesh)
+    throw InputError(SourceLocation{"--half-y"}, "--half-y halves the hull for --remesh: give --remesh too");
+  shaping.half_y = o.half_y;
   return shaping;
 }
 
@@ -215,7 +227,13 @@ Mesh read_checked_mesh(PluginRegistry& registry, const fs::path& file, const std
   Mesh mesh = registry.create_as<MeshReader>(*plugin, ParamSet{})->read(file);
   if (mesh.source().empty()) mesh.set_source(file.string());
   check_coordinates(mesh);
-  mesh = shape_mesh(std::move(mesh), shaping);
+  std::shared_ptr<MeshRemesher> remesher;
+  RemeshStep remesh;  // no frequencies: the remesher is told no wavelength
+  if (shaping.remesh) {
+    remesher = registry.create_as<MeshRemesher>(registry.remesher(shaping.remesh->tool), shaping.remesh->params);
+    remesh.remesher = remesher.get();
+  }
+  mesh = shape_mesh(std::move(mesh), shaping, "", remesh);
   for (const auto& w : check_mesh(mesh)) spdlog::warn("{}", w);
   if (format_used) *format_used = format;
   return mesh;
@@ -482,10 +500,10 @@ int main(int argc, char** argv) {
     if (*plugins) return cmd_plugins(registry);
     if (*describe) return cmd_describe(registry, name, describe_format_name);
     if (*mesh_info)
-      return cmd_mesh_info(registry, mesh_file, mesh_format, shaping_of(mesh_info, info_shape), wavelength);
+      return cmd_mesh_info(registry, mesh_file, mesh_format, shaping_of(mesh_info, info_shape, registry), wavelength);
     if (*mesh_convert)
       return cmd_mesh_convert(registry, convert_in, convert_out, convert_in_format, convert_out_format,
-                              shaping_of(mesh_convert, convert_shape));
+                              shaping_of(mesh_convert, convert_shape, registry));
     if (*compare) return cmd_compare(registry, compare_args);
   } catch (const InputError& e) {
     fmt::print(stderr, "hydra: error: {}\n", e.what());

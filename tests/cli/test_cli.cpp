@@ -769,9 +769,17 @@ TEST(Cli, MeshInfoTurnsAndPutsACadSurfaceAtItsDraft) {
   r = run_hydra("mesh-info " + quote(box.string()) + " --translate 1,2", cwd);
   expect_one_line_error(r);
   expect_contains(r, "expected DX,DY,DZ");
-  r = run_hydra("mesh-info " + quote(box.string()) + " --repair", cwd);
+  r = run_hydra("mesh-info " + quote(box.string()) + " --repair --rotate x:180 --draft 1.25", cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "repair changed nothing");
+  expect_contains(r, "volume [m^3]:      10 ");
+  r = run_hydra("mesh-info " + quote(box.string()) + " --half-y", cwd);
   expect_one_line_error(r);
-  expect_contains(r, "repair: not implemented yet");
+  expect_contains(r, "--half-y halves the hull for --remesh: give --remesh too");
+  r = run_hydra("mesh-info " + quote(box.string()) + " --remesh '{tool: gmsh, panel: 10}'", cwd);
+  expect_one_line_error(r);
+  expect_contains(r, "--remesh '{tool: gmsh, panel: 10}'");
+  expect_contains(r, "unknown key 'panel'");
 }
 
 // A GDF that reaches above z = 0 is clipped there like a CAD surface (the
@@ -795,6 +803,30 @@ TEST(Cli, KcsIsRefusedNamingTwoTrianglesAndTheRepair) {
       << r.output;
   expect_contains(r, "'repair: true'");
   expect_contains(r, "`--repair`");
+}
+
+// With --repair the same file is mended (the double walls where the
+// mirrored halves meet at the shaft boss, the stray triangle at the stem:
+// tests/unit/test_repair.cpp) and its wetted part at T = 10.8 m has the
+// published hydrostatics (tests/data/reference/kcs/README.md): volume 52,030
+// m^3 (the STL's own 52,002), LCB -1.48 % Lpp from midship (x = 111.59 m from
+// the AP), waterplane 6,152 m^2, wetted area 9,547 m^2 (measured on the STL).
+TEST(Cli, KcsRepairedHasThePublishedHydrostatics) {
+  const std::string kcs = std::string(HYDRA_REFERENCE_DATA) + "/kcs/KCS.stl";
+  const auto r = run_hydra("mesh-info " + quote(kcs) + " --repair --rotate x:180 --draft 10.8");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "repair removed double walls, pairs of coincident panels of opposite orientation: 15");
+  expect_contains(r, "repair removed dangling panels hanging off an edge of three or more: 1");
+  const auto number = [&](const std::string& pattern) {
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(r.output, m, std::regex(pattern))) << pattern << "\n" << r.output;
+    return m.size() > 1 ? std::stod(m[1].str()) : 0.0;
+  };
+  EXPECT_NEAR(number(R"(volume \[m\^3\]: +([0-9.e+]+))"), 52030.0, 0.005 * 52030.0);
+  const double lpp = 230.0, lcb = number(R"(centre of buoyancy \[m\]: \(([-0-9.e+]+),)");
+  EXPECT_NEAR((lcb - lpp / 2) / lpp, -0.0148, 0.001);
+  EXPECT_NEAR(number(R"(waterplane area \[m\^2\]: +([0-9.e+]+))"), 6152.0, 0.005 * 6152.0);
+  EXPECT_NEAR(number(R"(wetted area \[m\^2\]: +([0-9.e+]+))"), 9547.0, 0.005 * 9547.0);
 }
 
 // A run warns (and goes on) when a body has fewer than 5 panels per

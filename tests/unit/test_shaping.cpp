@@ -275,7 +275,11 @@ TEST(Shaping, InconsistentOrientationNamesBothPanelsAndTheRepair) {
   MeshShaping repair;
   repair.repair = true;
   repair.repair_where = hydra::SourceLocation{"c.yaml", 4, 5};
-  expect_input_error([&] { hydra::shape_mesh(flipped, repair); }, {"repair: not implemented yet"});
+  // Repair turns the panel to agree with its neighbours: the box's wetted part again.
+  const Mesh mended = hydra::shape_mesh(flipped, repair), wetted = hydra::shape_mesh(box, MeshShaping{});
+  ASSERT_EQ(mended.size(), wetted.size());
+  for (std::size_t i = 0; i < wetted.size(); ++i)
+    EXPECT_NEAR(mended.panels()[i].normal.dot(wetted.panels()[i].normal), 1.0, 1e-12) << "panel " << i + 1;
   MeshShaping generated;
   generated.check_orientation = false;
   EXPECT_NO_THROW(hydra::shape_mesh(flipped, generated));
@@ -346,9 +350,11 @@ TEST(Shaping, ConfigKeysAreParsedInOrder) {
   EXPECT_FALSE(s.repair);
   EXPECT_FALSE(s.check_orientation);  // a generated mesh
   EXPECT_EQ(c.bodies[0].mesh.generator_params.real("radius"), 1.0);
-  const auto r = load("remesh", "remesh: {tool: gmsh, size: 0.2}, repair: true");
+  const auto r = load("remesh", "remesh: {tool: gmsh, panels: 300}, repair: true");
   ASSERT_TRUE(r.bodies[0].mesh.shaping.remesh);
   EXPECT_EQ(r.bodies[0].mesh.shaping.remesh->tool, "gmsh");
+  EXPECT_EQ(r.bodies[0].mesh.shaping.remesh->params.integer("panels"), 300);
+  EXPECT_TRUE(r.bodies[0].mesh.shaping.remesh->params.boolean("quads"));  // the plugin's default
   EXPECT_TRUE(r.bodies[0].mesh.shaping.repair);
   EXPECT_EQ(r.bodies[0].mesh.shaping.repair_where.line, 2);
 }

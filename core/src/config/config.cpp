@@ -377,8 +377,26 @@ MeshTransform mesh_transform(const Node& n) {
   return t;
 }
 
+// `remesh: {tool: NAME, PARAM: VALUE, ...}`: the remesher plugin of the tool
+// and its parameters, validated against its description.
+RemeshRequest remesh_request(const Node& r, const PluginRegistry& registry) {
+  if (!r.is_map()) r.fail("expected {tool: NAME, PARAM: VALUE, ...} (`hydra plugins` lists the remeshers)");
+  RemeshRequest request;
+  request.where = r.where();
+  const Node tool = r.require("tool");
+  request.tool = tool.scalar();
+  const LoadedPlugin* p = nullptr;
+  try {
+    p = &registry.remesher(request.tool);
+  } catch (const InputError& e) {
+    tool.fail(e.what());
+  }
+  request.params = validate_params(r, p->descriptor.params, {"tool"}, "remesher '" + request.tool + "'");
+  return request;
+}
+
 // transform, draft, repair, remesh (schema: bodies.mesh), in MeshChoice::shaping.
-void mesh_shaping(const Node& n, MeshChoice& m) {
+void mesh_shaping(const Node& n, MeshChoice& m, const PluginRegistry& registry) {
   const SectionSpec& s = section("bodies.mesh");
   MeshShaping& shaping = m.shaping;
   shaping.check_orientation = !m.file.empty();
@@ -392,14 +410,7 @@ void mesh_shaping(const Node& n, MeshChoice& m) {
     shaping.repair = r->boolean();
     shaping.repair_where = r->where();
   }
-  if (auto r = n.get("remesh")) {
-    if (!r->is_map()) r->fail("expected {tool: NAME, PARAM: VALUE, ...}");
-    RemeshRequest request;
-    request.tool = r->require("tool").scalar();
-    request.params = std::make_shared<const YAML::Node>(YAML::Clone(r->yaml()));
-    request.where = r->where();
-    shaping.remesh = std::move(request);
-  }
+  if (auto r = n.get("remesh")) shaping.remesh = remesh_request(*r, registry);
 }
 
 MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry& registry, bool shaped = true) {
@@ -432,7 +443,7 @@ MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry
     } catch (const InputError& e) {
       (n.get("format") ? *n.get("format") : file).fail(e.what());
     }
-    if (shaped) mesh_shaping(n, m);
+    if (shaped) mesh_shaping(n, m, registry);
     return m;
   }
   const Node g = n.require("generator");
@@ -448,7 +459,7 @@ MeshChoice mesh_choice(const Node& n, const fs::path& base, const PluginRegistry
   reserved.insert(reserved.end(), shaping_keys.begin(), shaping_keys.end());
   m.generator_params = validate_params(n, std::get<GeneratorSpec>(p->descriptor.spec).params, reserved,
                                        "generator '" + m.generator + "'");
-  if (shaped) mesh_shaping(n, m);
+  if (shaped) mesh_shaping(n, m, registry);
   return m;
 }
 
@@ -806,6 +817,12 @@ std::string apply_override(YAML::Node& root, const fs::path& file, const std::st
 }
 
 }  // namespace
+
+RemeshRequest remesh_option(const std::string& text, const PluginRegistry& registry) {
+  const std::string where = "--remesh '" + text + "'";
+  const Node root(parse_yaml(where, text), std::make_shared<std::string>(where), "", std::make_shared<Overrides>());
+  return remesh_request(root, registry);
+}
 
 RunConfig load_config(const fs::path& file, PluginRegistry& registry, const std::vector<std::string>& overrides) {
   RunConfig c;

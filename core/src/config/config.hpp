@@ -107,4 +107,8 @@ struct RunConfig {
 RunConfig load_config(const std::filesystem::path& file, PluginRegistry& registry,
                       const std::vector<std::string>& overrides = {});
 
+// `hydra mesh-info` / `mesh-convert --remesh '{tool: gmsh, panels: 2400}'`:
+// the YAML mapping a config's `remesh` holds, validated the same way.
+RemeshRequest remesh_option(const std::string& text, const PluginRegistry& registry);
+
 }  // namespace hydra

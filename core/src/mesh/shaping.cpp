@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "hydra/util/log.hpp"
+#include "mesh/repair.hpp"
 #include "mesh/surface_topology.hpp"
 
 namespace hydra {
@@ -245,12 +246,41 @@ Mesh cut_at_plane_y0(const Mesh& mesh, ClipReport* report) {
   return keep_half_space(mesh, 1, -1.0, r);
 }
 
-Mesh shape_mesh(Mesh mesh, const MeshShaping& spec, const std::string& name) {
+namespace {
+
+// `repair: true`: what CAD exports break, mended before the transforms (so
+// that the orientation check after them passes) and reported line by line.
+Mesh repaired(Mesh mesh, const std::string& body) {
+  RepairReport report;
+  mesh = repair_surface(mesh, report);
+  if (!report.changed()) log::info(fmt::format("{}{}: repair changed nothing", body, mesh.source()));
+  for (const std::string& line : report.lines()) log::info(fmt::format("{}{}: repair {}", body, mesh.source(), line));
+  return mesh;
+}
+
+// `remesh`: the wetted surface (its half at y >= 0 for a body symmetric about
+// y = 0, stored as a half mesh that the run reflects) to the remesher plugin.
+Mesh remeshed(Mesh mesh, const MeshShaping& spec, const RemeshStep& step, const std::string& body) {
+  if (step.remesher == nullptr)
+    throw InputError(spec.remesh->where, body + "remesh: the tool '" + spec.remesh->tool + "' was not made (internal)");
+  if (spec.half_y && !mesh.stored_symmetry().y_plane) {
+    mesh = cut_at_plane_y0(mesh);
+    Symmetry stored = mesh.stored_symmetry();
+    stored.y_plane = true;
+    mesh.set_stored_symmetry(stored);
+  }
+  const std::size_t before = mesh.size();
+  Mesh out = step.remesher->remesh(mesh, step.context);
+  log::info(fmt::format("{}{}: remeshed by '{}': {} panels in, {} out{}", body, mesh.source(), spec.remesh->tool,
+                        before, out.size(), mesh.stored_symmetry().y_plane ? " (the half y >= 0)" : ""));
+  return out;
+}
+
+}  // namespace
+
+Mesh shape_mesh(Mesh mesh, const MeshShaping& spec, const std::string& name, const RemeshStep& remesh) {
   const std::string body = name.empty() ? "" : fmt::format("body '{}': ", name);
-  // ---- repair: the one place it is called (before the orientation check,
-  // which it makes pass), replaced by the mesh repair module before merging.
-  if (spec.repair)
-    throw InputError(spec.repair_where, body + "repair: not implemented yet (this build reads the surface as it is)");
+  if (spec.repair) mesh = repaired(std::move(mesh), body);
   for (const MeshTransform& t : spec.transforms) mesh = apply_transform(mesh, t);
   if (spec.draft) mesh = put_at_draft(mesh, *spec.draft);
   // Orientation is unchanged by the transforms (a mirror reverses every
@@ -272,13 +302,7 @@ Mesh shape_mesh(Mesh mesh, const MeshShaping& spec, const std::string& name) {
         "above dropped, {} on z = 0 (a deck) dropped",
         body, mesh.source(), spec.check_orientation ? (closed ? "closed " : "open ") : "", read, clip.kept, clip.cut,
         clip.pieces, clip.above, clip.deck));
-  // ---- remesh: the one place it is called (after the clip; a half hull
-  // with symmetry about y = 0), replaced by the remesher plugin before merging.
-  if (spec.remesh) {
-    if (spec.half_y) mesh = cut_at_plane_y0(mesh);
-    throw InputError(spec.remesh->where, body + "remesh: not implemented yet (tool '" + spec.remesh->tool +
-                                             "'); mesh the hull in the tool and give its file");
-  }
+  if (spec.remesh) mesh = remeshed(std::move(mesh), spec, remesh, body);
   return mesh;
 }
 

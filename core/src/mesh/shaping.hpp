@@ -15,10 +15,8 @@
 
 #include "hydra/error.hpp"
 #include "hydra/mesh/mesh.hpp"
-
-namespace YAML {
-class Node;
-}
+#include "hydra/mesh/remesher.hpp"
+#include "hydra/plugin/params.hpp"
 
 namespace hydra {
 
@@ -33,16 +31,24 @@ struct MeshTransform {
   SourceLocation where;
 };
 
-// `remesh: {tool: NAME, ...}`: carried to the remesher plugin (not in this
-// build): its name and its parameters as written, validated by the plugin.
+// `remesh: {tool: NAME, PARAM: VALUE, ...}`: the remesher plugin that
+// provides the tool (docs/meshing.md) and its parameters, validated against
+// the plugin's description when the config is read.
 struct RemeshRequest {
   std::string tool;
-  std::shared_ptr<const YAML::Node> params;  // the whole mapping, `tool` included
+  ParamSet params;
   SourceLocation where;
 };
 
+// The remesher a run or `hydra mesh-info`/`mesh-convert` made for a
+// RemeshRequest, and what the run tells it (its shortest wavelength).
+struct RemeshStep {
+  const MeshRemesher* remesher = nullptr;
+  RemeshContext context;
+};
+
 struct MeshShaping {
-  bool repair = false;  // weld, orient and close the surface before anything else (not in this build)
+  bool repair = false;  // mend what CAD exports break before anything else (mesh/repair.hpp)
   SourceLocation repair_where;
   bool check_orientation = true;  // neighbours oriented alike (a file's surface; generators are by construction)
   std::vector<MeshTransform> transforms;
@@ -54,8 +60,9 @@ struct MeshShaping {
 
 // The whole pipeline: `read` shaped by `spec`. A mesh entirely at z <= 0 (within
 // 1e-6 of its size) without transforms, draft, repair or remesh comes out
-// bit for bit as it went in. `name` names the body in messages ("" outside a run).
-Mesh shape_mesh(Mesh read, const MeshShaping& spec, const std::string& name = "");
+// bit for bit as it went in. `name` names the body in messages ("" outside a
+// run). `remesh` is required when spec.remesh is set.
+Mesh shape_mesh(Mesh read, const MeshShaping& spec, const std::string& name = "", const RemeshStep& remesh = {});
 
 // Each transform applied to every vertex (a half mesh is made whole first
 // unless its planes stay: a shift in z, a scale, a mirror in z = 0). A mirror

@@ -56,7 +56,9 @@ struct LoadedHull {
   SymmetryImages images;
 };
 
-LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, const Environment& env) {
+// `omegas`: the run's frequencies, whose shortest wavelength a remesher is told.
+LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, const Environment& env,
+                     const std::vector<double>& omegas) {
   Mesh mesh;
   if (body.mesh.generator.empty()) {
     mesh = registry.create_as<MeshReader>(registry.mesh_format(body.mesh.format), ParamSet{})->read(body.mesh.file);
@@ -77,8 +79,15 @@ LoadedHull load_hull(const BodyConfig& body, const PluginRegistry& registry, con
   // a mesh at z <= 0 given none of them is left as it is.
   MeshShaping shaping = body.mesh.shaping;
   shaping.half_y = body.symmetry.y_plane;
+  std::shared_ptr<MeshRemesher> remesher;
+  RemeshStep remesh{nullptr, RemeshContext{shortest_wavelength(omegas, env)}};
+  if (!std::isfinite(remesh.context.shortest_wavelength)) remesh.context.shortest_wavelength = 0.0;
+  if (shaping.remesh) {
+    remesher = registry.create_as<MeshRemesher>(registry.remesher(shaping.remesh->tool), shaping.remesh->params);
+    remesh.remesher = remesher.get();
+  }
   try {
-    mesh = shape_mesh(std::move(mesh), shaping, body.name);
+    mesh = shape_mesh(std::move(mesh), shaping, body.name, remesh);
   } catch (const InputError& e) {
     // A generated mesh has no file: the config's mesh entry is the place.
     if (body.mesh.generator.empty() || e.where().line > 0) throw;
@@ -187,12 +196,13 @@ void check_depth(const BodyConfig& body, const Mesh& mesh, const Environment& en
 }
 
 // Hull, lid and their mirror images (about the body's own planes), checked.
-PreparedBody prepare_geometry(const BodyConfig& body, const PluginRegistry& registry, const Environment& env) {
+PreparedBody prepare_geometry(const BodyConfig& body, const PluginRegistry& registry, const Environment& env,
+                              const std::vector<double>& omegas) {
   PreparedBody b;
   b.name = body.name;
   b.fixed = body.fixed;
   b.mesh_where = body.mesh.where;
-  LoadedHull loaded = load_hull(body, registry, env);
+  LoadedHull loaded = load_hull(body, registry, env, omegas);
   b.hull = std::move(loaded.hull);
   b.hull_images = std::move(loaded.images);
   b.lid = load_lid(body, b.hull, std::move(loaded.file_lid), registry, b.lid_images);
@@ -336,8 +346,8 @@ std::string symmetry_name(const Symmetry& s) {
 }
 
 Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid,
-                    const Environment& environment) {
-  LoadedHull loaded = load_hull(body, registry, environment);
+                    const Environment& environment, const std::vector<double>& omegas) {
+  LoadedHull loaded = load_hull(body, registry, environment, omegas);
   if (file_lid && loaded.file_lid.size() > 0) *file_lid = std::move(loaded.file_lid);
   return std::move(loaded.hull);
 }
@@ -353,7 +363,7 @@ PreparedRun prepare_run(const RunConfig& config, const PluginRegistry& registry)
                                                         choice.plugin, choice.params, choice.where));
       refuse(run.greens.back(), run.greens.back().object->validate(env, {}, config.omegas));
     }
-  for (const auto& body : config.bodies) run.bodies.push_back(prepare_geometry(body, registry, env));
+  for (const auto& body : config.bodies) run.bodies.push_back(prepare_geometry(body, registry, env, config.omegas));
   run.symmetry = use_common_planes(run.bodies);
   // The panels as the solver gives them to the Green functions: hulls, then lids.
   std::vector<Panel> panels;

@@ -86,8 +86,9 @@ PreparedRun prepare_run(const RunConfig& config, const PluginRegistry& registry)
 // `lid: true` without a lid file, an InputError naming their line otherwise.
 // The surface must be closed but at z = 0, on a half mesh's planes and, in
 // finite depth (`environment`), on the sea bed (MeshCheckOptions::closed_surface).
+// `omegas`: the frequencies whose shortest wavelength a remesher is told (none: not told).
 Mesh load_body_mesh(const BodyConfig& body, const PluginRegistry& registry, Mesh* file_lid = nullptr,
-                    const Environment& environment = {});
+                    const Environment& environment = {}, const std::vector<double>& omegas = {});
 
 // "x = 0", "y = 0", "x = 0 and y = 0" or "no plane", for messages.
 std::string symmetry_name(const Symmetry& s);
