@@ -130,7 +130,8 @@ SectionSpec mesh() {
        Key("format", kString, "mesh format (`hydra plugins`); with `file` only").fallback("by the file's extension"),
        Key("generator", kString, "mesh generator, given its parameters beside it (`hydra describe primitives`)"),
        Key("repair", kBoolean,
-           "weld, orient and close the surface before the transforms (not in this build: refused when true)")
+           "mend what CAD exports break (slivers, double walls, fins, orientation, small holes) before the transforms, "
+           "and report it")
            .value(false),
        Key("transform", kString,
            "steps applied in order after reading, about the origin (`hydra describe bodies.mesh.transform`)")
@@ -141,7 +142,8 @@ SectionSpec mesh() {
            .above(0)
            .fallback("none (as placed)"),
        Key("remesh", kString,
-           "remesh the clipped hull with a remesher plugin and its parameters (not in this build: refused)")
+           "remesh the clipped hull (its half y >= 0 with `symmetry: [y]`) with a remesher plugin and its parameters "
+           "(docs/meshing.md)")
            .forms("`{tool: NAME, PARAM: VALUE, ...}`")
            .fallback("none")}};
 }
