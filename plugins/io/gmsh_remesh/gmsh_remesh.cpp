@@ -4,6 +4,9 @@
 // patches Gmsh can parametrise, createGeometry builds the geometry, and the
 // patches are meshed anew (Frontal-Delaunay for quads, Blossom recombination)
 // with a size field graded toward the waterline and the ends of the body.
+// Before Gmsh, `condition` regularises the triangles with CGAL's isotropic
+// remeshing (condition.cpp): a CAD tessellation's slivers defeat Gmsh's
+// reparametrisation.
 //
 // Gmsh is GPL-2+: it stays in this optional plugin, loaded at run time.
 // Gmsh is one global state: every call holds one mutex, and gmsh::finalize
@@ -25,6 +28,7 @@
 #include <fmt/format.h>
 #include <gmsh.h>
 
+#include "condition.hpp"
 #include "hydra/error.hpp"
 #include "hydra/mesh/remesher.hpp"
 #include "hydra/util/log.hpp"
@@ -192,15 +196,38 @@ class Session {
     // Errors are logged, not thrown: an exception thrown inside Gmsh's OpenMP
     // regions ends the process (std::terminate). check() reads them instead.
     gmsh::option::setNumber("General.AbortOnError", 0);
+    // Gmsh's last error (logger::getLastError) outlives gmsh::finalize: a
+    // failed remesh's error would fail the next one. The errors of this
+    // session are read from its own log instead (at verbosity 1, errors only).
+    gmsh::logger::start();
   }
   ~Session() {
     try {
+      gmsh::logger::stop();
       gmsh::finalize();
     } catch (...) {
     }
   }
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
+
+  // The first error Gmsh logged since the last call ("" when none).
+  std::string new_error() {
+    std::vector<std::string> log;
+    gmsh::logger::get(log);
+    std::string first;
+    for (std::size_t i = seen_; i < log.size() && first.empty(); ++i)
+      if (log[i].rfind("Error", 0) == 0) {
+        const auto colon = log[i].find(':');
+        first = colon == std::string::npos ? log[i] : log[i].substr(colon + 1);
+        first.erase(0, first.find_first_not_of(' '));
+      }
+    seen_ = log.size();
+    return first;
+  }
+
+ private:
+  std::size_t seen_ = 0;
 };
 
 struct GmshMesh {
@@ -214,14 +241,14 @@ struct GmshMesh {
   std::vector<Element> elements;
 };
 
-GmshMesh read_gmsh_mesh() {
+GmshMesh read_gmsh_mesh(double scale) {
   GmshMesh m;
   std::vector<std::size_t> tags;
   std::vector<double> coord, param;
   gmsh::model::mesh::getNodes(tags, coord, param, -1, -1, true, false);
   for (std::size_t i = 0; i < tags.size(); ++i) {
     m.index[tags[i]] = static_cast<int>(m.nodes.size());
-    m.nodes.emplace_back(coord[3 * i], coord[3 * i + 1], coord[3 * i + 2]);
+    m.nodes.emplace_back(scale * coord[3 * i], scale * coord[3 * i + 1], scale * coord[3 * i + 2]);
   }
   gmsh::vectorpair surfaces;
   gmsh::model::getEntities(surfaces, 2);
@@ -333,7 +360,8 @@ class GmshRemesher final : public hydra::MeshRemesher {
         ends_length_(p.real("ends_length")),
         feature_angle_(p.real("feature_angle")),
         panels_per_wavelength_(p.real("panels_per_wavelength")),
-        keep_volume_(p.boolean("keep_volume")) {}
+        keep_volume_(p.boolean("keep_volume")),
+        condition_(p.boolean("condition")) {}
 
   Mesh remesh(const Mesh& surface, const hydra::RemeshContext& context) const override;
 
@@ -341,8 +369,8 @@ class GmshRemesher final : public hydra::MeshRemesher {
   std::string advice() const {
     return fmt::format(
         "try another feature_angle than {} deg or another panels than {}; a CAD tessellation with slivers or "
-        "folds may need repair or a finer, cleaner export first",
-        feature_angle_, panels_);
+        "folds may need repair or a finer, cleaner export first{}",
+        feature_angle_, panels_, condition_ ? "" : " (condition: true regularises it with CGAL)");
   }
   [[noreturn]] void fail(const Mesh& surface, const std::string& what) const {
     throw hydra::InputError(hydra::SourceLocation{surface.source()}, "remeshing with Gmsh (gmsh_remesh): " + what);
@@ -352,6 +380,7 @@ class GmshRemesher final : public hydra::MeshRemesher {
   bool quads_;
   double waterline_refinement_, ends_refinement_, ends_length_, feature_angle_, panels_per_wavelength_;
   bool keep_volume_;
+  bool condition_;
 };
 
 Mesh GmshRemesher::remesh(const Mesh& surface, const hydra::RemeshContext& context) const {
@@ -389,41 +418,77 @@ Mesh GmshRemesher::remesh(const Mesh& surface, const hydra::RemeshContext& conte
   field.h = std::sqrt(weighted / (panel_area * static_cast<double>(panels_)));
   if (context.shortest_wavelength > 0.0) field.h_max = context.shortest_wavelength / panels_per_wavelength_;
 
+  // The conditioning pass: the triangles remeshed uniformly, a little finer
+  // than the smallest size the field asks for, so that Gmsh parametrises
+  // well-shaped triangles and its mesh is not limited by theirs. The input
+  // stays what the orientation and keep_volume measure against.
+  Triangles conditioned;
+  hydra_gmsh_remesh::ConditionStats condition_stats;
+  double condition_seconds = 0.0, condition_edge = 0.0;
+  if (condition_) {
+    const auto condition_start = std::chrono::steady_clock::now();
+    double smallest = field.h / std::max(waterline_refinement_, ends_refinement_);
+    if (field.h_max > 0.0) smallest = std::min(smallest, field.h_max);
+    condition_edge = smallest / 1.5;
+    hydra_gmsh_remesh::Soup soup;
+    soup.points.reserve(input.nodes.size());
+    for (const auto& v : input.nodes) soup.points.push_back({v.x(), v.y(), v.z()});
+    soup.triangles = input.tris;
+    hydra_gmsh_remesh::ConditionOptions options;
+    options.target_edge_length = condition_edge;
+    options.iterations = 4;
+    options.feature_angle = feature_angle_;
+    options.plane_tol = plane_tol;
+    options.cut_at_y0 = input.cut_at_y0;
+    try {
+      soup = hydra_gmsh_remesh::condition(soup, options, condition_stats);
+    } catch (const std::exception& e) {
+      fail(surface, fmt::format("conditioning the triangles with CGAL failed: {} (try condition: false)", e.what()));
+    }
+    for (const auto& p : soup.points) conditioned.nodes.emplace_back(p[0], p[1], p[2]);
+    conditioned.tris = std::move(soup.triangles);
+    if (conditioned.tris.empty()) fail(surface, "conditioning the triangles with CGAL left none");
+    condition_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - condition_start).count();
+  }
+  const Triangles& meshed = condition_ ? conditioned : input;  // what Gmsh parametrises
+
   std::lock_guard<std::mutex> lock(gmsh_mutex());
   GmshMesh out;
   int runs = 0;
   try {
     Session session;
-    gmsh::model::add("hydra_remesh");
-    const int tag = gmsh::model::addDiscreteEntity(2);
-    std::vector<std::size_t> node_tags(input.nodes.size());
+    // Gmsh works on the surface scaled into the unit box: a model added
+    // through the API keeps Gmsh's default model size, 1, which bounds every
+    // mesh size (BGM_MeshSize: the minimum of it, the fields and the
+    // callback), so that a 230 m hull would get panels of 1 m whatever the
+    // size field asks.
+    const double scale = std::max((input.hi - input.lo).maxCoeff(), 1e-12 * length);
+    std::vector<std::size_t> node_tags(meshed.nodes.size());
     std::vector<double> coords;
-    coords.reserve(3 * input.nodes.size());
-    for (std::size_t i = 0; i < input.nodes.size(); ++i) {
+    coords.reserve(3 * meshed.nodes.size());
+    for (std::size_t i = 0; i < meshed.nodes.size(); ++i) {
       node_tags[i] = i + 1;
-      coords.insert(coords.end(), {input.nodes[i].x(), input.nodes[i].y(), input.nodes[i].z()});
+      for (int k = 0; k < 3; ++k) coords.push_back(meshed.nodes[i][k] / scale);
     }
-    gmsh::model::mesh::addNodes(2, tag, node_tags, coords);
     std::vector<std::size_t> tri_nodes;
-    tri_nodes.reserve(3 * input.tris.size());
-    for (const auto& tri : input.tris)
+    tri_nodes.reserve(3 * meshed.tris.size());
+    for (const auto& tri : meshed.tris)
       for (int v : tri) tri_nodes.push_back(static_cast<std::size_t>(v) + 1);
-    gmsh::model::mesh::addElementsByType(tag, 2, {}, tri_nodes);
+    // Gmsh's errors (logged, not thrown: Session) fail the step they happen in.
+    const auto check = [&session](const char* step) {
+      const std::string error = session.new_error();
+      if (!error.empty()) throw std::runtime_error(fmt::format("{}: {}", step, error));
+    };
     // Patches split at edges sharper than feature_angle, each parametrisable;
     // their boundary curves split at corners sharper than it too (the corner
     // of the waterline and the cut plane y = 0 stays a vertex).
     const double angle = feature_angle_ * kPi / 180.0;
-    // Gmsh's errors (logged, not thrown: Session) fail the step they happen in.
-    const auto check = [](const char* step) {
-      std::string error;
-      gmsh::logger::getLastError(error);
-      if (!error.empty()) throw std::runtime_error(fmt::format("{}: {}", step, error));
-    };
-    gmsh::model::mesh::classifySurfaces(angle, true, true, angle);
-    check("classifySurfaces");
-    gmsh::model::mesh::createGeometry();
-    check("createGeometry");
-
+    // Patches of more than 25,000 triangles are split (METIS) before they
+    // are parametrised: the conditioned KCS hull (40,000 triangles) mapped
+    // onto one disc is so distorted that Frontal-Delaunay fails at some sizes
+    // and Gmsh falls back to MeshAdapt, for minutes. (8,000 also works on the
+    // KCS but splits the hemisphere, whose panels then get worse.)
+    gmsh::option::setNumber("Mesh.ReparamMaxTriangles", 25000);
     // Frontal-Delaunay (6), then Blossom recombination for quads. (Algorithm
     // 8, Frontal-Delaunay for quads, crashes in Gmsh 4.8.4 on these
     // reparametrised surfaces: a null background mesh in
@@ -434,18 +499,30 @@ Mesh GmshRemesher::remesh(const Mesh& surface, const hydra::RemeshContext& conte
     gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
     gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
     gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-    gmsh::model::mesh::setSizeCallback(
-        [&field](int, int, double x, double y, double z) { return field.size(Vec3(x, y, z)); });
-    // Mesh, then correct h once or twice when the count is off by more than 8 %.
+    // Mesh, then correct h once or twice when the count is off by more than
+    // 8 %. Each run builds the model anew: meshing again after
+    // gmsh::model::mesh::clear() fails in Gmsh 4.8.4 on reparametrised
+    // surfaces ("Unable to recover the edge", then MeshAdapt for minutes).
     for (runs = 1; runs <= 3; ++runs) {
+      if (runs > 1) gmsh::model::remove();
+      gmsh::model::add("hydra_remesh");
+      const int tag = gmsh::model::addDiscreteEntity(2);
+      gmsh::model::mesh::addNodes(2, tag, node_tags, coords);
+      gmsh::model::mesh::addElementsByType(tag, 2, {}, tri_nodes);
+      gmsh::model::mesh::classifySurfaces(angle, true, true, angle);
+      check("classifySurfaces");
+      gmsh::model::mesh::createGeometry();
+      check("createGeometry");
+      gmsh::model::mesh::setSizeCallback([&field, scale](int, int, double x, double y, double z) {
+        return field.size(scale * Vec3(x, y, z)) / scale;
+      });
       gmsh::model::mesh::generate(2);
       check("generate");
-      out = read_gmsh_mesh();
+      out = read_gmsh_mesh(scale);
       const double ratio = static_cast<double>(out.elements.size()) / static_cast<double>(panels_);
       if (out.elements.empty() || std::abs(ratio - 1.0) <= 0.08 || runs == 3) break;
       if (field.h_max > 0.0 && field.h >= field.h_max && ratio > 1.0) break;  // the wavelength bound rules
       field.h *= std::sqrt(ratio);
-      gmsh::model::mesh::clear();
     }
   } catch (const hydra::Error&) {
     throw;
@@ -457,7 +534,7 @@ Mesh GmshRemesher::remesh(const Mesh& surface, const hydra::RemeshContext& conte
     fail(surface, fmt::format("Gmsh failed ({})", advice()));
   }
   if (out.elements.empty())
-    fail(surface, fmt::format("Gmsh made no panels of the {} triangles given ({})", input.tris.size(), advice()));
+    fail(surface, fmt::format("Gmsh made no panels of the {} triangles given ({})", meshed.tris.size(), advice()));
 
   // Waterline and cut-plane vertices exactly on their planes.
   const double snap = 1e-6 * length;
@@ -559,10 +636,15 @@ Mesh GmshRemesher::remesh(const Mesh& surface, const hydra::RemeshContext& conte
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   hydra::log::info(fmt::format(
       "{}: remeshed by Gmsh: {} panels in, {} out ({} quadrilaterals, {} triangles; target {}, mean size {:.4g} m, "
-      "{} meshing run{}{}{}{}) in {:.2f} s",
+      "{}{} meshing run{}{}{}{}) in {:.2f} s",
       surface.source().empty() ? "surface" : surface.source(), surface.size(), result.size(), quad_count,
-      static_cast<long long>(result.size()) - quad_count, panels_, field.h, runs, runs == 1 ? "" : "s",
-      flipped ? fmt::format(", {} reoriented", flipped) : std::string(),
+      static_cast<long long>(result.size()) - quad_count, panels_, field.h,
+      condition_ ? fmt::format("conditioned by CGAL into {} triangles of {:.3g} m ({} border edges constrained, {} "
+                               "corners kept) in {:.2f} s, ",
+                               conditioned.tris.size(), condition_edge, condition_stats.border_edges,
+                               condition_stats.fixed_vertices, condition_seconds)
+                 : std::string(),
+      runs, runs == 1 ? "" : "s", flipped ? fmt::format(", {} reoriented", flipped) : std::string(),
       input.flaps ? fmt::format(", {} folded sliver triangles of the input dropped", input.flaps) : std::string(),
       keep_volume_ ? fmt::format(", vertices moved by up to {:.3g} m to keep the volume", largest_shift)
                    : std::string(),
@@ -625,7 +707,7 @@ HYDRA_PLUGIN(
          {"feature_angle",
           hydra::ParamType::real,
           "deg",
-          35.0,
+          60.0,
           1.0,
           90.0,
           {},
@@ -646,4 +728,13 @@ HYDRA_PLUGIN(
           {},
           {},
           "move the vertices off the surface by their panels' mean chordal gap, along the normal, so that the "
-          "panels keep its volume and area; false: every vertex on the surface given"}}))
+          "panels keep its volume and area; false: every vertex on the surface given"},
+         {"condition",
+          hydra::ParamType::boolean,
+          "",
+          true,
+          {},
+          {},
+          {},
+          "regularise the input tessellation with CGAL's isotropic remeshing before Gmsh parametrises it (CAD "
+          "slivers break Gmsh's reparametrisation)"}}))

@@ -213,7 +213,7 @@ TEST(GmshRemesh, IsARemesherWithDocumentedParameters) {
   EXPECT_EQ(plugin.descriptor.role, hydra::PluginRole::mesh_remesher);
   EXPECT_EQ(plugin.descriptor.kind, hydra::PluginKind::io);
   for (const char* name : {"panels", "quads", "waterline_refinement", "ends_refinement", "ends_length", "feature_angle",
-                           "panels_per_wavelength"}) {
+                           "panels_per_wavelength", "keep_volume", "condition"}) {
     const auto* p = hydra::find_param(plugin.descriptor.params, name);
     ASSERT_NE(p, nullptr) << name;
     EXPECT_TRUE(p->default_value.has_value()) << name;
@@ -268,14 +268,12 @@ TEST(GmshRemesh, TheShortestWavelengthBoundsThePanels) {
   EXPECT_GT(out.size(), 150u);
 }
 
-// Gmsh 4.8.4 cannot parametrise the KCS CAD tessellation clipped at the
-// waterline (docs/meshing.md): createGeometry fails ("Wrong topology of
-// boundary mesh for parametrization") at every feature_angle tried (20 to 90
-// deg; at 180 deg it fails in generate instead). The remesher says so as an
-// InputError naming the file and what to change, and does not crash. The
-// tests of the remeshed hull below (DISABLED_) hold the figures to meet
-// when it can (run them with --gtest_also_run_disabled_tests).
-TEST(GmshRemesh, KcsHullGmshCannotParametriseIsAnInputError) {
+// Without the conditioning pass Gmsh 4.8.4 cannot parametrise the KCS CAD
+// tessellation clipped at the waterline (docs/meshing.md): createGeometry
+// fails ("Wrong topology of boundary mesh for parametrization"). The
+// remesher says so as an InputError naming the file and what to change, and
+// does not crash.
+TEST(GmshRemesh, KcsHullWithoutConditioningIsAnInputError) {
   const Mesh input = kcs_wetted(false);
   std::printf("KCS input: %zu triangles, volume %.1f m^3, area %.1f m^2\n", input.size(), volume(input), area(input));
   EXPECT_NEAR(volume(input), kStlVolume, 1e-3 * kStlVolume);
@@ -283,14 +281,14 @@ TEST(GmshRemesh, KcsHullGmshCannotParametriseIsAnInputError) {
   const auto start = std::chrono::steady_clock::now();
   hydra::testing::expect_input_error(
       [&] {
-        remesh(input, {{"panels", 2400LL}});
+        remesh(input, {{"panels", 2400LL}, {"condition", false}});
       },
-      {"KCS.stl", "Gmsh failed in createGeometry", "feature_angle"});
-  std::printf("KCS: refused in %.2f s\n",
+      {"KCS.stl", "Gmsh failed in", "condition: true"});
+  std::printf("KCS, condition false: refused in %.2f s\n",
               std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 
-TEST(GmshRemesh, DISABLED_KcsHull) {
+TEST(GmshRemesh, KcsHull) {
   const Mesh input = kcs_wetted(false);
   std::printf("KCS input: %zu triangles, volume %.1f m^3, area %.1f m^2\n", input.size(), volume(input), area(input));
   const auto start = std::chrono::steady_clock::now();
@@ -308,6 +306,10 @@ TEST(GmshRemesh, DISABLED_KcsHull) {
   EXPECT_NO_THROW(hydra::check_mesh(out, closed()));
 }
 
+// The half hull (y >= 0) is remeshed with the figures below but for one
+// stray open edge off the planes near the keel aft (x = 11.4 m, y = 0.18 m,
+// z = -10.3 m; a sliver panel of aspect ratio 162): not met yet, hence
+// DISABLED_ (docs/meshing.md).
 TEST(GmshRemesh, DISABLED_KcsHalfHull) {
   const Mesh input = kcs_wetted(true);
   const auto start = std::chrono::steady_clock::now();
