@@ -306,14 +306,14 @@ TEST(GmshRemesh, KcsHull) {
   EXPECT_NO_THROW(hydra::check_mesh(out, closed()));
 }
 
-// The half hull (y >= 0) is remeshed with the figures below but for one
-// stray open edge off the planes near the keel aft (x = 11.4 m, y = 0.18 m,
-// z = -10.3 m; a sliver panel of aspect ratio 162): not met yet, hence
-// DISABLED_ (docs/meshing.md).
-TEST(GmshRemesh, DISABLED_KcsHalfHull) {
+// The half hull (y >= 0) at feature_angle 90: at the default 60 (and 45, 75)
+// Gmsh leaves open edges off the planes near the keel aft (x = 11.4 m,
+// y = 0.18 m, z = -10.3 m), where the thin skeg lies close to the cut plane
+// (docs/meshing.md).
+TEST(GmshRemesh, KcsHalfHull) {
   const Mesh input = kcs_wetted(true);
   const auto start = std::chrono::steady_clock::now();
-  const Mesh out = remesh(input, {{"panels", 1200LL}});
+  const Mesh out = remesh(input, {{"panels", 1200LL}, {"feature_angle", 90.0}});
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const Mesh full = out.reflected();
   std::printf(
