@@ -829,6 +829,43 @@ TEST(Cli, KcsRepairedHasThePublishedHydrostatics) {
   EXPECT_NEAR(number(R"(wetted area \[m\^2\]: +([0-9.e+]+))"), 9547.0, 0.005 * 9547.0);
 }
 
+// The remeshed half hull of configs/examples/kcs.yaml (Gmsh after CGAL's
+// conditioning, docs/meshing.md), mirrored: the published displaced volume
+// within 0.5 % and LCB within 0.1 % Lpp (issue 19), the waterline closed at
+// the stem and the stern on y = 0 (the automatic lid needs one loop), and
+// the panels well inside the mesh checks.
+TEST(Cli, KcsRemeshedHalfHasThePublishedHydrostatics) {
+  const std::string kcs = std::string(HYDRA_REFERENCE_DATA) + "/kcs/KCS.stl";
+  const auto r = run_hydra("mesh-info " + quote(kcs) +
+                           " --repair --rotate x:180 --translate=-115,0,0 --draft 10.8 --half-y"
+                           " --remesh '{tool: gmsh, panels: 1250, feature_angle: 90, quads: false}'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto number = [&](const std::string& pattern) {
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(r.output, m, std::regex(pattern))) << pattern << "\n" << r.output;
+    return m.size() > 1 ? std::stod(m[1].str()) : 0.0;
+  };
+  const double stored = number(R"(panels stored: +([0-9]+))");
+  EXPECT_NEAR(stored, 1250, 0.15 * 1250);
+  EXPECT_EQ(number(R"(panels \(full\): +([0-9]+))"), 2 * stored);
+  EXPECT_NEAR(number(R"(volume \[m\^3\]: +([0-9.e+]+))"), 52030.0, 0.005 * 52030.0);
+  const double lpp = 230.0;  // the origin at midship
+  EXPECT_NEAR(number(R"(centre of buoyancy \[m\]: \(([-0-9.e+]+),)") / lpp, -0.0148, 0.001);
+  EXPECT_NEAR(number(R"(waterplane area \[m\^2\]: +([0-9.e+]+))"), 6152.0, 0.005 * 6152.0);
+  EXPECT_NEAR(number(R"(wetted area \[m\^2\]: +([0-9.e+]+))"), 9547.0, 0.01 * 9547.0);
+  // One waterline loop: its length is the hull's girth at z = 0, about 2 Lwl.
+  EXPECT_NEAR(number(R"(waterline length \[m\]: +([0-9.e+]+))"), 2 * 232.45, 0.05 * 2 * 232.45);
+}
+
+// configs/examples/kcs.yaml as `hydra check` prepares it: repaired,
+// remeshed, mirrored, its automatic lid built from one closed waterline loop.
+TEST(Cli, KcsExampleIsValid) {
+  const auto r = run_hydra("check " + quote(std::string(HYDRA_SOURCE_DIR) + "/configs/examples/kcs.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "valid (1 bodies, 24 frequencies, 12 headings)");
+  expect_contains(r, "(the half y >= 0)");
+}
+
 // A run warns (and goes on) when a body has fewer than 5 panels per
 // wavelength at its highest frequency: the 24-panel unit hemisphere at
 // omega = 5 rad/s (a 2.47 m wave) has 3.2; with 1000 panels there is no warning.

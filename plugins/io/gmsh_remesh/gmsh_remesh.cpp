@@ -480,9 +480,11 @@ Mesh GmshRemesher::remesh(const Mesh& surface, const hydra::RemeshContext& conte
       if (!error.empty()) throw std::runtime_error(fmt::format("{}: {}", step, error));
     };
     // Patches split at edges sharper than feature_angle, each parametrisable;
-    // their boundary curves split at corners sharper than it too (the corner
-    // of the waterline and the cut plane y = 0 stays a vertex).
-    const double angle = feature_angle_ * kPi / 180.0;
+    // their boundary curves split at corners sharper than 60 deg, whatever
+    // feature_angle is, so that the corners of the waterline and the cut
+    // plane y = 0 (about 90 deg at a ship's stem) stay vertices: a boundary
+    // curve through them has its panels cut the corner, off both planes.
+    const double angle = feature_angle_ * kPi / 180.0, curve_angle = std::min(angle, 60.0 * kPi / 180.0);
     // Patches of more than 25,000 triangles are split (METIS) before they
     // are parametrised: the conditioned KCS hull (40,000 triangles) mapped
     // onto one disc is so distorted that Frontal-Delaunay fails at some sizes
@@ -509,7 +511,7 @@ Mesh GmshRemesher::remesh(const Mesh& surface, const hydra::RemeshContext& conte
       const int tag = gmsh::model::addDiscreteEntity(2);
       gmsh::model::mesh::addNodes(2, tag, node_tags, coords);
       gmsh::model::mesh::addElementsByType(tag, 2, {}, tri_nodes);
-      gmsh::model::mesh::classifySurfaces(angle, true, true, angle);
+      gmsh::model::mesh::classifySurfaces(angle, true, true, curve_angle);
       check("classifySurfaces");
       gmsh::model::mesh::createGeometry();
       check("createGeometry");

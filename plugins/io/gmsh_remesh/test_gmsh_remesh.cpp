@@ -306,34 +306,10 @@ TEST(GmshRemesh, KcsHull) {
   EXPECT_NO_THROW(hydra::check_mesh(out, closed()));
 }
 
-// The half hull (y >= 0) at feature_angle 90: at the default 60 (and 45, 75)
-// Gmsh leaves open edges off the planes near the keel aft (x = 11.4 m,
-// y = 0.18 m, z = -10.3 m), where the thin skeg lies close to the cut plane
-// (docs/meshing.md).
-TEST(GmshRemesh, KcsHalfHull) {
-  const Mesh input = kcs_wetted(true);
-  const auto start = std::chrono::steady_clock::now();
-  const Mesh out = remesh(input, {{"panels", 1200LL}, {"feature_angle", 90.0}});
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const Mesh full = out.reflected();
-  std::printf(
-      "KCS half: %zu panels (%zu quads), mirrored volume %.1f m^3 (%.3f %%), area %.1f m^2 (%.3f %%), max "
-      "aspect ratio %.2f, %.2f s\n",
-      out.size(), quad_count(out), volume(full), 100 * (volume(full) / kStlVolume - 1), area(full),
-      100 * (area(full) / kStlWettedArea - 1), max_aspect_ratio(out), seconds);
-  EXPECT_TRUE(out.stored_symmetry().y_plane);
-  EXPECT_NEAR(static_cast<double>(out.size()), 1200.0, 0.15 * 1200);
-  EXPECT_NEAR(volume(full), kStlVolume, 0.005 * kStlVolume);
-  EXPECT_NEAR(volume(full), 2 * volume(input), 0.005 * 2 * volume(input));
-  bool on_y0 = false;
-  for (const auto& v : boundary_vertices(out)) {
-    ASSERT_TRUE(v.z() == 0.0 || v.y() == 0.0) << v.transpose();
-    on_y0 = on_y0 || (v.y() == 0.0 && v.z() < -1.0);
-  }
-  EXPECT_TRUE(on_y0);
-  for (const auto& p : out.panels()) ASSERT_GE(p.centroid.y(), 0.0);
-  EXPECT_NO_THROW(hydra::check_mesh(out, closed()));
-}
+// The half hull (y >= 0) is tested through the core's whole pipeline
+// (repair, transforms, the cut at y = 0: tests/cli/test_cli.cpp,
+// Cli.KcsRemeshedHalfHasThePublishedHydrostatics and Cli.KcsExampleIsValid),
+// whose repair this file's own clip does not make.
 
 TEST(GmshRemesh, BadInputIsAnInputError) {
   Mesh empty;
