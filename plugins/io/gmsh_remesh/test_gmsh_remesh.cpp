@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <numbers>
@@ -24,6 +25,7 @@
 #include "hydra/error.hpp"
 #include "hydra/mesh/remesher.hpp"
 #include "hydra/testing/errors.hpp"
+#include "hydra/testing/scratch.hpp"
 #include "mesh/checks.hpp"
 #include "plugin/registry.hpp"
 
@@ -35,6 +37,7 @@ using hydra::Vec3;
 using Quads = std::vector<std::array<Vec3, 4>>;
 
 constexpr double kPi = std::numbers::pi;
+constexpr const char* kEngineFile = "libhydra_gmsh_remesh_engine.so";
 
 struct Loaded {
   hydra::PluginRegistry registry;
@@ -218,6 +221,52 @@ TEST(GmshRemesh, IsARemesherWithDocumentedParameters) {
     ASSERT_NE(p, nullptr) << name;
     EXPECT_TRUE(p->default_value.has_value()) << name;
     EXPECT_FALSE(p->doc.empty()) << name;
+  }
+}
+
+// Whether a library whose file name contains `name` is mapped into this process.
+bool mapped(const std::string& name) {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line))
+    if (line.find(name) != std::string::npos) return true;
+  return false;
+}
+
+// Describing the plugin loads neither Gmsh nor the engine (every hydra
+// command loads every plugin: with Gmsh linked it took 0.5 s instead of 0.08);
+// the first remesh loads both.
+TEST(GmshRemesh, LoadsGmshOnlyToRemesh) {
+  EXPECT_FALSE(registry().remesher("gmsh").descriptor.params.empty());
+  EXPECT_TRUE(mapped("libhydra_plugin_gmsh_remesh.so"));
+  EXPECT_FALSE(mapped("libgmsh.so"));
+  EXPECT_FALSE(mapped(kEngineFile));
+  const Mesh out = remesh(fine_hemisphere(20), {{"panels", 200LL}});
+  EXPECT_GT(out.size(), 100u);
+  EXPECT_TRUE(mapped("libgmsh.so"));
+  EXPECT_TRUE(mapped(kEngineFile));
+}
+
+// A plugin installed without its engine says so, naming the file, at the
+// remesh that needs it.
+TEST(GmshRemesh, MissingEngineIsAnErrorNamingIt) {
+  const auto dir = hydra::testing::scratch_directory("gmsh_remesh_without_engine");
+  std::filesystem::copy_file(std::filesystem::path(HYDRA_PLUGIN_DIR) / "libhydra_plugin_gmsh_remesh.so",
+                             dir / "libhydra_plugin_gmsh_remesh.so", std::filesystem::copy_options::overwrite_existing);
+  hydra::PluginRegistry alone;
+  alone.add_search_path(dir);
+  alone.load_all();
+  const auto& plugin = alone.remesher("gmsh");
+  const auto remesher =
+      alone.create_as<hydra::MeshRemesher>(plugin, hydra::ParamSet::defaults(plugin.descriptor.params));
+  try {
+    (void)remesher->remesh(fine_hemisphere(10), {});
+    FAIL() << "no error without the engine";
+  } catch (const hydra::Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("gmsh_remesh: cannot load its engine"), std::string::npos) << what;
+    EXPECT_NE(what.find((dir / kEngineFile).string()), std::string::npos) << what;
+    EXPECT_NE(what.find("reinstall"), std::string::npos) << what;
   }
 }
 
