@@ -19,6 +19,12 @@ option(HYDRA_BUILD_BENCH "Build the benchmarks" ON)
 option(HYDRA_BUILD_PHYSICS_TESTS "Build the physics validation tests (tests/physics)" ON)
 option(HYDRA_LONG_TESTS "Build the slow mesh-convergence tests (docs/testing.md)" OFF)
 
+# The test programs' own sources (tests/, core/testing, each plugin's tests)
+# compile at -O1 in Release: they set cases up and compare numbers, while the
+# computing is in hydra_core and the plugins, still at -O3. It took 25-40 %
+# off their compile time, half of a fresh build's (docs/testing.md, "Build time").
+set(HYDRA_TEST_COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)
+
 # Everything (executable, core library, plugins) lands in one directory:
 # the executable finds its plugins next to itself.
 set(HYDRA_BIN_DIR ${CMAKE_BINARY_DIR}/bin)

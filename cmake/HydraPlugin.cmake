@@ -95,6 +95,8 @@ function(hydra_add_plugin kind name)
       target_link_libraries(${test} PRIVATE hydra_core_internal)
     endif()
     target_link_libraries(${test} PRIVATE hydra::core hydra::testing GTest::gtest_main ${P_LIBRARIES})
+    # In this tree -O1 in Release (its CMakeLists.txt); out of tree empty.
+    target_compile_options(${test} PRIVATE ${HYDRA_TEST_COMPILE_OPTIONS})
     target_compile_definitions(${test} PRIVATE
       HYDRA_PLUGIN_DIR="${out}"
       HYDRA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

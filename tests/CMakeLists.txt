@@ -1,4 +1,5 @@
 # Core and CLI tests. Plugin tests live in each plugin's folder.
+add_compile_options(${HYDRA_TEST_COMPILE_OPTIONS})  # -O1 in Release (../CMakeLists.txt)
 get_property(hydra_plugins GLOBAL PROPERTY HYDRA_PLUGIN_TARGETS)  # the shipped plugins
 add_subdirectory(plugins)
 set(hydra_test_definitions
@@ -49,7 +50,7 @@ add_executable(test_bad_input cli/test_bad_input.cpp)
 target_link_libraries(test_bad_input PRIVATE hydra::testing GTest::gtest_main)
 # Each case's hang guard: 60 s, ten times that in the sanitized builds (as the
 # physics tests' TIMEOUT), where the slowest case, the refusal of a generated
-# 10^6-panel hull after its mesh checks, takes 30-65 s (2 s in Release).
+# 2 x 10^5-panel hull after its mesh checks, takes 6-15 s (1 s in Release).
 if(HYDRA_SANITIZE OR HYDRA_TSAN)
   set(hydra_hang_seconds 600)
 else()
@@ -75,8 +76,11 @@ foreach(header IN LISTS hydra_sdk_headers)
   file(CONFIGURE OUTPUT ${source} CONTENT "#include \"${header}\"\n")
   list(APPEND hydra_sdk_header_sources ${source})
 endforeach()
-add_library(test_sdk_headers OBJECT ${hydra_sdk_header_sources})
-target_link_libraries(test_sdk_headers PRIVATE hydra::core)
+# A compile check, the same in every build: the sanitized ones leave it out.
+if(NOT (HYDRA_SANITIZE OR HYDRA_TSAN))
+  add_library(test_sdk_headers OBJECT ${hydra_sdk_header_sources})
+  target_link_libraries(test_sdk_headers PRIVATE hydra::core)
+endif()
 # ... and the plugin ABI version changed with the last change of those headers.
 add_test(NAME Sdk.AbiVersionFollowsTheHeaders COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-abi)
 set_tests_properties(Sdk.AbiVersionFollowsTheHeaders PROPERTIES LABELS unit)

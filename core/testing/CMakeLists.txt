@@ -13,6 +13,7 @@ add_library(hydra::testing ALIAS hydra_testing)
 target_include_directories(hydra_testing PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hydra_testing PUBLIC hydra::core GTest::gtest)
+target_compile_options(hydra_testing PRIVATE ${HYDRA_TEST_COMPILE_OPTIONS})  # -O1 in Release (../../CMakeLists.txt)
 # HydRA's plugin folder relative to this library's: installed, lib/ ->
 # lib/hydra/plugins; in the build tree both sit in build/bin (plugins.cpp).
 set_property(SOURCE src/plugins.cpp APPEND PROPERTY COMPILE_DEFINITIONS

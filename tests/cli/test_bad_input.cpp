@@ -336,13 +336,14 @@ std::vector<Case> cases() {
        "check c.yaml",
        {"c.yaml:2:43", "bodies[0].mesh.panels: 100000000 is out of range: expected a value in [8, 1000000]"}},
       // It ended in "hydra: error: std::bad_alloc" (exit 1) after the
-      // hydrostatics; the sizes depend on the machine's memory.
+      // hydrostatics; the sizes depend on the machine's memory (2.5 TB here:
+      // 2 x 10^5 panels, whose mesh checks take 6 s under ASan, 10^6 took 31 s).
       {"dense_matrices_beyond_the_memory",
        {{"c.yaml",
-         "bodies:\n  - mesh: {generator: hemisphere, panels: 1000000}\n    fixed: true\n"
+         "bodies:\n  - mesh: {generator: hemisphere, panels: 200000}\n    fixed: true\n"
          "frequencies: {omega: [1.0]}\n"}},
        "check c.yaml",
-       {"c.yaml:2:11", "body 'body1': the dense matrices of 1022090 panels need ", " TB (",
+       {"c.yaml:2:11", "body 'body1': the dense matrices of 195424 panels need ", " TB (",
         " of memory are available: about ",
         " panels fit; give fewer panels (the memory grows as their square) or declare the symmetry planes"}},
       {"abi_mismatched_plugin",

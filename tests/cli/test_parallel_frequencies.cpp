@@ -61,7 +61,11 @@ struct Sweep {
   std::string extra;
   int panels = 256;
   std::string omegas = "[0, 0.8, 1.6, 2.4, infinite]";
-  std::string drift = "[near_field, far_field, middle_field]";
+  // middle_field on a coarse control surface: the files are compared with
+  // each other, not with physics, and the default one (64 points round, 10
+  // per wavelength) took 80 % of a run under ASan (8 of 10.5 s).
+  std::string drift =
+      "[near_field, far_field, {plugin: middle_field, min_circumference: 16, panels_per_wavelength: 4}]";
 
   std::string config(const std::string& parallel) const {
     return R"(name: sweep
