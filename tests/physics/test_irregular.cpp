@@ -4,6 +4,7 @@
 // the lowest eigenvalue of the interior Dirichlet problem,
 //   K = (j01 / a) coth(j01 T / a),  omega = sqrt(g K) = 4.897 rad/s,
 // where without the lid A33, B33 and X3 spike on a coarse mesh.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
@@ -70,6 +71,40 @@ TEST(Irregular, LidCoversTheWaterplane) {
   EXPECT_NEAR(area, 0.5 * m * std::sin(2.0 * std::numbers::pi / m), 1e-10);
   EXPECT_LT(lid.size(), hull.size() / 2);
   EXPECT_NO_THROW(check_lid(lid, hull, "cylinder"));
+}
+
+// A slender waterplane (the Wigley hull's, L/B = 10, pointed ends) gets the
+// column lid: cells about the hull's mean panel size sqrt(S/N), so about
+// A_wp / size^2 of them (the ring lid spaced its rays' panels like the
+// waterline's, 10 times finer across the beam than along). It covers the
+// waterline polygon short of the chords between its column edges, which lie
+// on the polygon: between the parabola y = (B/2)(1 - (2x/L)^2) and the
+// chords of L/size columns, (2/3) B size^2 / L of area at most (the chord
+// deficit |y''| size^3 / 12 per column and side, y'' = -4B/L^2).
+TEST(Irregular, SlenderWaterplaneGetsColumnsOfTheHullsPanelSize) {
+  const double L = 2.5, B = 0.25;
+  const Mesh hull = generate_mesh("wigley", {{"length", L}, {"beam", B}, {"panels", 800LL}});
+  const Mesh lid = make_lid(hull, "wigley");
+  double hull_area = 0.0, area = 0.0;
+  for (const auto& p : hull.panels()) hull_area += p.area;
+  const double size = std::sqrt(hull_area / static_cast<double>(hull.size()));
+  for (const auto& p : lid.panels()) {
+    area += p.area;
+    EXPECT_NEAR(p.normal.z(), 1.0, 1e-12);
+    // Mirror images about y = 0 in pairs (the solver's symmetry classes).
+    const Vec3 image(p.centroid.x(), -p.centroid.y(), 0.0);
+    EXPECT_TRUE(std::any_of(lid.panels().begin(), lid.panels().end(),
+                            [&](const Panel& q) { return (q.centroid - image).norm() < 1e-12; }));
+  }
+  double polygon = 0.0;  // the waterline polygon's area (shoelace; each segment once)
+  for (const auto& s : hull.waterline(1e-9))
+    polygon += 0.5 * std::abs(s.start.x() * s.end.y() - s.end.x() * s.start.y());
+  EXPECT_LE(area, polygon * (1 + 1e-12));
+  EXPECT_GE(area, polygon - 2.0 / 3.0 * B * size * size / L);
+  const double cells = polygon / (size * size);
+  EXPECT_GT(static_cast<double>(lid.size()), 0.7 * cells);
+  EXPECT_LT(static_cast<double>(lid.size()), 1.5 * cells);
+  EXPECT_NO_THROW(check_lid(lid, hull, "wigley"));
 }
 
 // A submerged body has no waterline, two hulls in one mesh have two loops:

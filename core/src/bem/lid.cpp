@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -58,12 +59,25 @@ double cross_z(const Vec3& a, const Vec3& b, const Vec3& c) {
 }
 
 // Angular stride (a power of 2) of ring t in (0, 1]: the chord between
-// stride-separated points about the hull's waterline spacing (t s <= 1.5),
-// and at least 4 sectors left.
-int stride_at(double t, int vertices) {
+// stride-separated points, t s times the waterline spacing, about the lid's
+// panel size, `coarsening` times that spacing (t s <= 1.5 coarsening), and at
+// least 4 sectors left.
+int stride_at(double t, int vertices, double coarsening) {
   int s = 1;
-  while (t * 2 * s <= 1.5 && vertices / (2 * s) >= 4) s *= 2;
+  while (t * 2 * s <= 1.5 * coarsening && vertices / (2 * s) >= 4) s *= 2;
   return s;
+}
+
+// The lid's panel size: the hull's mean one (sqrt of its mean panel area),
+// as Capytaine's generate_lid takes, and not below the waterline spacing. A
+// hull graded toward its waterline (the KCS's: 1.8 times as many lid panels
+// as hull panels from that spacing) does not make the lid fine too: the lid
+// only has to resolve the interior modes it suppresses, whose lengths are
+// the waterplane's, not the waterline's panels.
+double lid_panel_size(const Mesh& hull, double waterline_spacing) {
+  double area = 0.0;
+  for (const auto& p : hull.panels()) area += p.area;
+  return std::max(waterline_spacing, std::sqrt(area / static_cast<double>(hull.size())));
 }
 
 // The planes x = 0, y = 0 about which the polygon is mirror-symmetric
@@ -120,6 +134,72 @@ std::vector<Vec3> fundamental_arc(std::vector<Vec3> polygon, const Symmetry& pla
   return arc;
 }
 
+// The y range [lo, hi] where the line X = x crosses the polygon; nullopt
+// unless it crosses it at two points (or, at the polygon's ends, touches it
+// at a point or along an edge, within tol).
+std::optional<std::array<double, 2>> crossing(const std::vector<Vec3>& polygon, double x, double tol) {
+  const auto m = polygon.size();
+  std::vector<double> ys;
+  for (std::size_t k = 0; k < m; ++k) {
+    const Vec3 &a = polygon[k], &b = polygon[(k + 1) % m];
+    if (std::abs(a.x() - x) <= tol) ys.push_back(a.y());
+    if ((a.x() - x > tol && b.x() - x < -tol) || (a.x() - x < -tol && b.x() - x > tol))
+      ys.push_back(a.y() + (x - a.x()) / (b.x() - a.x()) * (b.y() - a.y()));
+  }
+  if (ys.empty()) return std::nullopt;
+  std::sort(ys.begin(), ys.end());
+  const int distinct =
+      1 + static_cast<int>(std::count_if(ys.begin() + 1, ys.end(), [&, prev = ys.front()](double y) mutable {
+        const bool next = y - prev > tol;
+        prev = y;
+        return next;
+      }));
+  if (distinct > 2) return std::nullopt;
+  return std::array<double, 2>{ys.front(), ys.back()};
+}
+
+// The lid of a slender waterplane (a ship's, length at least twice the
+// beam): columns of width about `size` along x, each cut into cells of about
+// `size` across y, built on the fundamental part about the symmetry planes
+// (x >= 0, y >= 0) and reflected. Column edges lie on the waterline, and the
+// lid's edge is the chords between them (short of the waterline by size^2
+// times its curvature / 8). The ring lid of make_lid is spaced along rays
+// from the centroid, and a ray across the beam is length / beam times
+// shorter than one to the bow: its panels there were that much narrower
+// than needed (the KCS's: 4,524 lid panels for 2,558 on the hull). Empty if
+// a line x = const crosses the waterline more than twice.
+std::vector<Quad> column_lid(const std::vector<Vec3>& polygon, const Symmetry& planes, double size, double tol) {
+  double x_lo = INFINITY, x_hi = -INFINITY;
+  for (const auto& p : polygon) x_lo = std::min(x_lo, p.x()), x_hi = std::max(x_hi, p.x());
+  if (planes.x_plane) x_lo = 0.0;
+  const int columns = std::max(1, static_cast<int>(std::lround((x_hi - x_lo) / size)));
+  std::vector<std::array<double, 3>> edges;  // x, y_lo, y_hi of each column edge
+  for (int i = 0; i <= columns; ++i) {
+    const double x = i == columns ? x_hi : x_lo + (x_hi - x_lo) * i / columns;
+    const auto y = crossing(polygon, x, tol);
+    if (!y) return {};
+    edges.push_back({x, planes.y_plane ? 0.0 : (*y)[0], (*y)[1]});
+  }
+  std::vector<Quad> quads;
+  for (int i = 0; i < columns; ++i) {
+    const auto &a = edges[static_cast<std::size_t>(i)], &b = edges[static_cast<std::size_t>(i) + 1];
+    const int cells = std::max(1, static_cast<int>(std::lround(std::max(a[2] - a[1], b[2] - b[1]) / size)));
+    auto at = [&](const std::array<double, 3>& e, int k) { return Vec3(e[0], e[1] + (e[2] - e[1]) * k / cells, 0.0); };
+    for (int k = 0; k < cells; ++k) quads.push_back({at(a, k), at(b, k), at(b, k + 1), at(a, k + 1)});
+  }
+  return quads;
+}
+
+// The lid built on the fundamental part, reflected about the symmetry planes.
+Mesh finish_lid(Mesh lid, const Symmetry& planes, int order, const std::string& body) {
+  if (order > 1) {
+    lid.set_stored_symmetry(planes);
+    lid = lid.reflected();
+  }
+  lid.set_source("automatic lid of body '" + body + "'");
+  return lid;
+}
+
 }  // namespace
 
 // A waterline symmetric about x = 0 or y = 0 gets a lid built on the
@@ -145,7 +225,14 @@ Mesh make_lid(const Mesh& hull, const std::string& body) {
     if (cross_z(c, polygon[k], polygon[(k + 1) % m]) <= 0.0)
       refuse(hull, body, "the waterplane is not star-shaped about the waterline's centroid");
   }
-  const int rings = std::max(1, static_cast<int>(std::lround(radius / (perimeter / m))));
+  const double spacing = perimeter / m, size = lid_panel_size(hull, spacing);
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (const auto& p : polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  if (hi.x() - lo.x() >= 2 * (hi.y() - lo.y())) {
+    std::vector<Quad> quads = column_lid(polygon, planes, size, tol);
+    if (!quads.empty()) return finish_lid(Mesh::from_quads(quads), planes, order, body);
+  }
+  const int rings = std::max(1, static_cast<int>(std::lround(radius / size)));
   // The sectors' outer points, pts[k] to pts[k + 1] (the closed polygon, or
   // the fundamental arc), and the sector count of the whole lid (strides).
   std::vector<Vec3> pts = order > 1 ? fundamental_arc(polygon, planes, tol) : polygon;
@@ -157,6 +244,13 @@ Mesh make_lid(const Mesh& hull, const std::string& body) {
     if (ring == rings) return pts[k];
     return c + (double(ring) / rings) * (pts[k] - c);
   };
+  // Each ring's stride: 1 on the waterline itself (the lid's edge is the
+  // hull's), then at most doubling from one ring to the next inward (the
+  // transition below joins a stride to twice it).
+  std::vector<int> stride(static_cast<std::size_t>(rings) + 1, 1);
+  for (int j = rings - 1; j >= 1; --j)
+    stride[static_cast<std::size_t>(j)] = std::min(stride_at(double(j) / rings, full_sectors, size / spacing),
+                                                   2 * stride[static_cast<std::size_t>(j) + 1]);
   std::vector<Quad> quads;
   auto add = [&](const Vec3& a, const Vec3& b, const Vec3& d, const Vec3& e) {
     if (cross_z(a, b, d) <= 0.0 || (e != d && cross_z(a, d, e) <= 0.0))
@@ -164,8 +258,8 @@ Mesh make_lid(const Mesh& hull, const std::string& body) {
     quads.push_back({a, b, d, e});
   };
   for (int j = rings; j >= 1; --j) {
-    const int outer = stride_at(double(j) / rings, full_sectors);
-    const int inner = j == 1 ? 0 : stride_at(double(j - 1) / rings, full_sectors);
+    const int outer = stride[static_cast<std::size_t>(j)];
+    const int inner = j == 1 ? 0 : stride[static_cast<std::size_t>(j - 1)];
     for (int k = 0; k < sectors; k += std::max(inner, outer)) {
       const int next = std::min(k + std::max(inner, outer), sectors);
       if (inner == 0) {  // the innermost ring: a fan of triangles about the centroid
@@ -187,13 +281,7 @@ Mesh make_lid(const Mesh& hull, const std::string& body) {
       }
     }
   }
-  Mesh lid = Mesh::from_quads(quads);
-  if (order > 1) {
-    lid.set_stored_symmetry(planes);
-    lid = lid.reflected();
-  }
-  lid.set_source("automatic lid of body '" + body + "'");
-  return lid;
+  return finish_lid(Mesh::from_quads(quads), planes, order, body);
 }
 
 void check_lid(const Mesh& lid, const Mesh& hull, const std::string& body) {
