@@ -408,7 +408,9 @@ TEST(Cli, LidAutomaticOrFromAFile) {
   write("lopsided_sym.yaml", config("{file: lopsided.gdf}", planes));
   auto r = run_hydra("run auto.yaml", cwd);
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  expect_contains(r, "lid of 8 panels");  // the box's four quarters, two triangles each (lid.hpp)
+  // The 2 x 1 box is slender (length twice the beam): the column lid, one
+  // cell of the hull's mean panel size (1 m^2) on each quarter (lid.hpp).
+  expect_contains(r, "lid of 4 panels");
   r = run_hydra("run file.yaml", cwd);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   expect_contains(r, "lid of 2 panels");

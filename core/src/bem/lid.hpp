@@ -6,9 +6,13 @@
 // part of the mean free surface inside the waterline). make_lid() builds one
 // from the waterline of a hull: rings scaled from the waterline polygon
 // towards its centroid, radially spaced like the hull panels at the
-// waterline, with the angular count halved inwards wherever the ring is
-// short enough (as the primitives' bodies of revolution), so that lid panels
-// stay near-square and about the size of the adjacent hull panels. A
+// waterline (or the hull's mean panel size where that is coarser), with the
+// angular count halved inwards wherever the ring is short enough (as the
+// primitives' bodies of revolution), so that lid panels stay near-square and
+// about the size of the adjacent hull panels. A slender waterplane (length
+// at least twice the beam, a ship's) gets columns along x instead, cut
+// across y into cells of the hull's mean panel size: rings along rays from
+// the centroid would be length / beam times finer across the beam. A
 // waterline symmetric about x = 0 or y = 0 gets a lid built on its
 // fundamental part and reflected, so that the lid's panels are exact mirror
 // images like a symmetric hull's (the solver's symmetry classes use both).
