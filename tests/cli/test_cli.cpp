@@ -868,6 +868,43 @@ TEST(Cli, KcsExampleIsValid) {
   expect_contains(r, "(the half y >= 0)");
 }
 
+// The paper's finer mesh (3,346 panels: the half remeshed to 1,650), written
+// as a half GDF for other codes (ISY = 1) and read back with its automatic
+// lid. Gmsh ended this mesh's waterline 0.047 m off y = 0 at the stem, so
+// that the mirrored waterline did not close and the lid was refused, and the
+// volume-keeping shift took 7 vertices of the thin stern skeg to y < 0, into
+// their own mirror images (gmsh_remesh/engine.cpp, snap_cut_to_plane).
+TEST(Cli, KcsFineHalfMeshIsWrittenAsGdfAndGetsItsLid) {
+  const fs::path cwd = scratch_directory("hydra_cli_kcs_gdf");
+  fs::create_directories(cwd);
+  const std::string kcs = std::string(HYDRA_REFERENCE_DATA) + "/kcs/KCS.stl";
+  auto r = run_hydra("mesh-convert " + quote(kcs) +
+                         " kcs.gdf --repair --rotate x:180 --translate=-115,0,0 --draft 10.8 --half-y"
+                         " --remesh '{tool: gmsh, panels: 1650, feature_angle: 90, quads: false}'",
+                     cwd);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream gdf(cwd / "kcs.gdf");
+  std::string title, ulen_grav, isx_isy;
+  std::getline(gdf, title), std::getline(gdf, ulen_grav), std::getline(gdf, isx_isy);
+  EXPECT_EQ(isx_isy.rfind("0 1", 0), 0u) << isx_isy;  // ISX = 0, ISY = 1
+  int panels = 0;
+  gdf >> panels;
+  gdf.ignore(1000, '\n');
+  EXPECT_NEAR(panels, 1650, 0.15 * 1650);
+  double lowest_y = 0.0, stem_y = 1.0, stem_x = -1e9;
+  for (double x, y, z; gdf >> x >> y >> z;) {
+    lowest_y = std::min(lowest_y, y);
+    if (z == 0.0 && x > stem_x) stem_x = x, stem_y = y;  // the waterline's foremost vertex
+  }
+  EXPECT_EQ(lowest_y, 0.0);  // the half y >= 0
+  EXPECT_EQ(stem_y, 0.0) << "stem at x = " << stem_x;
+  std::ofstream(cwd / "kcs.yaml") << "bodies:\n  - mesh: {file: kcs.gdf}\n    symmetry: [y]\n    lid: true\n"
+                                     "    fixed: true\nfrequencies: {omega: [0.5]}\n";
+  r = run_hydra("check kcs.yaml", cwd);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  expect_contains(r, "kcs.yaml: valid");
+}
+
 // A run warns (and goes on) when a body has fewer than 5 panels per
 // wavelength at its highest frequency: the 24-panel unit hemisphere at
 // omega = 5 rad/s (a 2.47 m wave) has 3.2; with 1000 panels there is no warning.

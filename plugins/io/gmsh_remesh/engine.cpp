@@ -245,6 +245,29 @@ struct GmshMesh {
   std::vector<Element> elements;
 };
 
+// A half body's open edges are its waterline (on z = 0) and its cut along
+// y = 0; each vertex of a cut edge is put on y = 0. Gmsh's reparametrised
+// boundary curve can end off the plane where the cut meets the waterline at
+// a sharp stem: the KCS half remeshed to 1,650 triangles ended its waterline
+// 0.047 m off y = 0, and the mirrored waterline did not close (no automatic
+// lid). A vertex farther off the plane than half its cut edge is left alone:
+// that is a hole, for check_mesh to name, not a stray corner.
+void snap_cut_to_plane(GmshMesh& m) {
+  std::map<std::pair<int, int>, int> uses;
+  for (const auto& el : m.elements)
+    for (int k = 0; k < el.count; ++k) {
+      const int a = el.v[k], b = el.v[(k + 1) % el.count];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  for (const auto& [edge, count] : uses) {
+    Vec3 &a = m.nodes[edge.first], &b = m.nodes[edge.second];
+    if (count != 1 || (a.z() == 0.0 && b.z() == 0.0)) continue;
+    const double half_length = 0.5 * (a - b).norm();
+    for (Vec3* v : {&a, &b})
+      if (std::abs(v->y()) <= half_length) v->y() = 0.0;
+  }
+}
+
 GmshMesh read_gmsh_mesh(double scale) {
   GmshMesh m;
   std::vector<std::size_t> tags;
@@ -548,6 +571,7 @@ Mesh Engine::remesh(const Mesh& surface, const hydra::RemeshContext& context) co
     if (std::abs(v.z()) <= snap) v.z() = 0.0;
     if (input.cut_at_y0 && std::abs(v.y()) <= snap) v.y() = 0.0;
   }
+  if (input.cut_at_y0) snap_cut_to_plane(out);
 
   // Orientation: each Gmsh surface as a whole agrees with the input's
   // normals at its panels (area-weighted vote against the nearest input
@@ -621,6 +645,11 @@ Mesh Engine::remesh(const Mesh& surface, const hydra::RemeshContext& context) co
       Vec3 shift = normal[i].normalized() * (gap[i] / weight[i]);
       if (out.nodes[i].z() == 0.0) shift.z() = 0.0;
       if (input.cut_at_y0 && out.nodes[i].y() == 0.0) shift.y() = 0.0;
+      // Never across the cut plane: on a thin skeg (the KCS's stern, 0.1 m
+      // from y = 0) a vertex's normal is nearly horizontal and its shift of
+      // 0.2 m took it to y < 0, into its own mirror image. At most halfway.
+      if (input.cut_at_y0 && out.nodes[i].y() > 0.0 && out.nodes[i].y() + shift.y() < 0.5 * out.nodes[i].y())
+        shift *= 0.5 * out.nodes[i].y() / -shift.y();
       largest_shift = std::max(largest_shift, shift.norm());
       out.nodes[i] += shift;
     }
