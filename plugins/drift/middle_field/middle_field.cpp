@@ -152,19 +152,30 @@ struct SurfacePoint {
   Vec3 normal;
 };
 
+// The control surface: a vertical cylinder of circular or elliptic section
+// x = centre + (a cos t, b sin t), -depth < z < 0, closed by its bottom.
 struct ControlSurface {
   Vec3 centre = Vec3::Zero();  // on z = 0
-  double radius = 0.0, depth = 0.0;
+  double a = 0.0, b = 0.0;     // semi-axes along x and y (a = b: the circle)
+  double depth = 0.0;
+  double size() const { return std::max(a, b); }
+  // The section's point at elliptic angle t, scaled by rho (1: the wall),
+  // its speed |dx/dt| there and its outward unit normal.
+  Vec3 at(double t, double rho = 1.0) const { return centre + rho * Vec3(a * std::cos(t), b * std::sin(t), 0.0); }
+  double speed(double t) const { return std::hypot(a * std::sin(t), b * std::cos(t)); }
+  Vec3 normal(double t) const { return Vec3(b * std::cos(t), a * std::sin(t), 0.0) / speed(t); }
+  // (x, y)'s elliptic radius: 1 on the wall.
+  double rho(const Vec3& x) const { return std::hypot((x.x() - centre.x()) / a, (x.y() - centre.y()) / b); }
   bool on_sea_bed = false;                    // the body stands on the sea bed: no disc, surge, sway, yaw only
   std::vector<SurfacePoint> wall_and_bottom;  // S_C: wall (normal radial) and disc (normal -e_z)
   std::vector<SurfacePoint> waterline;        // Gamma_C: circle just below z = 0
 };
 
 // Horizontal size of one body: centre of its horizontal bounding box, largest
-// horizontal distance of a vertex from it, deepest vertex.
+// horizontal distance of a vertex from it, the box's half sides, deepest vertex.
 struct BodyExtent {
   Vec3 centre = Vec3::Zero();
-  double radius = 0.0, draft = 0.0;
+  double radius = 0.0, half_x = 0.0, half_y = 0.0, draft = 0.0;
 };
 
 BodyExtent body_extent(const hydra::BemGeometry& geo, int body) {
@@ -177,6 +188,7 @@ BodyExtent body_extent(const hydra::BemGeometry& geo, int body) {
   }
   BodyExtent e;
   e.centre = Vec3(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.0);
+  e.half_x = 0.5 * (hi.x() - lo.x()), e.half_y = 0.5 * (hi.y() - lo.y());
   e.draft = -lo.z();
   for (int p = 0; p < geo.panel_count(); ++p) {
     if (geo.body_of_panel[p] != body) continue;
@@ -192,34 +204,53 @@ int intervals(double length, double h, int minimum) {
   return std::max(minimum, static_cast<int>(std::ceil(length / h - 1e-9)));
 }
 
-// Wall r = R, -d < z < 0: trapezoidal rule in theta (spectrally accurate for
-// the periodic integrand), 2-point Gauss on each of the z intervals.
-// Bottom disc z = -d: 2-point Gauss in r (weight r dr) times the same theta rule.
+// Wall (the section at elliptic angle t), -d < z < 0: trapezoidal rule in t
+// (spectrally accurate for the periodic integrand), 2-point Gauss on each of
+// the z intervals, weight |dx/dt| dt dz.
+// Bottom z = -d: of a circle, 2-point Gauss in r (weight r dr) times the same
+// t rule; of an ellipse, whose rays from the centre would crowd it, rows
+// across x = a cos s (2-point Gauss in s on intervals of a sin s ds <= h),
+// each y = b sin s zeta, zeta in (-1, 1), by 2-point Gauss on intervals of
+// at most h: dx dy = a b sin^2 s ds dzeta (smooth at the ends s = 0, pi).
 // `bottom_disc` false: the sea bed closes the volume under a body standing on
 // it (the disc's vertical normal adds only to Fz, Mx, My, not computed then).
-ControlSurface build_surface(const Vec3& centre, double R, double d, double h, int n_theta, bool bottom_disc) {
-  ControlSurface s;
-  s.centre = centre, s.radius = R, s.depth = d, s.on_sea_bed = !bottom_disc;
-  const double dtheta = 2 * kPi / n_theta;
+ControlSurface build_surface(ControlSurface s, double h, int n_theta, bool bottom_disc) {
+  s.on_sea_bed = !bottom_disc;
+  const double dt = 2 * kPi / n_theta, d = s.depth, R = s.size();
   const int nz = intervals(d, h, 8), nr = intervals(R, h, 4);
-  for (int t = 0; t < n_theta; ++t) {
-    const double theta = (t + 0.5) * dtheta;
-    const Vec3 radial(std::cos(theta), std::sin(theta), 0.0);
+  const bool circle = s.a == s.b;
+  for (int k = 0; k < n_theta; ++k) {
+    const double t = (k + 0.5) * dt, speed = s.speed(t);
+    const Vec3 wall = s.at(t), normal = s.normal(t);
     for (int i = 0; i < nz; ++i)
       for (double g : kGauss2) {
         const double z = -d * (i + 0.5 * (1 + g)) / nz;
-        s.wall_and_bottom.push_back({centre + R * radial + Vec3(0, 0, z), 0.5 * (d / nz) * R * dtheta, radial});
+        s.wall_and_bottom.push_back({wall + Vec3(0, 0, z), 0.5 * (d / nz) * speed * dt, normal});
       }
-    for (int i = 0; bottom_disc && i < nr; ++i)
+    for (int i = 0; circle && bottom_disc && i < nr; ++i)
       for (double g : kGauss2) {
-        const double r = R * (i + 0.5 * (1 + g)) / nr;
-        s.wall_and_bottom.push_back(
-            {centre + r * radial + Vec3(0, 0, -d), 0.5 * (R / nr) * r * dtheta, Vec3(0, 0, -1)});
+        const double rho = (i + 0.5 * (1 + g)) / nr;
+        s.wall_and_bottom.push_back({s.at(t, rho) + Vec3(0, 0, -d), 0.5 * (R / nr) * rho * R * dt, Vec3(0, 0, -1)});
       }
     // Phi on z = 0 from just below it: the field point must be in the fluid;
     // the offset changes Phi by a relative k * 1e-6 R, far below the quadrature error.
-    s.waterline.push_back({centre + R * radial + Vec3(0, 0, -1e-6 * R), R * dtheta, radial});
+    s.waterline.push_back({wall + Vec3(0, 0, -1e-6 * R), speed * dt, normal});
   }
+  if (circle || !bottom_disc) return s;
+  const int ns = intervals(kPi * s.a, h, 4);
+  const double ds = kPi / ns;
+  for (int i = 0; i < ns; ++i)
+    for (double gs : kGauss2) {
+      const double sv = ds * (i + 0.5 * (1 + gs)), width = 2 * s.b * std::sin(sv);
+      const int nzeta = intervals(width, h, 2);
+      for (int j = 0; j < nzeta; ++j)
+        for (double gz : kGauss2) {
+          const double zeta = -1 + 2 * (j + 0.5 * (1 + gz)) / nzeta;
+          const Vec3 x = s.centre + Vec3(s.a * std::cos(sv), s.b * std::sin(sv) * zeta, -d);
+          const double w = s.a * s.b * std::sin(sv) * std::sin(sv) * (0.5 * ds) * (0.5 * 2.0 / nzeta);
+          s.wall_and_bottom.push_back({x, w, Vec3(0, 0, -1)});
+        }
+    }
   return s;
 }
 
@@ -260,18 +291,18 @@ std::vector<SurfacePoint> build_free_surface(const hydra::BemGeometry& geo, int 
                                              double h) {
   std::vector<SurfacePoint> out;
   const int n_theta = static_cast<int>(c.waterline.size());
-  const double dtheta = 2 * kPi / n_theta, z = -1e-6 * c.radius;
-  for (int t = 0; t < n_theta; ++t) {
-    const double theta = (t + 0.5) * dtheta;
-    const Vec3 radial(std::cos(theta), std::sin(theta), 0.0);
-    const double r0 = waterline_radius(geo, body, c.centre, radial);
-    if (r0 < 0 || r0 >= c.radius) return {};
-    const int nr = intervals(c.radius - r0, h, 4);
-    const double dr = (c.radius - r0) / nr;
+  const double dt = 2 * kPi / n_theta, z = -1e-6 * c.size();
+  for (int k = 0; k < n_theta; ++k) {
+    const double t = (k + 0.5) * dt;
+    const Vec3 ray = c.at(t) - c.centre;  // rho = 1 on the wall; dx dy = a b rho drho dt
+    const double length = ray.norm(), r0 = waterline_radius(geo, body, c.centre, ray / length);
+    if (r0 < 0 || r0 >= length) return {};
+    const int nr = intervals(length - r0, h, 4);
+    const double rho0 = r0 / length, drho = (1 - rho0) / nr;
     for (int i = 0; i < nr; ++i)
       for (double g : kGauss2) {
-        const double r = r0 + dr * (i + 0.5 * (1 + g));
-        out.push_back({c.centre + r * radial + Vec3(0, 0, z), 0.5 * dr * r * dtheta, Vec3(0, 0, 1)});
+        const double rho = rho0 + drho * (i + 0.5 * (1 + g));
+        out.push_back({c.at(t, rho) + Vec3(0, 0, z), 0.5 * drho * c.a * c.b * rho * dt, Vec3(0, 0, 1)});
       }
   }
   return out;
@@ -354,24 +385,29 @@ std::string metres(double v) {
 // lie in the fluid, not on (or a fraction of a panel from) a hull.
 constexpr double kClearance = 0.05;
 
-void check_surface(const hydra::BemGeometry& geo, int body, const Vec3& centre, double radius, double depth,
-                   bool on_sea_bed) {
+// The section's description in messages: "radius 3 m" or "semi-axes 174 m x 24 m".
+std::string section(const ControlSurface& c) {
+  return c.a == c.b ? "radius " + metres(c.a) : "semi-axes " + metres(c.a) + " x " + metres(c.b);
+}
+
+void check_surface(const hydra::BemGeometry& geo, int body, const ControlSurface& c, bool on_sea_bed) {
   const std::string name = "middle_field: body '" + geo.body_names[body] + "': ";
+  const double depth = c.depth, clearance = kClearance * std::min(c.a, c.b);
   for (int p = 0; p < geo.panel_count(); ++p) {
     const auto& panel = geo.panels[p];
     for (int v = 0; v < panel.vertex_count; ++v) {
       const Vec3& x = panel.vertices[v];
-      const double r = (x - centre).head<2>().norm();
-      const bool inside = r <= (1 - kClearance) * radius && (on_sea_bed || x.z() >= -depth + kClearance * radius);
-      const bool near = r < (1 + kClearance) * radius && x.z() > -depth - kClearance * radius;
+      const double rho = c.rho(x);
+      const bool inside = rho <= 1 - kClearance && (on_sea_bed || x.z() >= -depth + clearance);
+      const bool near = rho < 1 + kClearance && x.z() > -depth - clearance;
       if (geo.body_of_panel[p] == body && !inside)
         throw hydra::InputError(
-            name + "the control surface (radius " + metres(radius) + ", depth " + metres(depth) +
+            name + "the control surface (" + section(c) + ", depth " + metres(depth) +
             ") does not enclose the body with a clearance of 5% of the radius; increase 'radius'/'depth' or set "
             "them to 0 (automatic)");
       if (geo.body_of_panel[p] != body && near)
-        throw hydra::InputError(name + "its control surface (radius " + metres(radius) + " about (" +
-                                metres(centre.x()) + ", " + metres(centre.y()) + ")) contains or touches body '" +
+        throw hydra::InputError(name + "its control surface (" + section(c) + " about (" + metres(c.centre.x()) + ", " +
+                                metres(c.centre.y()) + ")) contains or touches body '" +
                                 geo.body_names[geo.body_of_panel[p]] +
                                 "' (which must clear it by 5% of the radius); reduce 'radius' so that each control "
                                 "surface contains only its own body");
@@ -380,6 +416,7 @@ void check_surface(const hydra::BemGeometry& geo, int body, const Vec3& centre, 
 }
 
 struct Options {
+  bool ellipse = false;  // shape: ellipse
   double radius = 0.0, depth = 0.0, panels_per_wavelength = 10.0;
   long long min_circumference = 64;
 };
@@ -412,18 +449,27 @@ class MiddleField final : public hydra::DriftMethod {
   ControlSurface surface(const hydra::FirstOrderSolution& sol, int b, double& h) const {
     const auto& geo = sol.geometry();
     const BodyExtent e = body_extent(geo, b);
-    const double R = o_.radius > 0 ? o_.radius : 1.5 * e.radius;
-    const double gap = R - e.radius;
-    double d = o_.depth > 0 ? o_.depth : e.draft + gap;
-    if (!sol.environment().deep()) d = std::min(d, sol.environment().depth);  // the sea bed closes V: no flux
+    ControlSurface c;
+    c.centre = e.centre;
+    double gap = 0.0;
+    if (o_.ellipse) {  // 1.5 x the bounding box's half sides: the box's corners at rho = 0.94
+      c.a = 1.5 * e.half_x, c.b = 1.5 * e.half_y;
+      gap = std::min(c.a - e.half_x, c.b - e.half_y);
+    } else {
+      c.a = c.b = o_.radius > 0 ? o_.radius : 1.5 * e.radius;
+      gap = c.a - e.radius;
+    }
+    c.depth = o_.depth > 0 ? o_.depth : e.draft + gap;
+    if (!sol.environment().deep()) c.depth = std::min(c.depth, sol.environment().depth);  // the sea bed closes V
     // A body standing on the sea bed: the bed closes V under it and round it.
     const bool on_sea_bed = !sol.environment().deep() && e.draft >= sol.environment().depth * (1 - 1e-9);
-    check_surface(geo, b, e.centre, R, d, on_sea_bed);  // before sizing the quadrature by the (then positive) gap
+    check_surface(geo, b, c, on_sea_bed);  // before sizing the quadrature by the (then positive) gap
     const double wavelength = 2 * kPi / sol.wavenumber();
     // The integrand varies on the wavelength and, near the body, on the gap.
     h = std::min(wavelength / o_.panels_per_wavelength, gap);
-    const int n_theta = intervals(2 * kPi * R, h, static_cast<int>(o_.min_circumference));
-    return build_surface(e.centre, R, d, h, n_theta, !on_sea_bed);
+    // Points along the section at most h apart (|dx/dt| <= max(a, b)).
+    const int n_theta = intervals(2 * kPi * c.size(), h, static_cast<int>(o_.min_circumference));
+    return build_surface(c, h, n_theta, !on_sea_bed);
   }
 
   static Vec6 wrench(const Vec3& arm, const Vec3& force) {
@@ -480,7 +526,7 @@ class MiddleField final : public hydra::DriftMethod {
     std::vector<WaterlinePoint> hull_waterline;
     free_surface = build_free_surface(geo, b, s, h);
     const bool vertical = !free_surface.empty() && !s.on_sea_bed;
-    if (vertical) hull_waterline = body_waterline(geo, b, -1e-6 * s.radius);
+    if (vertical) hull_waterline = body_waterline(geo, b, -1e-6 * s.size());
     std::vector<Vec3> points;
     for (const auto* set :
          std::array<const std::vector<SurfacePoint>*, 3>{&s.wall_and_bottom, &s.waterline, &free_surface})
@@ -519,6 +565,15 @@ std::vector<hydra::ParamSpec> params() {
   using hydra::ParamSpec;
   using hydra::ParamType;
   return {
+      ParamSpec{"shape",
+                ParamType::string,
+                "",
+                std::string("circle"),
+                {},
+                {},
+                {"circle", "ellipse"},
+                "the control cylinder's section: circle; ellipse of semi-axes 1.5 x the body's half length and half "
+                "beam (fewer points round a slender hull: a ship's)"},
       ParamSpec{"radius",
                 ParamType::real,
                 "m",
@@ -526,8 +581,8 @@ std::vector<hydra::ParamSpec> params() {
                 0.0,
                 {},
                 {},
-                "control cylinder radius about the body's horizontal centre; 0: 1.5 x the body's largest horizontal "
-                "distance from it"},
+                "control cylinder radius about the body's horizontal centre (shape: circle); 0: 1.5 x the body's "
+                "largest horizontal distance from it"},
       ParamSpec{"depth",
                 ParamType::real,
                 "m",
@@ -559,7 +614,10 @@ std::vector<hydra::ParamSpec> params() {
 
 MiddleField* create(const hydra::ParamSet& p) {
   Options o;
+  o.ellipse = p.string("shape") == "ellipse";
   o.radius = p.real("radius");
+  if (o.ellipse && o.radius > 0)
+    throw hydra::InputError("middle_field: 'radius' is the circle's; shape: ellipse takes its semi-axes from the body");
   o.depth = p.real("depth");
   o.panels_per_wavelength = p.real("panels_per_wavelength");
   o.min_circumference = p.integer("min_circumference");
@@ -569,7 +627,7 @@ MiddleField* create(const hydra::ParamSet& p) {
 }  // namespace
 
 HYDRA_PLUGIN({.name = "middle_field",
-              .version = "1.0.0",
+              .version = "1.1.0",
               .summary = "mean drift from the momentum flux through a control cylinder round each body (6 dofs; "
                          "surge, sway, yaw only if a ray from the centre crosses the waterline twice)"},
              hydra::entry<MiddleField>({}, params(), create))
