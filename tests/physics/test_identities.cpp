@@ -1,8 +1,12 @@
 // Identities any correct radiation-diffraction solution satisfies, whatever
 // the body: reciprocity, the Haskind relation, energy conservation between
 // the damping and the far-field (Kochin) flux, symmetry, limits.
+#include <cmath>
+#include <complex>
 #include <cstdio>
+#include <numbers>
 
+#include "bem/lid.hpp"
 #include "bem/motions.hpp"
 #include "first_order_support.hpp"
 #include "hydra/error.hpp"
@@ -189,4 +193,56 @@ TEST(FirstOrderApi, TotalWeightsCheckTheRaoShape) {
     }
   }
   EXPECT_THROW(sol.total_weights(Eigen::MatrixXcd::Zero(6, 2), 2), Error);
+}
+
+// The Kochin function of the source solution is the far field of the flow
+// the solution evaluates (first_order.hpp): at R = 2000 m (K R = 815) the
+// potential is -(i K / 2) sqrt(2 / (pi K R)) e^{-i(K R - pi/4)} e^{K z} H(theta)
+// to within the asymptotic remainders, 1 / (8 K R) = 1.5e-4 of the Hankel
+// function and K a^2 / (2 R) = 2e-4 of the body's extent a = 1.4 m: 2e-3 of
+// max |H| bounds them. On the off-centre cylinder (no symmetry) with a lid,
+// whose sources radiate too, for the six radiation problems and diffraction.
+// And the Kochin function of a combination is the combination of theirs.
+TEST(Identities, KochinFunctionOfTheSourcesIsTheFarFieldOfTheFlow) {
+  const Mesh m =
+      generate_mesh("cylinder", {{"radius", 1.0}, {"draft", 0.8}, {"panels", 800LL}}).translated(Vec3(0.4, -0.3, 0));
+  SolverBody b = body("cyl", m, Vec3(-0.2, 0.1, -0.3));
+  b.lid = make_lid(m, "cyl");
+  SolverOptions options;
+  options.velocities = true;
+  const FirstOrderSolver solver({b}, water(), deep_water(), options);
+  const double omega = 2.0, K = omega * omega / water().g, R = 2000.0, z = -0.5;
+  const auto sol = solver.solve(omega, {0.3});
+  ASSERT_GT(sol.panel_sources().rows(), static_cast<Eigen::Index>(m.size()));  // the lid's sources too
+  std::vector<double> thetas;
+  std::vector<Vec3> points;
+  for (int j = 0; j < 12; ++j) {
+    thetas.push_back(2 * std::numbers::pi * (j + 0.25) / 12);
+    points.emplace_back(R * std::cos(thetas.back()), R * std::sin(thetas.back()), z);
+  }
+  const FlowValues far = sol.field_flow(points);
+  const std::complex<double> factor = std::complex<double>(0.0, -K / 2) * std::sqrt(2 / (std::numbers::pi * K * R)) *
+                                      std::polar(1.0, -(K * R - std::numbers::pi / 4)) * std::exp(K * z);
+  for (int p = 0; p < sol.problem_count(); ++p) {
+    const Eigen::VectorXcd H = sol.kochin(Eigen::VectorXcd::Unit(sol.problem_count(), p), thetas, KochinForm::sources);
+    const double scale = H.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0) << p;
+    for (std::size_t j = 0; j < thetas.size(); ++j)
+      EXPECT_LT(std::abs(far.potential(static_cast<Eigen::Index>(j), p) - factor * H[static_cast<Eigen::Index>(j)]),
+                2e-3 * std::abs(factor) * scale)
+          << "problem " << p << ", theta " << thetas[j];
+  }
+  Eigen::VectorXcd w(sol.problem_count()), sum = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(thetas.size()));
+  for (int p = 0; p < sol.problem_count(); ++p) {
+    w[p] = std::complex<double>(1.0 + p, 0.5 - p);
+    sum += w[p] * sol.kochin(Eigen::VectorXcd::Unit(sol.problem_count(), p), thetas, KochinForm::sources);
+  }
+  EXPECT_LT((sol.kochin(w, thetas, KochinForm::sources) - sum).norm(), 1e-12 * sum.norm());
+  // And the default form, Green's identity, the combination of its problems'.
+  sum.setZero();
+  for (int p = 0; p < sol.problem_count(); ++p) sum += w[p] * sol.kochin(p, thetas);
+  EXPECT_LT((sol.kochin(w, thetas) - sum).norm(), 1e-12 * sum.norm());
+  // The sources' form needs the source solution.
+  const FirstOrderSolver potential_only({b}, water(), deep_water(), SolverOptions{});
+  EXPECT_THROW(potential_only.solve(omega, {0.3}).kochin(w, thetas, KochinForm::sources), Error);
 }

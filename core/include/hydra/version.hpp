@@ -11,7 +11,7 @@
 namespace hydra {
 
 inline constexpr const char* kVersion = "0.1.0";
-inline constexpr int kAbiVersion = 12;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
+inline constexpr int kAbiVersion = 13;  // 2: GreenFunction::supports_frequency; 3: influence_wave_pair;
                                         // 4: IoPlugin::read_results, RunResults::length_scale,
                                         //    PluginDescriptor::readable_result_formats/reader_params;
                                         // 5: DriftInput::external
@@ -38,5 +38,7 @@ inline constexpr int kAbiVersion = 12;  // 2: GreenFunction::supports_frequency;
                                         //     WaveFrequency, KernelProperties); no prepare(), influence_*()
                                         // 12: MeshRemesher (mesh/remesher.hpp: a remesher plugin of the
                                         //     wetted surface), PluginRole::mesh_remesher, RemesherSpec
+                                        // 13: FirstOrderSolution::kochin(weights, thetas, KochinForm),
+                                        //     the Kochin function of the sources (KochinForm::sources)
 
 }  // namespace hydra

@@ -10,6 +10,7 @@
 #include <span>
 #include <string>
 
+#include "hydra/bem/panel_quadrature.hpp"
 #include "hydra/error.hpp"
 
 namespace hydra {
@@ -324,31 +325,91 @@ FlowValues FirstOrderSolution::total_flow(const FlowValues& disturbance, const s
 }
 
 Eigen::VectorXcd FirstOrderSolution::kochin(int problem, const std::vector<double>& thetas) const {
-  const auto& panels = geometry_->panels;
-  Eigen::VectorXcd H = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(thetas.size()));
-  const double k = k_, h = environment_.depth;
-  const bool deep = environment_.deep();
-  // Vertical factor f(z) = cosh k(z+h) / cosh kh (e^{kz} in deep water) and
-  // f'/f = k tanh k(z+h), written with e^{kz} so that large kh cannot overflow.
-  std::vector<double> f(panels.size()), df_over_f(panels.size());
-  for (std::size_t p = 0; p < panels.size(); ++p) {
-    const double z = panels[p].centroid.z();
-    if (deep) {
-      f[p] = std::exp(k * z), df_over_f[p] = k;
-    } else {
-      f[p] = std::exp(k * z) * (1.0 + std::exp(-2.0 * k * (z + h))) / (1.0 + std::exp(-2.0 * k * h));
-      df_over_f[p] = k * std::tanh(k * (z + h));
+  if (problem < 0 || problem >= problem_count())
+    throw Error("kochin: problem " + std::to_string(problem) + " outside the solution's " +
+                std::to_string(problem_count()) + " problems");
+  return kochin(Eigen::VectorXcd::Unit(problem_count(), problem), thetas);
+}
+
+namespace {
+
+// A quadrature node of a Kochin integral: its point, its weight (a share of
+// the panel's area) with the vertical factor f(z) = cosh k(z+h) / cosh kh
+// (e^{kz} in deep water) folded in, f'/f there, and its panel.
+struct KochinNode {
+  Vec3 x;
+  double weight, df_over_f;
+  std::size_t panel;
+};
+
+// The nodes on every panel: of a degree-2 rule (bem::panel_rule, medium), or
+// the centroid (green_identity's, as its phi is constant on each panel). The
+// centroid rule misses a panel's integral of e^{ik(x cos theta + y sin theta)}
+// by (k h)^2 / 24 for a panel of size h, 7 % at 5 panels per wavelength; in
+// green_identity's drift that error cancels between the scattered and the
+// interference terms (1 % at most on the KCS, docs/validation.md).
+std::vector<KochinNode> kochin_nodes(const std::vector<Panel>& panels, const Environment& environment, double k,
+                                     bool degree_2) {
+  const double h = environment.depth;
+  std::vector<KochinNode> nodes;
+  nodes.reserve(4 * panels.size());
+  for (std::size_t p = 0; p < panels.size(); ++p)
+    for (const bem::QuadraturePoint& q :
+         degree_2 ? bem::panel_rule(panels[p], bem::QuadratureLevel::medium)
+                  : std::vector<bem::QuadraturePoint>{{panels[p].centroid, panels[p].area}}) {
+      const double z = q.x.z();
+      // Written with e^{kz}, so that large kh cannot overflow.
+      if (environment.deep())
+        nodes.push_back({q.x, q.weight * std::exp(k * z), k, p});
+      else
+        nodes.push_back(
+            {q.x, q.weight * std::exp(k * z) * (1.0 + std::exp(-2.0 * k * (z + h))) / (1.0 + std::exp(-2.0 * k * h)),
+             k * std::tanh(k * (z + h)), p});
     }
-  }
+  return nodes;
+}
+
+}  // namespace
+
+// Two forms of the same far field (first_order.hpp). sources: phi = sum_j
+// sigma_j ∫_{P_j} G dS, and G's far field -2 pi i K_e f(z) f(zeta) H0(kR)
+// e^{ik(xi cos + eta sin)} gives
+//   H(theta) = 4 pi sum_j sigma_j ∫_{P_j} f(zeta) e^{ik(xi cos theta + eta sin theta)} dS
+// over the hull's and the lid's panels: exactly the far field of the flow that
+// field_flow() evaluates and middle_field and near_field integrate.
+// green_identity: Green's identity over the hull with the potential
+// formulation's phi, constant on each panel: in short waves, where the
+// scattered |H|^2 and the interference Re H(beta) of the far-field drift
+// nearly cancel, its error of a few per cent in H made the KCS's surge drift
+// 75 % off the other methods at lambda / L = 0.2 (docs/validation.md, "kcs").
+Eigen::VectorXcd FirstOrderSolution::kochin(const Eigen::VectorXcd& weights, const std::vector<double>& thetas,
+                                            KochinForm form) const {
+  if (weights.size() != problem_count())
+    throw Error("kochin: " + std::to_string(weights.size()) + " weights for a solution of " +
+                std::to_string(problem_count()) + " problems");
+  const bool from_sources = form == KochinForm::sources;
+  if (from_sources && !(has_velocities() && solver_->source_panels))
+    throw Error("kochin: the sources' form needs the source solution (SolverOptions::velocities)");
+  const std::vector<Panel>& panels = from_sources ? *solver_->source_panels : geometry_->panels;
+  const std::vector<KochinNode> nodes = kochin_nodes(panels, environment_, k_, from_sources);
+  Eigen::VectorXcd sigma, phi, dphi_dn;
+  if (from_sources)
+    sigma = 4.0 * std::numbers::pi * (solver_->sources * weights);
+  else
+    phi = potential_ * weights, dphi_dn = normal_velocity_ * weights;
+  Eigen::VectorXcd H = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(thetas.size()));
   for (std::size_t t = 0; t < thetas.size(); ++t) {
     const double c = std::cos(thetas[t]), s = std::sin(thetas[t]);
     std::complex<double> sum = 0.0;
-    for (std::size_t p = 0; p < panels.size(); ++p) {
-      const Vec3& x = panels[p].centroid;
-      const Vec3& n = panels[p].normal;
-      const std::complex<double> e = f[p] * std::exp(std::complex<double>(0.0, k * (x.x() * c + x.y() * s)));
-      const std::complex<double> de_dn = e * std::complex<double>(df_over_f[p] * n.z(), k * (n.x() * c + n.y() * s));
-      sum += (potential_(p, problem) * de_dn - normal_velocity_(p, problem) * e) * panels[p].area;
+    for (const KochinNode& q : nodes) {
+      const auto i = static_cast<Eigen::Index>(q.panel);
+      const std::complex<double> e = q.weight * std::exp(std::complex<double>(0.0, k_ * (q.x.x() * c + q.x.y() * s)));
+      if (from_sources) {
+        sum += sigma[i] * e;
+      } else {
+        const Vec3& n = panels[q.panel].normal;
+        sum += phi[i] * e * std::complex<double>(q.df_over_f * n.z(), k_ * (n.x() * c + n.y() * s)) - dphi_dn[i] * e;
+      }
     }
     H[static_cast<Eigen::Index>(t)] = sum;
   }

@@ -43,6 +43,9 @@ struct FirstOrderSolution::SolverState {
   std::shared_ptr<const GreenKernel> green;
   std::shared_ptr<const PanelOrbits> orbits;
   SolveTimings timings;
+  // The panels of `sources`' rows (hull, then lid: the Green function's
+  // list), for the Kochin function of the sources (kochin()); null without.
+  std::shared_ptr<const std::vector<Panel>> source_panels;
 };
 
 // Core's access to a solution's solver state. Each setter gives the solution

@@ -406,6 +406,7 @@ FirstOrderSolver::FirstOrderSolver(const std::vector<SolverBody>& bodies, const 
   if (const auto refusals = green_->validate(environment_, bound_, {}); !refusals.empty())
     throw InputError("green function: " + refusals.front());
   kernel_ = bind_kernel(green_, bound_, environment_);
+  bound_shared_ = std::make_shared<const std::vector<Panel>>(bound_);
   const Symmetry planes = usable_planes(bodies, kernel_->properties());
   const int n = geometry_->panel_count(), lids = static_cast<int>(bound_.size()) - n;
   plan_ = options_.symmetry && reflection_mask(planes) != 0 ? make_symmetry_plan(bodies, planes)
@@ -643,8 +644,9 @@ FirstOrderSolution FirstOrderSolver::solve_classes(double omega, const std::vect
   }
   timings.solve = seconds_since(t0) - timings.factorization;
   FirstOrderSolution solution(geometry_, environment_, omega, headings, std::move(potential), std::move(q));
-  FirstOrderAccess::set_state(solution, {std::move(sources), velocities ? kernel_ : nullptr,
-                                         velocities ? plan.orbits : nullptr, std::move(timings)});
+  FirstOrderAccess::set_state(solution,
+                              {std::move(sources), velocities ? kernel_ : nullptr, velocities ? plan.orbits : nullptr,
+                               std::move(timings), velocities ? bound_shared_ : nullptr});
   return solution;
 }
 

@@ -92,6 +92,7 @@ class FirstOrderSolver {
   std::shared_ptr<const GreenFunction> green_;  // validates each frequency
   SolverOptions options_;
   std::vector<Panel> bound_;  // hull panels, then all bodies' lid panels: the kernel's list
+  std::shared_ptr<const std::vector<Panel>> bound_shared_;  // the same, for the solutions (Kochin functions)
   std::shared_ptr<const GreenKernel> kernel_;
   double rankine_seconds_ = 0.0;
   std::shared_ptr<SymmetryPlan> plan_;  // the trivial group's without symmetry planes

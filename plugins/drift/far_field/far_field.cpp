@@ -80,15 +80,6 @@ std::vector<double> uniform_directions(int n) {
   return t;
 }
 
-// Kochin function of the total disturbance, sum_p w_p H_p(theta), at `thetas`.
-Eigen::VectorXcd total_kochin(const hydra::FirstOrderSolution& s, const Eigen::VectorXcd& w,
-                              const std::vector<double>& thetas) {
-  Eigen::VectorXcd H = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(thetas.size()));
-  for (int p = 0; p < s.problem_count(); ++p)
-    if (w[p] != Cd(0.0)) H += w[p] * s.kochin(p, thetas);  // a fixed body needs only diffraction
-  return H;
-}
-
 // Fourier coefficients c_m, m = -N/2 .. N/2 - 1 stored at index m + N/2, of
 // H(theta_j) = sum_m c_m e^{i m theta_j} on the uniform grid: a plain DFT
 // with the N roots of unity tabulated (N is a few hundred to a few thousand,
@@ -177,10 +168,14 @@ FarField far_field_drift(const Eigen::VectorXcd& H, Cd H_beta, const std::vector
 
 class FarFieldDrift final : public hydra::DriftMethod {
  public:
-  explicit FarFieldDrift(const hydra::ParamSet& p) : directions_(static_cast<int>(p.integer("directions"))) {}
+  explicit FarFieldDrift(const hydra::ParamSet& p)
+      : directions_(static_cast<int>(p.integer("directions"))),
+        form_(p.string("kochin") == "sources" ? hydra::KochinForm::sources : hydra::KochinForm::green_identity) {}
 
-  // The Kochin function needs only phi and dphi/dn on the panels.
-  bool needs_velocities() const override { return false; }
+  // kochin: sources needs the source solution (a second linear solve, which
+  // near_field and middle_field need anyway); green_identity phi and dphi/dn
+  // on the panels only.
+  bool needs_velocities() const override { return form_ == hydra::KochinForm::sources; }
 
   std::vector<hydra::DriftValue> compute(const hydra::DriftInput& input, int heading) const override {
     const hydra::FirstOrderSolution& s = input.solution;
@@ -190,15 +185,15 @@ class FarFieldDrift final : public hydra::DriftMethod {
     const double tanh_kh = s.environment().deep() ? 1.0 : std::tanh(K * s.environment().depth);
     const Eigen::VectorXcd w = s.total_weights(input.rao, heading);
     int n = directions_ > 0 ? directions_ : first_automatic_directions(K, horizontal_extent(s));
-    Eigen::VectorXcd H = total_kochin(s, w, uniform_directions(n));
+    Eigen::VectorXcd H = s.kochin(w, uniform_directions(n), form_);
     std::vector<Cd> c = fourier_coefficients(H);
     for (int doubling = 0; directions_ == 0 && !resolved(c) && doubling < kAutomaticDoublings; ++doubling) {
       n *= 2;
-      H = total_kochin(s, w, uniform_directions(n));
+      H = s.kochin(w, uniform_directions(n), form_);
       c = fourier_coefficients(H);
     }
     if (!resolved(c)) fail_unresolved(n, K);
-    const Cd H_beta = total_kochin(s, w, {beta})[0];  // exact, not interpolated
+    const Cd H_beta = s.kochin(w, {beta}, form_)[0];  // exact, not interpolated
     const FarField f = far_field_drift(H, H_beta, c, beta, rho, omega, K, s.kochin_factor(), tanh_kh);
     // About the body's reference point r: M_z(r) = M_z(0) - (x_r F_y - y_r F_x).
     const hydra::Vec3& r = s.geometry().reference_points.at(0);
@@ -218,6 +213,7 @@ class FarFieldDrift final : public hydra::DriftMethod {
           "the mean drift is computed at finite frequencies only");
   }
   int directions_;
+  hydra::KochinForm form_;
 };
 
 const hydra::ParamSpec kDirections{
@@ -231,10 +227,22 @@ const hydra::ParamSpec kDirections{
     "number of wave directions of the periodic trapezoidal rule over theta in [0, 2 pi); 0: automatic, "
     "4 K r_max + 80 (r_max the body's horizontal extent from the origin), doubled until resolved"};
 
+const hydra::ParamSpec kKochin{
+    "kochin",
+    hydra::ParamType::string,
+    "",
+    std::string("green_identity"),
+    {},
+    {},
+    {"green_identity", "sources"},
+    "the Kochin function: green_identity, Green's identity over the hull (within 0.4 % of MacCamy-Fuchs on a "
+    "smooth cylinder); sources, the far field of the source solution near_field and middle_field integrate "
+    "(converged on hulls with sharp stem and stern, where green_identity converges slowly: docs/drift.md)"};
+
 }  // namespace
 
 HYDRA_PLUGIN({.name = "far_field",
-              .version = "1.0.0",
+              .version = "1.1.0",
               .summary = "mean drift Fx, Fy, Mz from far-field momentum (Maruo 1960, Newman 1967), deep water, one "
                          "body"},
-             hydra::entry<FarFieldDrift>({}, {kDirections}))
+             hydra::entry<FarFieldDrift>({}, {kDirections, kKochin}))

@@ -103,10 +103,13 @@ Mesh deep_cylinder(long long panels) {
 
 TEST(FarField, DescribesItself) {
   const struct { const PluginDescriptor& descriptor; } p{plugin_descriptor("far_field")};
-  EXPECT_EQ(p.descriptor.version, "1.0.0");
-  ASSERT_EQ(p.descriptor.params.size(), 1u);
+  EXPECT_EQ(p.descriptor.version, "1.1.0");
+  ASSERT_EQ(p.descriptor.params.size(), 2u);
   EXPECT_EQ(p.descriptor.params[0].name, "directions");
+  EXPECT_EQ(p.descriptor.params[1].name, "kochin");
+  // The source solution only for the sources' Kochin function.
   EXPECT_FALSE(far_field()->needs_velocities());
+  EXPECT_TRUE(drift_method("far_field", {{"kochin", std::string("sources")}})->needs_velocities());
 }
 
 // 1. Shared validation case: fixed cylinder a = 1, T = 6 (e^{-2kT} <= e^{-6}

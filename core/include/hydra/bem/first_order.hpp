@@ -41,6 +41,9 @@ struct FlowValues {
   std::array<Eigen::MatrixXcd, 3> velocity;  // x, y, z components of grad phi
 };
 
+// Which form of the Kochin function (FirstOrderSolution::kochin()).
+enum class KochinForm { green_identity, sources };
+
 class FirstOrderSolution {
  public:
   FirstOrderSolution(std::shared_ptr<const BemGeometry> geometry, Environment environment, double omega,
@@ -124,7 +127,24 @@ class FirstOrderSolution {
   // -2 pi i C0 cosh k(z+h) cosh k(zeta+h) H0^(2)(kR) of G, John 1950), with
   //   K_e = C0 cosh^2 kh = k / (2 n tanh kh),  n = (1/2)(1 + 2kh / sinh 2kh)   (K_e = K deep).
   // The mean power radiated by a unit velocity amplitude is (rho omega K_e / (8 pi)) ∫ |H|^2 dtheta.
-  Eigen::VectorXcd kochin(int problem, const std::vector<double>& thetas) const;
+  // Two forms (KochinForm), one far field for the exact solution:
+  //  - green_identity: the integral above over the hull, phi constant on each panel (the
+  //    potential formulation's), dphi/dn the body condition, at the panels' centroids;
+  //  - sources (the source formulation, has_velocities()): H(theta) = 4 pi sum_j sigma_j
+  //    ∫_{P_j} f(zeta) e^{i k (xi cos theta + eta sin theta)} dS over the hull's and the lid's
+  //    panels, each by a degree-2 rule (panel_quadrature.hpp): the exact far field of the
+  //    flow field_flow() evaluates, which near_field and middle_field integrate.
+  // For the discrete solutions they differ by the discretisation error: on a hull with sharp
+  // edges (the KCS's stem and stern) green_identity converges at first order in the panel
+  // size, and the far-field drift, a near cancellation in short waves, was 75 % off the other
+  // methods at lambda / L = 0.2 on 2,558 panels, sources 3 % (docs/validation.md, "kcs").
+  Eigen::VectorXcd kochin(int problem, const std::vector<double>& thetas) const;  // green_identity
+  // The Kochin function of the combination sum_p w_p phi_p of the problems
+  // (`weights`: problem_count(), e.g. total_weights() for the total
+  // disturbance): one pass over the panels whatever the number of problems.
+  // KochinForm::sources needs the source solution (Error otherwise).
+  Eigen::VectorXcd kochin(const Eigen::VectorXcd& weights, const std::vector<double>& thetas,
+                          KochinForm form = KochinForm::green_identity) const;
   // K_e above [1/m] (K = omega^2/g in deep water).
   double kochin_factor() const;
 
