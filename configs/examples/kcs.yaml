@@ -37,5 +37,9 @@ frequencies: {omega: {from: 0.3, to: 1.16, count: 24}}
 # (docs/validation.md, "KCS").
 headings: [0, 30, 60, 90, 120, 150, 180, 210, 240, 270, 300, 330]
 green: deep_water
-drift: [near_field, far_field, middle_field]
+# far_field from the sources' Kochin function: on this sharp-ended hull
+# Green's identity (the default) converges at first order in the panel size
+# (docs/validation.md, "kcs"). middle_field on its default circle, for all
+# six dofs (shape: ellipse is faster round a ship but gives surge, sway, yaw only).
+drift: [near_field, {plugin: far_field, kochin: sources}, middle_field]
 outputs: {directory: out/kcs, formats: [csv, json, html]}

@@ -524,7 +524,12 @@ class MiddleField final : public hydra::DriftMethod {
     const ControlSurface s = surface(sol, b, h);
     std::vector<SurfacePoint> free_surface;
     std::vector<WaterlinePoint> hull_waterline;
-    free_surface = build_free_surface(geo, b, s, h);
+    // An elliptic section gives surge, sway and yaw only: its Fz and My on the
+    // KCS (gap 8 m beside the hull, rays 3-5 m apart there) were 18 % and 35 %
+    // off the circle's (which are radius-independent) and moved toward them
+    // with a 3 x denser free surface, unresolved at the default density;
+    // Fx, Fy, Mz agreed within 0.1 % (docs/drift.md).
+    if (s.a == s.b) free_surface = build_free_surface(geo, b, s, h);
     const bool vertical = !free_surface.empty() && !s.on_sea_bed;
     if (vertical) hull_waterline = body_waterline(geo, b, -1e-6 * s.size());
     std::vector<Vec3> points;
@@ -573,7 +578,7 @@ std::vector<hydra::ParamSpec> params() {
                 {},
                 {"circle", "ellipse"},
                 "the control cylinder's section: circle; ellipse of semi-axes 1.5 x the body's half length and half "
-                "beam (fewer points round a slender hull: a ship's)"},
+                "beam, fewer points round a slender hull (a ship's), surge, sway and yaw only"},
       ParamSpec{"radius",
                 ParamType::real,
                 "m",

@@ -741,14 +741,15 @@ TEST(MiddleField, FloatingEllipsoidAtRollResonanceAgreesWithNearField) {
 
 // A slender hull's elliptic control surface (shape: ellipse, semi-axes 1.5 x
 // its half length and half beam) against the default circle (radius 1.5 x
-// its half length): momentum is conserved in the fluid between them, so the
-// six drift components agree up to the two quadratures' error, bounded by 1%
+// its half length): momentum is conserved in the fluid between them, so
+// surge, sway and yaw (all the ellipse gives) agree up to the two
+// quadratures' error, bounded by 1%
 // of the load scale (a for the moments) as in the radius tests above (the same rules:
 // spectral in t, 2-point Gauss on intervals of at most lambda / 10). The
 // fixed half-ellipsoid 2.5 x 0.5 x 0.5 (480 panels: the BEM solution is the
 // same for both) in head (0 deg) and oblique (45 deg) seas at k = 1.2 and
 // 2.5 (kL = 6, 12.5), where sway and yaw are not zero. Measured on 1280
-// panels: within 0.2% (Fz at k = 2.5 0.18%); on these 480, 0.4% (Fz).
+// panels: Fx, Fy, Mz within 0.1 % of each; on these 480 within 0.2 % of each (0.05 % of the scale).
 TEST(MiddleField, EllipticControlSurfaceOfASlenderHullAgreesWithTheCircle) {
   const Mesh mesh = half_ellipsoid(kEllA, kEllB, kEllC, 40, 12);
   for (double k : {1.2, 2.5}) {
@@ -758,13 +759,14 @@ TEST(MiddleField, EllipticControlSurfaceOfASlenderHullAgreesWithTheCircle) {
       const auto ellipse = totals(method({{"shape", std::string("ellipse")}})->compute(c.input(), heading));
       // The load scale: the largest force (Fz in head seas, 4 |F_h| here).
       const double scale = std::max(std::hypot(circle.at(0), circle.at(1)), std::abs(circle.at(2)));
-      std::printf("k %.1f heading %d: circle Fx %.5f Fy %.5f Fz %.5f Mz %.5f; ellipse %.5f %.5f %.5f %.5f\n", k,
-                  heading, circle.at(0) / (kRho * kG), circle.at(1) / (kRho * kG), circle.at(2) / (kRho * kG),
-                  circle.at(5) / (kRho * kG), ellipse.at(0) / (kRho * kG), ellipse.at(1) / (kRho * kG),
-                  ellipse.at(2) / (kRho * kG), ellipse.at(5) / (kRho * kG));
-      for (int d = 0; d < 6; ++d)
+      std::printf("k %.1f heading %d: circle Fx %.5f Fy %.5f Mz %.5f; ellipse %.5f %.5f %.5f\n", k, heading,
+                  circle.at(0) / (kRho * kG), circle.at(1) / (kRho * kG), circle.at(5) / (kRho * kG),
+                  ellipse.at(0) / (kRho * kG), ellipse.at(1) / (kRho * kG), ellipse.at(5) / (kRho * kG));
+      for (int d : {0, 1, 5})
         EXPECT_NEAR(ellipse.at(d), circle.at(d), 0.01 * scale * (d < 3 ? 1.0 : kEllA))
             << "k " << k << " heading " << heading << " dof " << d;
+      // Surge, sway and yaw only (middle_field.cpp: its vertical ones were unresolved on the KCS).
+      for (int d : {2, 3, 4}) EXPECT_EQ(ellipse.count(d), 0u) << "dof " << d;
     }
   }
 }
